@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled only because FindHDF5 probes the HDF5 C library with a C test program.
+project(shellfrag VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Physics of breaking shells: scans, DEM simulations, fragment statistics")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(SHELLFRAG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHELLFRAG_WERROR "Treat compiler warnings as errors" OFF)
+option(SHELLFRAG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHELLFRAG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(shellfrag_warnings INTERFACE)
+target_compile_options(shellfrag_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${SHELLFRAG_WERROR}>:-Werror>)
+# GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string&&` at -O2
+# (GCC bug 105329, a false positive fixed in GCC 13); it fires on correct code only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(shellfrag_warnings INTERFACE -Wno-restrict)
+endif()
+if(SHELLFRAG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(ShellfragVersion)
+
+add_subdirectory(core)
+add_subdirectory(compare)
+add_subdirectory(sim)
+add_subdirectory(imaging)
+add_subdirectory(app)
+
+if(SHELLFRAG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHELLFRAG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+find_package(CLI11 2 REQUIRED CONFIG)
+
+add_executable(shellfrag
+  main.cpp
+  convert_command.cpp
+  info_command.cpp)
+target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
+                      CLI11::CLI11 shellfrag_warnings)
+# build/shellfrag is the command (README): put it at the top of the build tree.
+set_target_properties(shellfrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

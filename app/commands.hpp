@@ -1,0 +1,23 @@
+#pragma once
+// The table of subcommands: name -> the function that adds it to the command line.
+// Each subcommand lives in its own file, <name>_command.cpp.
+#include <CLI/CLI.hpp>
+#include <array>
+#include <string_view>
+
+namespace shellfrag::app {
+
+void add_info_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
+
+struct Command {
+  std::string_view name;
+  void (*add)(CLI::App&);
+};
+
+inline constexpr std::array commands{
+    Command{"info", add_info_command},
+    Command{"convert", add_convert_command},
+};
+
+}  // namespace shellfrag::app

@@ -1,0 +1,5 @@
+find_package(benchmark REQUIRED)
+
+# Benchmarks print figures; they are not tests and never run under ctest.
+add_executable(bench_mass_sample_io mass_sample_io_bench.cpp)
+target_link_libraries(bench_mass_sample_io PRIVATE shellfrag_compare benchmark::benchmark shellfrag_warnings)

@@ -1,0 +1,72 @@
+#include "shellfrag/compare/mass_sample.hpp"
+
+#include <cmath>
+
+#include "mass_check.hpp"
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag {
+
+std::string mass_problem(double mass) {
+  if (!std::isfinite(mass)) return "is not a finite number";
+  if (mass <= 0.0) return "is not a mass (masses must be > 0)";
+  return {};
+}
+
+std::string format_mass(double value) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc{} ? std::string(buffer, end) : std::string("?");
+}
+
+double sum_of_masses(std::span<const double> masses) {
+  // Neumaier's compensated sum.
+  double sum = 0.0;
+  double compensation = 0.0;
+  for (const double m : masses) {
+    const double t = sum + m;
+    compensation += std::abs(sum) >= std::abs(m) ? (sum - t) + m : (m - t) + sum;
+    sum = t;
+  }
+  return sum + compensation;
+}
+
+bool is_integer_valued(std::span<const double> masses) {
+  for (const double m : masses) {
+    if (m != std::floor(m)) return false;
+  }
+  return true;
+}
+
+void validate(const MassSample& sample, std::string_view where) {
+  const std::string at(where);
+  for (std::size_t i = 0; i < sample.masses.size(); ++i) {
+    const std::string problem = mass_problem(sample.masses[i]);
+    if (!problem.empty()) {
+      throw InputError(at + ": mass[" + std::to_string(i) + "] = " + format_mass(sample.masses[i]) +
+                       " " + problem);
+    }
+  }
+  if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0) {
+    throw InputError(at + ": total_mass = " + format_mass(sample.total_mass) + " must be finite and >= 0");
+  }
+  const double sum = sum_of_masses(sample.masses);
+  if (sample.total_mass < sum * (1.0 - 1e-9)) {
+    throw InputError(at + ": total_mass = " + format_mass(sample.total_mass) +
+                     " is less than the sum of the fragment masses (" + format_mass(sum) + ")");
+  }
+  if (!std::isfinite(sample.resolution_limit) || sample.resolution_limit < 0.0) {
+    throw InputError(at + ": resolution_limit = " + format_mass(sample.resolution_limit) +
+                     " must be finite and >= 0");
+  }
+  for (const auto& [key, value] : sample.provenance) {
+    if (key.empty() || key.find_first_of("\n\r:") != std::string::npos) {
+      throw InputError(at + ": provenance key '" + key + "' must be non-empty, without ':' or line breaks");
+    }
+    if (value.find_first_of("\n\r") != std::string::npos) {
+      throw InputError(at + ": provenance value of '" + key + "' must be one line");
+    }
+  }
+}
+
+}  // namespace shellfrag

@@ -1,0 +1,95 @@
+#include "shellfrag/compare/mass_sample_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "mass_sample_text.hpp"
+#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/version.hpp"
+
+namespace shellfrag {
+namespace {
+
+std::string extension_of(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string& group_path) {
+  const h5::File file = h5::File::open_read(path);
+  if (!file.has(group_path)) {
+    std::string groups;
+    for (const auto& child : file.children()) groups += (groups.empty() ? "/" : ", /") + child;
+    throw InputError(path.string() + ": no group '" + group_path + "' holding a mass sample (top level: " +
+                     (groups.empty() ? "empty" : groups) + ")");
+  }
+  SampleFile result;
+  result.format = SampleFormat::hdf5;
+  result.written_by = file.string_attribute("written_by").value_or("");
+  result.sample = read_mass_sample(file.open_group(group_path), &result.total_mass_stated);
+  return result;
+}
+
+void write_hdf5_sample(const MassSample& sample, const std::filesystem::path& path, std::string_view group_path) {
+  h5::File file = h5::File::create(path);
+  file.set_attribute("shellfrag_kind", std::string_view("mass_sample"));
+  file.set_attribute("written_by", std::string_view(written_by()));
+  h5::Group group = file.create_group(group_path);
+  write_mass_sample(group, sample);
+}
+
+}  // namespace
+
+std::string_view format_name(SampleFormat format) {
+  switch (format) {
+    case SampleFormat::hdf5: return "hdf5";
+    case SampleFormat::text: return "text";
+    case SampleFormat::csv: return "csv";
+  }
+  return "?";
+}
+
+SampleFormat output_format_for(const std::filesystem::path& path) {
+  const std::string ext = extension_of(path);
+  if (ext == ".h5" || ext == ".hdf5") return SampleFormat::hdf5;
+  if (ext == ".csv") return SampleFormat::csv;
+  if (ext == ".txt" || ext == ".dat") return SampleFormat::text;
+  throw UsageError(path.string() + ": cannot tell the output format from the extension '" + ext +
+                   "'; use .h5 or .hdf5 (HDF5), .csv (CSV) or .txt or .dat (plain text)");
+}
+
+SampleFormat detect_format(const std::filesystem::path& path) {
+  if (h5::has_hdf5_signature(path)) return SampleFormat::hdf5;
+  const std::string ext = extension_of(path);
+  if (ext == ".h5" || ext == ".hdf5") return SampleFormat::hdf5;  // reported as corrupt by the reader
+  return ext == ".csv" ? SampleFormat::csv : SampleFormat::text;
+}
+
+SampleFile read_mass_sample(const std::filesystem::path& path, const SampleReadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
+  switch (detect_format(path)) {
+    case SampleFormat::hdf5: return read_hdf5_sample(path, options.hdf5_group);
+    case SampleFormat::csv: return read_text_sample(path, TextLayout::csv, options.csv_column);
+    case SampleFormat::text: return read_text_sample(path, TextLayout::one_per_line, options.csv_column);
+  }
+  throw InputError(path.string() + ": unknown format");
+}
+
+void write_mass_sample(const MassSample& sample, const std::filesystem::path& path, SampleFormat format,
+                       std::string_view hdf5_group) {
+  validate(sample, "sample for " + path.string());
+  AtomicFile out(path);
+  switch (format) {
+    case SampleFormat::hdf5: write_hdf5_sample(sample, out.temp_path(), hdf5_group); break;
+    case SampleFormat::csv: write_text_sample(sample, out.temp_path(), TextLayout::csv); break;
+    case SampleFormat::text: write_text_sample(sample, out.temp_path(), TextLayout::one_per_line); break;
+  }
+  out.commit();
+}
+
+}  // namespace shellfrag

@@ -1,0 +1,201 @@
+#include "mass_sample_text.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "mass_check.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/version.hpp"
+
+namespace shellfrag {
+namespace {
+
+constexpr std::string_view header_magic = "# shellfrag mass sample";
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r");
+  return s.substr(first, last - first + 1);
+}
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+  return out;
+}
+
+// The whole token must be a number; a leading '+' is accepted, as in most tools' output.
+std::optional<double> parse_number(std::string_view token) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc{} || end != token.data() + token.size()) return std::nullopt;
+  return value;
+}
+
+// Splits one CSV line at commas outside double quotes; fields are trimmed and unquoted.
+std::vector<std::string> split_csv(std::string_view line) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"') {
+      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else {
+        quoted = !quoted;
+      }
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back(trim(field));
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  fields.emplace_back(trim(field));
+  return fields;
+}
+
+std::string read_whole_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open for reading");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path.string() + ": read error");
+  if (content.find('\0') != std::string::npos) {
+    throw InputError(path.string() + ": binary data, not a text or CSV mass list");
+  }
+  return content;
+}
+
+// Parses "# key: value" lines of shellfrag's own header into `file`.
+void read_header_line(std::string_view comment, SampleFile& file, const std::string& where) {
+  const auto colon = comment.find(':');
+  if (colon == std::string_view::npos) return;
+  const std::string key(trim(comment.substr(0, colon)));
+  const std::string value(trim(comment.substr(colon + 1)));
+  auto number = [&] {
+    const auto x = parse_number(value);
+    if (!x) throw InputError(where + ": header value '" + value + "' of '" + key + "' is not a number");
+    return *x;
+  };
+  if (key == "written_by") {
+    file.written_by = value;
+  } else if (key == "unit") {
+    file.sample.unit = value;
+  } else if (key == "total_mass") {
+    file.sample.total_mass = number();
+    file.total_mass_stated = true;
+  } else if (key == "resolution_limit") {
+    file.sample.resolution_limit = number();
+  } else if (key.starts_with("provenance.")) {
+    file.sample.provenance.emplace_back(key.substr(11), value);
+  }
+}
+
+}  // namespace
+
+SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout,
+                            const std::string& csv_column) {
+  const std::string name = path.string();
+  std::string content = read_whole_file(path);
+  std::string_view rest(content);
+  if (rest.starts_with("\xEF\xBB\xBF")) rest.remove_prefix(3);  // UTF-8 byte-order mark
+
+  SampleFile file;
+  file.format = layout == TextLayout::csv ? SampleFormat::csv : SampleFormat::text;
+  bool own_header = false;
+  bool seen_data = false;                      // a data (or CSV header) line has been read
+  std::optional<std::size_t> mass_index;       // CSV: column of the masses
+  std::size_t line_number = 0;
+  while (!rest.empty()) {
+    const auto newline = rest.find('\n');
+    std::string_view line = rest.substr(0, newline);
+    rest = newline == std::string_view::npos ? std::string_view{} : rest.substr(newline + 1);
+    ++line_number;
+    const std::string where = name + ":" + std::to_string(line_number);
+
+    std::string_view body = trim(line);
+    if (body.starts_with('#')) {
+      if (line_number == 1 && trim(body) == header_magic) own_header = true;
+      else if (own_header && !seen_data) read_header_line(body.substr(1), file, where);
+      continue;
+    }
+    if (layout == TextLayout::one_per_line) body = trim(body.substr(0, body.find('#')));
+    if (body.empty()) continue;
+
+    std::string_view token = body;
+    std::vector<std::string> fields;
+    if (layout == TextLayout::csv) {
+      fields = split_csv(body);
+      if (!mass_index) {  // the header row
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+          if (lowercase(fields[i]) == lowercase(csv_column)) mass_index = i;
+        }
+        if (!mass_index) {
+          std::string list;
+          for (const auto& f : fields) list += (list.empty() ? "'" : ", '") + f + "'";
+          throw InputError(where + ": no column named '" + csv_column + "' in the header row (columns: " + list + ")");
+        }
+        seen_data = true;
+        continue;
+      }
+      if (*mass_index >= fields.size()) {
+        throw InputError(where + ": row has " + std::to_string(fields.size()) + " fields, the '" +
+                         csv_column + "' column is field " + std::to_string(*mass_index + 1));
+      }
+      token = fields[*mass_index];
+      if (token.empty()) throw InputError(where + ": empty '" + csv_column + "' field");
+    }
+    seen_data = true;
+    const auto mass = parse_number(token);
+    if (!mass) {
+      throw InputError(where + ": '" + std::string(token) + "' is not a number" +
+                       (layout == TextLayout::one_per_line ? " (expected one mass per line)" : ""));
+    }
+    const std::string problem = mass_problem(*mass);
+    if (!problem.empty()) throw InputError(where + ": " + std::string(token) + " " + problem);
+    file.sample.masses.push_back(*mass);
+  }
+  if (layout == TextLayout::csv && !mass_index) {
+    throw InputError(name + ": no header row; a CSV mass list needs a header naming the '" + csv_column + "' column");
+  }
+  if (!file.total_mass_stated) file.sample.total_mass = sum_of_masses(file.sample.masses);
+  return file;
+}
+
+void write_text_sample(const MassSample& sample, const std::filesystem::path& path, TextLayout layout) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path.string() + ": cannot open for writing");
+  std::string text;
+  text.reserve(sample.masses.size() * 12 + 512);
+  text += std::string(header_magic) + "\n";
+  text += "# written_by: " + written_by() + "\n";
+  text += "# unit: " + sample.unit + "\n";
+  text += "# total_mass: " + format_mass(sample.total_mass) + "\n";
+  text += "# resolution_limit: " + format_mass(sample.resolution_limit) + "\n";
+  for (const auto& [key, value] : sample.provenance) text += "# provenance." + key + ": " + value + "\n";
+  text += layout == TextLayout::csv ? "mass\n" : "# one mass per line\n";
+  char buffer[32];
+  for (const double m : sample.masses) {
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, m);
+    text.append(buffer, end);
+    text += '\n';
+  }
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.close();
+  if (!out) throw InputError(path.string() + ": write failed (disk full?)");
+}
+
+}  // namespace shellfrag

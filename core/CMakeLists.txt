@@ -1,0 +1,13 @@
+# shellfrag_core: what every module shares and nothing else: error types, version stamp,
+# atomic file output, name suggestions, validated TOML configuration.
+find_package(tomlplusplus 3 REQUIRED)
+
+add_library(shellfrag_core
+  src/atomic_file.cpp
+  src/config.cpp
+  src/nearest_name.cpp
+  src/version.cpp
+  ${SHELLFRAG_VERSION_CPP})
+add_dependencies(shellfrag_core shellfrag_version_info)
+target_include_directories(shellfrag_core PUBLIC include)
+target_link_libraries(shellfrag_core PRIVATE tomlplusplus::tomlplusplus shellfrag_warnings)

@@ -1,0 +1,35 @@
+#pragma once
+// Write-to-temporary-then-rename, so that a crash or an error never leaves a half-written
+// result under the final name.
+//
+//   AtomicFile out(final_path);        // picks "<dir>/.tmp-<pid>-<n>-<name>" beside it
+//   write_everything(out.temp_path());
+//   out.commit();                      // rename(2): atomic within one file system
+//
+// If commit() is never reached (exception, early return) the destructor removes the
+// temporary file. The final file, if it existed before, is untouched until commit().
+#include <filesystem>
+
+namespace shellfrag {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path final_path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  [[nodiscard]] const std::filesystem::path& temp_path() const { return temp_; }
+  [[nodiscard]] const std::filesystem::path& final_path() const { return final_; }
+
+  // Flushes the temporary file to disk and renames it to the final name.
+  // Throws InputError (naming the final path) if that fails.
+  void commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path temp_;
+  bool committed_ = false;
+};
+
+}  // namespace shellfrag

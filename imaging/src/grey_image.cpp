@@ -1,0 +1,104 @@
+#include "shellfrag/imaging/grey_image.hpp"
+
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag::imaging {
+namespace {
+
+// OpenCV logs failed reads to stderr itself; our one-line errors replace those messages.
+void silence_opencv_log() {
+  static const bool done = [] {
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace
+
+bool looks_like_image(const std::filesystem::path& path) {
+  silence_opencv_log();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  try {
+    return cv::haveImageReader(path.string());
+  } catch (const cv::Exception&) {
+    return false;
+  }
+}
+
+GreyImage read_grey_image(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": no such image file");
+  if (!looks_like_image(path)) {
+    throw InputError(name + ": not an image in a format this build reads (PNG, TIFF, JPEG, BMP)");
+  }
+  cv::Mat raw;
+  try {
+    raw = cv::imread(name, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot decode image (" + e.msg + ")");
+  }
+  if (raw.empty() || raw.rows == 0 || raw.cols == 0) {
+    throw InputError(name + ": cannot decode image (truncated, corrupt or zero-size)");
+  }
+  if (raw.depth() != CV_8U && raw.depth() != CV_16U) {
+    throw InputError(name + ": unsupported sample type (only 8- and 16-bit unsigned images)");
+  }
+  GreyImage image;
+  image.width = raw.cols;
+  image.height = raw.rows;
+  image.bit_depth = raw.depth() == CV_16U ? 16 : 8;
+  image.source_channels = raw.channels();
+  cv::Mat grey;
+  switch (raw.channels()) {
+    case 1: grey = raw; break;
+    case 3: cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY); break;
+    case 4: cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY); break;
+    default: throw InputError(name + ": unsupported number of channels " + std::to_string(raw.channels()));
+  }
+  cv::Mat wide;
+  grey.convertTo(wide, CV_16U);
+  image.values.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    const auto* row = wide.ptr<std::uint16_t>(y);
+    std::copy(row, row + image.width, image.values.begin() + static_cast<std::ptrdiff_t>(y) * image.width);
+  }
+  return image;
+}
+
+void write_grey_image(const GreyImage& image, const std::filesystem::path& path) {
+  const std::string name = path.string();
+  const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (image.width <= 0 || image.height <= 0 || image.values.size() != expected) {
+    throw InputError(name + ": image to write has inconsistent size " + std::to_string(image.width) + " x " +
+                     std::to_string(image.height) + " with " + std::to_string(image.values.size()) + " values");
+  }
+  if (image.bit_depth != 8 && image.bit_depth != 16) {
+    throw InputError(name + ": bit depth " + std::to_string(image.bit_depth) + " (only 8 or 16)");
+  }
+  cv::Mat wide(image.height, image.width, CV_16U, const_cast<std::uint16_t*>(image.values.data()));
+  cv::Mat out;
+  if (image.bit_depth == 8) {
+    wide.convertTo(out, CV_8U);
+  } else {
+    out = wide;
+  }
+  AtomicFile file(path);  // its temporary name ends in the final name: OpenCV picks the encoder by it
+  bool written = false;
+  try {
+    written = cv::imwrite(file.temp_path().string(), out);
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot write image (" + e.msg + ")");
+  }
+  if (!written) throw InputError(name + ": cannot write image (unknown extension or unwritable directory)");
+  file.commit();
+}
+
+}  // namespace shellfrag::imaging

@@ -1,0 +1,18 @@
+#pragma once
+// Seeded random points on a sphere: the nodes of the paper's shell mesh (PRE 71, 016108,
+// section "Simulations": N points independent and uniform on the sphere of radius R).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace shellfrag::sim {
+
+using Vec3 = std::array<double, 3>;  // Cartesian position [m]
+
+// N points independent and uniform on the sphere of radius `radius` [m] centred at 0.
+// Uses z = uniform(-1, 1), phi = uniform(0, 2 pi) (Archimedes: uniform z gives uniform area)
+// with draws from std::mt19937_64, whose sequence the C++ standard fixes: the same seed gives
+// the same points with any compiler and standard library.
+std::vector<Vec3> uniform_sphere_points(std::size_t count, double radius, std::uint64_t seed);
+
+}  // namespace shellfrag::sim

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per module; the CLI tests run the real build/shellfrag.
+function(shellfrag_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main shellfrag_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+shellfrag_test(core_tests
+  SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp
+  LIBS shellfrag_core)
+shellfrag_test(compare_tests
+  SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
+          compare/interrupted_write_test.cpp
+  LIBS shellfrag_compare)
+shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
+shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_imaging)
+shellfrag_test(cli_tests SOURCES cli/cli_test.cpp LIBS shellfrag_compare)
+target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
+                           SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(cli_tests shellfrag)

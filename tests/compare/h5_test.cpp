@@ -1,0 +1,101 @@
+#include "shellfrag/compare/h5.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "support/temp_dir.hpp"
+
+namespace shellfrag::h5 {
+namespace {
+
+TEST(H5, DatasetsAttributesAndGroupsRoundTrip) {
+  testing::TempDir dir;
+  const auto path = dir / "t.h5";
+  {
+    File file = File::create(path);
+    file.set_attribute("title", std::string_view("shell"));
+    Group g = file.create_group("a/b");
+    const std::vector<double> xs{1.5, -2.0, 3.25, 4, 5, 6};
+    g.write("x", std::span<const double>(xs), {2, 3});
+    const std::vector<std::int64_t> ids{7, 8, 9};
+    g.write("ids", std::span<const std::int64_t>(ids));
+    g.set_attribute("z_first", 1.0);
+    g.set_attribute("a_second", std::int64_t{42});
+    g.set_attribute("m_third", std::string_view(""));
+  }
+  const File file = File::open_read(path);
+  EXPECT_EQ(file.string_attribute("title"), "shell");
+  EXPECT_TRUE(file.has("a/b/x"));
+  EXPECT_TRUE(file.has("/a/b"));
+  EXPECT_FALSE(file.has("a/c/x"));  // missing intermediate group: false, not an error
+  const Group g = file.open_group("a/b");
+  EXPECT_EQ(g.path(), "/a/b");
+  EXPECT_EQ(g.shape("x"), (std::vector<std::uint64_t>{2, 3}));
+  EXPECT_EQ(g.read_doubles("x"), (std::vector<double>{1.5, -2.0, 3.25, 4, 5, 6}));
+  EXPECT_EQ(g.read_int64("ids"), (std::vector<std::int64_t>{7, 8, 9}));
+  EXPECT_EQ(g.read_doubles("ids"), (std::vector<double>{7, 8, 9}));  // converted on read
+  EXPECT_EQ(g.number_attribute("a_second"), 42.0);
+  EXPECT_EQ(g.string_attribute("m_third"), "");
+  EXPECT_FALSE(g.number_attribute("absent").has_value());
+  // Creation order, not name order.
+  EXPECT_EQ(g.attribute_names(), (std::vector<std::string>{"z_first", "a_second", "m_third"}));
+  EXPECT_EQ(file.children(), (std::vector<std::string>{"a"}));
+}
+
+TEST(H5, ShapeMismatchIsRejected) {
+  testing::TempDir dir;
+  File file = File::create(dir / "t.h5");
+  const std::vector<double> xs{1, 2, 3};
+  EXPECT_THROW(file.write("x", std::span<const double>(xs), {2, 2}), InputError);
+}
+
+TEST(H5, WrongAttributeTypeIsAnInputError) {
+  testing::TempDir dir;
+  {
+    File file = File::create(dir / "t.h5");
+    file.set_attribute("n", 3.0);
+    file.set_attribute("s", std::string_view("text"));
+  }
+  const File file = File::open_read(dir / "t.h5");
+  EXPECT_THROW((void)file.string_attribute("n"), InputError);
+  EXPECT_THROW((void)file.number_attribute("s"), InputError);
+}
+
+TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
+  testing::TempDir dir;
+  testing::write_file(dir / "text.h5", "not hdf5 at all\n");
+  for (const auto& path : {dir / "missing.h5", dir / "text.h5"}) {
+    try {
+      (void)File::open_read(path);
+      FAIL() << "opened " << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_FALSE(has_hdf5_signature(dir / "text.h5"));
+  EXPECT_FALSE(has_hdf5_signature(dir / "missing.h5"));
+}
+
+TEST(H5, NoHandleOutlivesItsOwner) {
+  testing::TempDir dir;
+  ASSERT_EQ(open_object_count(), 0);
+  MassSample sample{{1, 2, 3}, "px", 6, 1, {{"k", "v"}}};
+  write_mass_sample(sample, dir / "s.h5", SampleFormat::hdf5);
+  EXPECT_EQ(open_object_count(), 0) << "after a write";
+  (void)read_mass_sample(dir / "s.h5");
+  EXPECT_EQ(open_object_count(), 0) << "after a read";
+  SampleReadOptions elsewhere;
+  elsewhere.hdf5_group = "/none";
+  EXPECT_THROW((void)read_mass_sample(dir / "s.h5", elsewhere), InputError);
+  EXPECT_EQ(open_object_count(), 0) << "after a failed read";
+  const std::string bytes = testing::read_file(dir / "s.h5");
+  testing::write_file(dir / "cut.h5", bytes.substr(0, bytes.size() / 2));
+  EXPECT_THROW((void)read_mass_sample(dir / "cut.h5"), InputError);
+  EXPECT_EQ(open_object_count(), 0) << "after reading a truncated file";
+}
+
+}  // namespace
+}  // namespace shellfrag::h5

@@ -1,0 +1,70 @@
+#include "shellfrag/compare/mass_sample.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag {
+namespace {
+
+MassSample valid_sample() { return {{1.0, 2.0, 3.0}, "px", 10.0, 1.0, {{"source", "test"}}}; }
+
+TEST(MassSample, ValidSamplePasses) { EXPECT_NO_THROW(validate(valid_sample(), "here")); }
+
+TEST(MassSample, EmptySampleIsValid) { EXPECT_NO_THROW(validate(MassSample{}, "here")); }
+
+TEST(MassSample, BadMassesAreRejectedNamingTheIndex) {
+  for (const double bad : {-1.0, 0.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    MassSample s = valid_sample();
+    s.masses[1] = bad;
+    try {
+      validate(s, "file.h5");
+      FAIL() << "accepted mass " << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("file.h5: mass[1]"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(MassSample, TotalMassBelowTheSumOfFragmentsIsRejected) {
+  MassSample s = valid_sample();
+  s.total_mass = 5.9;
+  EXPECT_THROW(validate(s, "x"), InputError);
+  s.total_mass = 6.0;  // exactly the sum: no dust
+  EXPECT_NO_THROW(validate(s, "x"));
+}
+
+TEST(MassSample, BadMetadataIsRejected) {
+  MassSample s = valid_sample();
+  s.resolution_limit = -1;
+  EXPECT_THROW(validate(s, "x"), InputError);
+  s = valid_sample();
+  s.total_mass = std::nan("");
+  EXPECT_THROW(validate(s, "x"), InputError);
+  s = valid_sample();
+  s.provenance.emplace_back("", "empty key");
+  EXPECT_THROW(validate(s, "x"), InputError);
+  s = valid_sample();
+  s.provenance.emplace_back("key", "two\nlines");
+  EXPECT_THROW(validate(s, "x"), InputError);
+}
+
+TEST(MassSample, CompensatedSumKeepsSmallTerms) {
+  std::vector<double> masses{1e16, 1.0, 1.0, 1.0, 1.0};
+  EXPECT_DOUBLE_EQ(sum_of_masses(masses), 1e16 + 4.0);
+  std::vector<double> many(1'000'000, 0.1);
+  EXPECT_NEAR(sum_of_masses(many), 100000.0, 1e-9);
+}
+
+TEST(MassSample, IntegerValuedDetection) {
+  EXPECT_TRUE(is_integer_valued(std::vector<double>{1, 2, 300000}));
+  EXPECT_FALSE(is_integer_valued(std::vector<double>{1, 2.5}));
+  EXPECT_TRUE(is_integer_valued(std::vector<double>{}));
+}
+
+}  // namespace
+}  // namespace shellfrag
