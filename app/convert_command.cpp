@@ -74,8 +74,8 @@ void run_convert(const ConvertOptions& options) {
 
 void add_convert_command(CLI::App& app) {
   auto options = std::make_shared<ConvertOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "convert", "Convert a mass sample between HDF5 (.h5), CSV (.csv) and plain text (.txt)");
+  CLI::App* sub =
+      app.add_subcommand("convert", "Convert a mass sample between HDF5 (.h5), CSV (.csv) and plain text (.txt)");
   sub->add_option("input", options->input, "Mass sample to read (HDF5, CSV with a mass column, or text)")->required();
   sub->add_option("-o,--output", options->output, "File to write; the extension picks the format")->required();
   sub->add_option("--unit", options->unit, "Unit of the masses (px, mm2, kg, ...)");

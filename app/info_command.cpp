@@ -31,9 +31,7 @@ std::string percent(double fraction) {
   return buffer;
 }
 
-std::string with_unit(double x, const std::string& unit) {
-  return unit.empty() ? number(x) : number(x) + " " + unit;
-}
+std::string with_unit(double x, const std::string& unit) { return unit.empty() ? number(x) : number(x) + " " + unit; }
 
 void print_sample(const InfoOptions& options, const SampleFile& file) {
   const MassSample& s = file.sample;

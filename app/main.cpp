@@ -47,16 +47,16 @@ std::string explain_extras(const CLI::App& app, const CLI::ExtrasError& error) {
   const std::string name = first.substr(0, first.find('='));
   const bool top_level = app.get_subcommands().empty();
   const std::string what = is_option ? "unknown option" : (top_level ? "unknown subcommand" : "unexpected argument");
-  return what + " '" + first + "'" + shellfrag::did_you_mean(name, valid_names(app, is_option)) +
-         "; see --help";
+  return what + " '" + first + "'" + shellfrag::did_you_mean(name, valid_names(app, is_option)) + "; see --help";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"shellfrag: scanned egg-shell fragments and DEM simulations of breaking shells\n"
-               "into fragment-mass statistics (Wittel et al., PRE 71, 016108, 2005).",
-               "shellfrag"};
+  CLI::App app{
+      "shellfrag: scanned egg-shell fragments and DEM simulations of breaking shells\n"
+      "into fragment-mass statistics (Wittel et al., PRE 71, 016108, 2005).",
+      "shellfrag"};
   app.set_version_flag("--version", [] { return shellfrag::written_by(); });
   app.require_subcommand(1);
   app.fallthrough(false);

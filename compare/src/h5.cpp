@@ -34,41 +34,36 @@ Handle check(hid_t id, const std::string& where, const char* what) {
   return Handle(id);
 }
 
-std::vector<hsize_t> to_dims(std::span<const std::uint64_t> shape, std::size_t size,
-                             const std::string& where) {
-  std::vector<hsize_t> dims = shape.empty() ? std::vector<hsize_t>{size}
-                                            : std::vector<hsize_t>(shape.begin(), shape.end());
+std::vector<hsize_t> to_dims(std::span<const std::uint64_t> shape, std::size_t size, const std::string& where) {
+  std::vector<hsize_t> dims =
+      shape.empty() ? std::vector<hsize_t>{size} : std::vector<hsize_t>(shape.begin(), shape.end());
   std::uint64_t product = 1;
   for (auto d : dims) product *= d;
   if (product != size) {
-    throw InputError(where + ": shape does not match the number of values (" +
-                     std::to_string(size) + ")");
+    throw InputError(where + ": shape does not match the number of values (" + std::to_string(size) + ")");
   }
   return dims;
 }
 
 template <typename T>
-void write_dataset(hid_t parent, const std::string& where, std::string_view name,
-                   std::span<const T> values, std::vector<std::uint64_t> shape, hid_t file_type,
-                   hid_t memory_type) {
+void write_dataset(hid_t parent, const std::string& where, std::string_view name, std::span<const T> values,
+                   std::vector<std::uint64_t> shape, hid_t file_type, hid_t memory_type) {
   const auto dims = to_dims(shape, values.size(), where);
-  Handle space = check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), where,
-                       "cannot create dataspace");
+  Handle space =
+      check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), where, "cannot create dataspace");
   Handle link_props = check(H5Pcreate(H5P_LINK_CREATE), where, "cannot create property list");
   H5Pset_create_intermediate_group(link_props.id(), 1);
   const std::string n(name);
-  Handle dataset = check(H5Dcreate2(parent, n.c_str(), file_type, space.id(), link_props.id(),
-                                    H5P_DEFAULT, H5P_DEFAULT),
-                         where, "cannot create dataset");
-  if (!values.empty() &&
-      H5Dwrite(dataset.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+  Handle dataset =
+      check(H5Dcreate2(parent, n.c_str(), file_type, space.id(), link_props.id(), H5P_DEFAULT, H5P_DEFAULT), where,
+            "cannot create dataset");
+  if (!values.empty() && H5Dwrite(dataset.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     throw InputError(where + ": cannot write dataset");
   }
 }
 
 template <typename T>
-std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_view name,
-                            hid_t memory_type) {
+std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_view name, hid_t memory_type) {
   const std::string n(name);
   Handle dataset = check(H5Dopen2(parent, n.c_str(), H5P_DEFAULT), where, "no such dataset");
   Handle type = check(H5Dget_type(dataset.id()), where, "cannot read the data type");
@@ -80,8 +75,7 @@ std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_
   const hssize_t count = H5Sget_simple_extent_npoints(space.id());
   if (count < 0) throw InputError(where + ": cannot read the dataset size");
   std::vector<T> values(static_cast<std::size_t>(count));
-  if (count > 0 &&
-      H5Dread(dataset.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
+  if (count > 0 && H5Dread(dataset.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     throw InputError(where + ": cannot read dataset (file truncated or corrupt?)");
   }
   return values;
@@ -103,24 +97,36 @@ Handle& Handle::operator=(Handle&& other) noexcept {
 Handle::~Handle() {
   if (id_ < 0) return;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: H5Fclose(id_); break;
-    case H5I_GROUP: H5Gclose(id_); break;
-    case H5I_DATASET: H5Dclose(id_); break;
-    case H5I_DATASPACE: H5Sclose(id_); break;
-    case H5I_DATATYPE: H5Tclose(id_); break;
-    case H5I_ATTR: H5Aclose(id_); break;
-    case H5I_GENPROP_LST: H5Pclose(id_); break;
-    default: break;
+    case H5I_FILE:
+      H5Fclose(id_);
+      break;
+    case H5I_GROUP:
+      H5Gclose(id_);
+      break;
+    case H5I_DATASET:
+      H5Dclose(id_);
+      break;
+    case H5I_DATASPACE:
+      H5Sclose(id_);
+      break;
+    case H5I_DATATYPE:
+      H5Tclose(id_);
+      break;
+    case H5I_ATTR:
+      H5Aclose(id_);
+      break;
+    case H5I_GENPROP_LST:
+      H5Pclose(id_);
+      break;
+    default:
+      break;
   }
 }
 
 Group::Group(std::shared_ptr<Handle> file, Handle self, std::string file_name, std::string path)
-    : file_(std::move(file)), self_(std::move(self)), file_name_(std::move(file_name)),
-      path_(std::move(path)) {}
+    : file_(std::move(file)), self_(std::move(self)), file_name_(std::move(file_name)), path_(std::move(path)) {}
 
-std::string Group::where(std::string_view name) const {
-  return file_name_ + ":" + join(path_, name);
-}
+std::string Group::where(std::string_view name) const { return file_name_ + ":" + join(path_, name); }
 
 bool Group::has(std::string_view name) const {
   // Walk the path one link at a time: H5Lexists fails (rather than returning false) when an
@@ -151,8 +157,8 @@ Group Group::create_group(std::string_view name) {
   H5Pset_create_intermediate_group(link_props.id(), 1);
   Handle group_props = check(H5Pcreate(H5P_GROUP_CREATE), where(name), "cannot create property list");
   H5Pset_attr_creation_order(group_props.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
-  Handle group = check(H5Gcreate2(self_.id(), n.c_str(), link_props.id(), group_props.id(), H5P_DEFAULT),
-                       where(name), "cannot create group");
+  Handle group = check(H5Gcreate2(self_.id(), n.c_str(), link_props.id(), group_props.id(), H5P_DEFAULT), where(name),
+                       "cannot create group");
   return Group(file_, std::move(group), file_name_, join(path_, name));
 }
 
@@ -168,16 +174,12 @@ std::vector<std::string> Group::children() const {
   return names;
 }
 
-void Group::write(std::string_view name, std::span<const double> values,
-                  std::vector<std::uint64_t> shape) {
-  write_dataset(self_.id(), where(name), name, values, std::move(shape), H5T_IEEE_F64LE,
-                H5T_NATIVE_DOUBLE);
+void Group::write(std::string_view name, std::span<const double> values, std::vector<std::uint64_t> shape) {
+  write_dataset(self_.id(), where(name), name, values, std::move(shape), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
 }
 
-void Group::write(std::string_view name, std::span<const std::int64_t> values,
-                  std::vector<std::uint64_t> shape) {
-  write_dataset(self_.id(), where(name), name, values, std::move(shape), H5T_STD_I64LE,
-                H5T_NATIVE_INT64);
+void Group::write(std::string_view name, std::span<const std::int64_t> values, std::vector<std::uint64_t> shape) {
+  write_dataset(self_.id(), where(name), name, values, std::move(shape), H5T_STD_I64LE, H5T_NATIVE_INT64);
 }
 
 std::vector<double> Group::read_doubles(std::string_view name) const {
@@ -218,8 +220,8 @@ void Group::set_attribute(std::string_view name, std::string_view value) {
 
 namespace {
 template <typename T>
-void set_number_attribute(hid_t object, const std::string& where, const std::string& name, T value,
-                          hid_t file_type, hid_t memory_type) {
+void set_number_attribute(hid_t object, const std::string& where, const std::string& name, T value, hid_t file_type,
+                          hid_t memory_type) {
   Handle space = check(H5Screate(H5S_SCALAR), where, "cannot create dataspace");
   if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());
   Handle attribute = check(H5Acreate2(object, name.c_str(), file_type, space.id(), H5P_DEFAULT, H5P_DEFAULT),
@@ -276,8 +278,7 @@ std::optional<double> Group::number_attribute(std::string_view name) const {
   Handle type = check(H5Aget_type(attribute.id()), at, "cannot read attribute type");
   const H5T_class_t type_class = H5Tget_class(type.id());
   Handle space = check(H5Aget_space(attribute.id()), at, "cannot read attribute dataspace");
-  if ((type_class != H5T_FLOAT && type_class != H5T_INTEGER) ||
-      H5Sget_simple_extent_npoints(space.id()) != 1) {
+  if ((type_class != H5T_FLOAT && type_class != H5T_INTEGER) || H5Sget_simple_extent_npoints(space.id()) != 1) {
     throw InputError(at + ": attribute is not a single number");
   }
   double value = 0.0;

@@ -43,8 +43,7 @@ void validate(const MassSample& sample, std::string_view where) {
   for (std::size_t i = 0; i < sample.masses.size(); ++i) {
     const std::string problem = mass_problem(sample.masses[i]);
     if (!problem.empty()) {
-      throw InputError(at + ": mass[" + std::to_string(i) + "] = " + format_mass(sample.masses[i]) +
-                       " " + problem);
+      throw InputError(at + ": mass[" + std::to_string(i) + "] = " + format_mass(sample.masses[i]) + " " + problem);
     }
   }
   if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0) {
@@ -56,8 +55,7 @@ void validate(const MassSample& sample, std::string_view where) {
                      " is less than the sum of the fragment masses (" + format_mass(sum) + ")");
   }
   if (!std::isfinite(sample.resolution_limit) || sample.resolution_limit < 0.0) {
-    throw InputError(at + ": resolution_limit = " + format_mass(sample.resolution_limit) +
-                     " must be finite and >= 0");
+    throw InputError(at + ": resolution_limit = " + format_mass(sample.resolution_limit) + " must be finite and >= 0");
   }
   for (const auto& [key, value] : sample.provenance) {
     if (key.empty() || key.find_first_of("\n\r:") != std::string::npos) {

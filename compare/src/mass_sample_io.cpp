@@ -24,8 +24,8 @@ SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string
   if (!file.has(group_path)) {
     std::string groups;
     for (const auto& child : file.children()) groups += (groups.empty() ? "/" : ", /") + child;
-    throw InputError(path.string() + ": no group '" + group_path + "' holding a mass sample (top level: " +
-                     (groups.empty() ? "empty" : groups) + ")");
+    throw InputError(path.string() + ": no group '" + group_path +
+                     "' holding a mass sample (top level: " + (groups.empty() ? "empty" : groups) + ")");
   }
   SampleFile result;
   result.format = SampleFormat::hdf5;
@@ -46,9 +46,12 @@ void write_hdf5_sample(const MassSample& sample, const std::filesystem::path& pa
 
 std::string_view format_name(SampleFormat format) {
   switch (format) {
-    case SampleFormat::hdf5: return "hdf5";
-    case SampleFormat::text: return "text";
-    case SampleFormat::csv: return "csv";
+    case SampleFormat::hdf5:
+      return "hdf5";
+    case SampleFormat::text:
+      return "text";
+    case SampleFormat::csv:
+      return "csv";
   }
   return "?";
 }
@@ -73,9 +76,12 @@ SampleFile read_mass_sample(const std::filesystem::path& path, const SampleReadO
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
   switch (detect_format(path)) {
-    case SampleFormat::hdf5: return read_hdf5_sample(path, options.hdf5_group);
-    case SampleFormat::csv: return read_text_sample(path, TextLayout::csv, options.csv_column);
-    case SampleFormat::text: return read_text_sample(path, TextLayout::one_per_line, options.csv_column);
+    case SampleFormat::hdf5:
+      return read_hdf5_sample(path, options.hdf5_group);
+    case SampleFormat::csv:
+      return read_text_sample(path, TextLayout::csv, options.csv_column);
+    case SampleFormat::text:
+      return read_text_sample(path, TextLayout::one_per_line, options.csv_column);
   }
   throw InputError(path.string() + ": unknown format");
 }
@@ -85,9 +91,15 @@ void write_mass_sample(const MassSample& sample, const std::filesystem::path& pa
   validate(sample, "sample for " + path.string());
   AtomicFile out(path);
   switch (format) {
-    case SampleFormat::hdf5: write_hdf5_sample(sample, out.temp_path(), hdf5_group); break;
-    case SampleFormat::csv: write_text_sample(sample, out.temp_path(), TextLayout::csv); break;
-    case SampleFormat::text: write_text_sample(sample, out.temp_path(), TextLayout::one_per_line); break;
+    case SampleFormat::hdf5:
+      write_hdf5_sample(sample, out.temp_path(), hdf5_group);
+      break;
+    case SampleFormat::csv:
+      write_text_sample(sample, out.temp_path(), TextLayout::csv);
+      break;
+    case SampleFormat::text:
+      write_text_sample(sample, out.temp_path(), TextLayout::one_per_line);
+      break;
   }
   out.commit();
 }

@@ -106,8 +106,7 @@ void read_header_line(std::string_view comment, SampleFile& file, const std::str
 
 }  // namespace
 
-SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout,
-                            const std::string& csv_column) {
+SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout, const std::string& csv_column) {
   const std::string name = path.string();
   std::string content = read_whole_file(path);
   std::string_view rest(content);
@@ -116,8 +115,8 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
   SampleFile file;
   file.format = layout == TextLayout::csv ? SampleFormat::csv : SampleFormat::text;
   bool own_header = false;
-  bool seen_data = false;                      // a data (or CSV header) line has been read
-  std::optional<std::size_t> mass_index;       // CSV: column of the masses
+  bool seen_data = false;                 // a data (or CSV header) line has been read
+  std::optional<std::size_t> mass_index;  // CSV: column of the masses
   std::size_t line_number = 0;
   while (!rest.empty()) {
     const auto newline = rest.find('\n');
@@ -128,8 +127,10 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
 
     std::string_view body = trim(line);
     if (body.starts_with('#')) {
-      if (line_number == 1 && trim(body) == header_magic) own_header = true;
-      else if (own_header && !seen_data) read_header_line(body.substr(1), file, where);
+      if (line_number == 1 && trim(body) == header_magic)
+        own_header = true;
+      else if (own_header && !seen_data)
+        read_header_line(body.substr(1), file, where);
       continue;
     }
     if (layout == TextLayout::one_per_line) body = trim(body.substr(0, body.find('#')));
@@ -152,8 +153,8 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
         continue;
       }
       if (*mass_index >= fields.size()) {
-        throw InputError(where + ": row has " + std::to_string(fields.size()) + " fields, the '" +
-                         csv_column + "' column is field " + std::to_string(*mass_index + 1));
+        throw InputError(where + ": row has " + std::to_string(fields.size()) + " fields, the '" + csv_column +
+                         "' column is field " + std::to_string(*mass_index + 1));
       }
       token = fields[*mass_index];
       if (token.empty()) throw InputError(where + ": empty '" + csv_column + "' field");

@@ -19,8 +19,8 @@ std::filesystem::path temporary_name_beside(const std::filesystem::path& final_p
   // Same directory as the final file, so that rename(2) stays within one file system.
   // Hidden (leading dot) so that a half-written file does not look like a result; the final
   // name stays at the end, so that tools choosing a format by extension (OpenCV) still can.
-  const std::string name = ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-                           final_path.filename().string();
+  const std::string name =
+      ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + final_path.filename().string();
   return final_path.parent_path() / name;
 }
 
@@ -39,8 +39,7 @@ AtomicFile::AtomicFile(std::filesystem::path final_path)
   const auto dir = final_.parent_path().empty() ? std::filesystem::path(".") : final_.parent_path();
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) {
-    throw InputError(final_.string() + ": cannot write here, directory '" + dir.string() +
-                     "' does not exist");
+    throw InputError(final_.string() + ": cannot write here, directory '" + dir.string() + "' does not exist");
   }
 }
 
@@ -54,8 +53,8 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::commit() {
   flush_to_disk(temp_);
   if (::rename(temp_.c_str(), final_.c_str()) != 0) {
-    throw InputError(final_.string() + ": cannot rename the finished temporary file into place: " +
-                     std::strerror(errno));
+    throw InputError(final_.string() +
+                     ": cannot rename the finished temporary file into place: " + std::strerror(errno));
   }
   committed_ = true;
 }

@@ -1,10 +1,11 @@
 #include "shellfrag/core/config.hpp"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
@@ -26,8 +27,7 @@ std::string format_limit(double x) {
 }
 
 // Every leaf (non-table) key of `table` as a dotted path.
-void collect_leaf_keys(const toml::table& table, const std::string& prefix,
-                       std::vector<std::string>& out) {
+void collect_leaf_keys(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) {
   for (const auto& [key, node] : table) {
     const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
     if (const auto* sub = node.as_table()) {
@@ -67,20 +67,18 @@ bool NumberRange::contains(double x) const {
 }
 
 std::string NumberRange::describe() const {
-  return std::string(min_open || std::isinf(min) ? "(" : "[") + format_limit(min) + ", " +
-         format_limit(max) + (max_open || std::isinf(max) ? ")" : "]");
+  return std::string(min_open || std::isinf(min) ? "(" : "[") + format_limit(min) + ", " + format_limit(max) +
+         (max_open || std::isinf(max) ? ")" : "]");
 }
 
 struct Config::State {
   std::string source;
   toml::table document;
-  toml::table resolved;                  // keys asked for, with the values used
-  std::vector<std::string> asked;        // in the order asked
+  toml::table resolved;                           // keys asked for, with the values used
+  std::vector<std::string> asked;                 // in the order asked
   std::map<std::string, std::string> overridden;  // key -> "--set" text, for messages
 
-  const toml::node* find(std::string_view key) const {
-    return document.at_path(key).node();
-  }
+  const toml::node* find(std::string_view key) const { return document.at_path(key).node(); }
 
   void remember(std::string_view key, auto value) {
     const std::string k(key);
@@ -119,8 +117,7 @@ Config Config::from_file(const std::filesystem::path& path) {
     state->document = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
     throw InputError(path.string() + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   return Config(std::move(state));
 }
@@ -132,8 +129,7 @@ Config Config::from_string(std::string_view toml_text, std::string source_name) 
     state->document = toml::parse(toml_text, state->source);
   } catch (const toml::parse_error& e) {
     throw InputError(state->source + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   return Config(std::move(state));
 }
@@ -189,15 +185,13 @@ double Config::number(std::string_view key, double fallback, NumberRange range) 
 
 double Config::required_number(std::string_view key, NumberRange range) {
   if (state_->find(key) == nullptr) {
-    state_->remember(key, std::nan(""));
-    throw InputError(state_->source + ": key '" + std::string(key) + "' is required (a number in " +
-                     range.describe() + ")");
+    throw InputError(state_->source + ": key '" + std::string(key) + "' is required (a number in " + range.describe() +
+                     ")");
   }
   return number(key, 0.0, range);
 }
 
-std::int64_t Config::integer(std::string_view key, std::int64_t fallback, std::int64_t min,
-                             std::int64_t max) {
+std::int64_t Config::integer(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max) {
   const toml::node* node = state_->find(key);
   std::int64_t value = fallback;
   const std::string allowed = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
@@ -207,8 +201,7 @@ std::int64_t Config::integer(std::string_view key, std::int64_t fallback, std::i
     }
     value = node->value<std::int64_t>().value();
     if (value < min || value > max) {
-      throw InputError(state_->where(key) + " = " + std::to_string(value) +
-                       " is out of range, allowed " + allowed);
+      throw InputError(state_->where(key) + " = " + std::to_string(value) + " is out of range, allowed " + allowed);
     }
   }
   state_->remember(key, value);
@@ -237,14 +230,12 @@ std::string Config::text(std::string_view key, std::string fallback) {
   return value;
 }
 
-std::string Config::choice(std::string_view key, std::string fallback,
-                           std::span<const std::string> allowed) {
+std::string Config::choice(std::string_view key, std::string fallback, std::span<const std::string> allowed) {
   std::string value = text(key, std::move(fallback));
   if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(state_->where(key) + " = '" + value + "' is not one of: " + list +
-                     did_you_mean(value, allowed));
+    throw InputError(state_->where(key) + " = '" + value + "' is not one of: " + list + did_you_mean(value, allowed));
   }
   return value;
 }

@@ -22,8 +22,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-std::optional<std::string> nearest_name(std::string_view name,
-                                        std::span<const std::string> candidates) {
+std::optional<std::string> nearest_name(std::string_view name, std::span<const std::string> candidates) {
   const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;

@@ -58,10 +58,17 @@ GreyImage read_grey_image(const std::filesystem::path& path) {
   image.source_channels = raw.channels();
   cv::Mat grey;
   switch (raw.channels()) {
-    case 1: grey = raw; break;
-    case 3: cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY); break;
-    case 4: cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY); break;
-    default: throw InputError(name + ": unsupported number of channels " + std::to_string(raw.channels()));
+    case 1:
+      grey = raw;
+      break;
+    case 3:
+      cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);
+      break;
+    case 4:
+      cv::cvtColor(raw, grey, cv::COLOR_BGRA2GRAY);
+      break;
+    default:
+      throw InputError(name + ": unsupported number of channels " + std::to_string(raw.channels()));
   }
   cv::Mat wide;
   grey.convertTo(wide, CV_16U);

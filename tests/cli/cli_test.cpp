@@ -1,7 +1,6 @@
 // End-to-end tests of the real command line: build/shellfrag run as a user runs it.
-#include <sys/wait.h>
-
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>

@@ -1,11 +1,10 @@
 // A writer killed mid-write (SIGKILL: no destructor, no cleanup) must leave no file under the
 // final name. A child process writes a large sample; the parent kills it as soon as the
 // temporary file shows up, then checks the final name.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <thread>

@@ -29,9 +29,12 @@ std::string read_error(const std::filesystem::path& path, const SampleReadOption
 
 std::string extension(SampleFormat format) {
   switch (format) {
-    case SampleFormat::hdf5: return ".h5";
-    case SampleFormat::csv: return ".csv";
-    case SampleFormat::text: return ".txt";
+    case SampleFormat::hdf5:
+      return ".h5";
+    case SampleFormat::csv:
+      return ".csv";
+    case SampleFormat::text:
+      return ".txt";
   }
   return "";
 }
@@ -69,8 +72,7 @@ TEST_P(RoundTrip, EveryFormatGivesBackTheWholeSample) {
 INSTANTIATE_TEST_SUITE_P(FormatsAndSizes, RoundTrip,
                          ::testing::Combine(::testing::Values(SampleFormat::hdf5, SampleFormat::text,
                                                               SampleFormat::csv),
-                                            ::testing::Values(std::size_t{0}, std::size_t{1},
-                                                              std::size_t{1'000'000})),
+                                            ::testing::Values(std::size_t{0}, std::size_t{1}, std::size_t{1'000'000})),
                          [](const auto& info) {
                            return std::string(format_name(std::get<0>(info.param))) + "_" +
                                   std::to_string(std::get<1>(info.param));

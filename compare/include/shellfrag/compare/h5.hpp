@@ -48,8 +48,7 @@ class Group {
 
   // Datasets of float64 or int64. `shape` = {n} or {rows, cols}; span size must match.
   void write(std::string_view name, std::span<const double> values, std::vector<std::uint64_t> shape = {});
-  void write(std::string_view name, std::span<const std::int64_t> values,
-             std::vector<std::uint64_t> shape = {});
+  void write(std::string_view name, std::span<const std::int64_t> values, std::vector<std::uint64_t> shape = {});
   [[nodiscard]] std::vector<double> read_doubles(std::string_view name) const;  // any numeric type
   [[nodiscard]] std::vector<std::int64_t> read_int64(std::string_view name) const;
   [[nodiscard]] std::vector<std::uint64_t> shape(std::string_view name) const;

@@ -12,9 +12,9 @@ namespace shellfrag {
 using Provenance = std::vector<std::pair<std::string, std::string>>;
 
 struct MassSample {
-  std::vector<double> masses;  // one entry per fragment, in `unit`; each finite and > 0
-  std::string unit;            // "px", "mm2", "kg", ...; empty when the source did not say
-  double total_mass = 0.0;     // mass of the whole body, dust included, in `unit`; >= sum(masses)
+  std::vector<double> masses;     // one entry per fragment, in `unit`; each finite and > 0
+  std::string unit;               // "px", "mm2", "kg", ...; empty when the source did not say
+  double total_mass = 0.0;        // mass of the whole body, dust included, in `unit`; >= sum(masses)
   double resolution_limit = 0.0;  // smallest mass the source resolves (dust cut-off, one
                                   // node's mass) in `unit`; 0 when none is stated
   Provenance provenance;

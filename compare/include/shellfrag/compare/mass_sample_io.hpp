@@ -53,7 +53,7 @@ struct SampleFile {
 SampleFile read_mass_sample(const std::filesystem::path& path, const SampleReadOptions& options = {});
 
 // Validates, then writes atomically. `hdf5_group` is where the sample goes in an HDF5 file.
-void write_mass_sample(const MassSample& sample, const std::filesystem::path& path,
-                       SampleFormat format, std::string_view hdf5_group = "/fragments");
+void write_mass_sample(const MassSample& sample, const std::filesystem::path& path, SampleFormat format,
+                       std::string_view hdf5_group = "/fragments");
 
 }  // namespace shellfrag

@@ -11,6 +11,7 @@
 // Keys are dotted paths: "mesh.nodes" is key `nodes` in table [mesh].
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -20,14 +21,15 @@ namespace shellfrag {
 
 // An interval of allowed real values, e.g. NumberRange::positive() = (0, inf).
 struct NumberRange {
-  double min = -1.0 / 0.0;
-  double max = 1.0 / 0.0;
+  static constexpr double inf = std::numeric_limits<double>::infinity();
+  double min = -inf;
+  double max = inf;
   bool min_open = false;  // true: min itself is not allowed
   bool max_open = false;
 
   static NumberRange any() { return {}; }
-  static NumberRange positive() { return {0.0, 1.0 / 0.0, true, false}; }
-  static NumberRange non_negative() { return {0.0, 1.0 / 0.0, false, false}; }
+  static NumberRange positive() { return {0.0, inf, true, false}; }
+  static NumberRange non_negative() { return {0.0, inf, false, false}; }
   static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
 
   [[nodiscard]] bool contains(double x) const;
@@ -55,12 +57,10 @@ class Config {
   // the allowed range or choices) when present but of the wrong type or out of range.
   double number(std::string_view key, double fallback, NumberRange range = {});
   double required_number(std::string_view key, NumberRange range = {});
-  std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t min,
-                       std::int64_t max);
+  std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t min, std::int64_t max);
   bool boolean(std::string_view key, bool fallback);
   std::string text(std::string_view key, std::string fallback);
-  std::string choice(std::string_view key, std::string fallback,
-                     std::span<const std::string> allowed);
+  std::string choice(std::string_view key, std::string fallback, std::span<const std::string> allowed);
   [[nodiscard]] bool contains(std::string_view key) const;
   [[nodiscard]] bool is_text(std::string_view key) const;  // present and a string
 

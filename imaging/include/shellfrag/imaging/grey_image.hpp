@@ -9,8 +9,8 @@ namespace shellfrag::imaging {
 struct GreyImage {
   int width = 0;
   int height = 0;
-  int bit_depth = 8;                // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
-  int source_channels = 1;          // 1 grey, 3 colour, 4 colour with alpha
+  int bit_depth = 8;                  // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
+  int source_channels = 1;            // 1 grey, 3 colour, 4 colour with alpha
   std::vector<std::uint16_t> values;  // row-major, width * height grey values
 };
 
