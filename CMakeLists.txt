@@ -32,6 +32,11 @@ if(SHELLFRAG_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Built-in sanitizer options for every executable (empty when not sanitizing).
+add_library(shellfrag_executable_defaults INTERFACE)
+if(SHELLFRAG_SANITIZE)
+  target_sources(shellfrag_executable_defaults INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+endif()
 
 include(ShellfragVersion)
 

@@ -1,5 +1,6 @@
 // shellfrag convert IN -o OUT: a mass sample from any format into any other, with the
 // metadata a plain list lacks (unit, total mass, resolution limit) given on the command line.
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -25,6 +26,12 @@ struct ConvertOptions {
   std::vector<std::string> provenance;  // "key=value"
 };
 
+std::string shortest(double x) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return ec == std::errc{} ? std::string(buffer, end) : "?";
+}
+
 void set_provenance(Provenance& provenance, const std::string& key, const std::string& value) {
   for (auto& [k, v] : provenance) {
     if (k == key) {
@@ -41,14 +48,17 @@ void run_convert(const ConvertOptions& options) {
   MassSample& sample = file.sample;
   if (options.unit) sample.unit = *options.unit;
   if (options.total_mass) {
-    if (!std::isfinite(*options.total_mass) || *options.total_mass < 0) {
-      throw UsageError("--total-mass " + std::to_string(*options.total_mass) + ": must be finite and >= 0");
+    const double sum = sum_of_masses(sample.masses);
+    if (!std::isfinite(*options.total_mass) || *options.total_mass < sum * (1.0 - 1e-9)) {
+      throw UsageError("--total-mass " + shortest(*options.total_mass) +
+                       ": must be finite and at least the sum of the masses in " + options.input + " (" +
+                       shortest(sum) + ")");
     }
     sample.total_mass = *options.total_mass;
   }
   if (options.resolution_limit) {
     if (!std::isfinite(*options.resolution_limit) || *options.resolution_limit < 0) {
-      throw UsageError("--resolution-limit " + std::to_string(*options.resolution_limit) + ": must be finite and >= 0");
+      throw UsageError("--resolution-limit " + shortest(*options.resolution_limit) + ": must be finite and >= 0");
     }
     sample.resolution_limit = *options.resolution_limit;
   }

@@ -1,6 +1,7 @@
 # shellfrag_compare: the fragment-mass sample and its formats (HDF5 via the C API, text, CSV);
 # later the statistics (GSL). The only module that sees hdf5.h and GSL.
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(GSL REQUIRED)
 
 add_library(shellfrag_compare
   src/h5.cpp
@@ -11,4 +12,4 @@ add_library(shellfrag_compare
 target_include_directories(shellfrag_compare PUBLIC include)
 target_include_directories(shellfrag_compare SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(shellfrag_compare PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(shellfrag_compare PUBLIC shellfrag_core PRIVATE ${HDF5_C_LIBRARIES} shellfrag_warnings)
+target_link_libraries(shellfrag_compare PUBLIC shellfrag_core PRIVATE ${HDF5_C_LIBRARIES} GSL::gsl shellfrag_warnings)

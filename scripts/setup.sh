@@ -3,6 +3,7 @@
 # builds into build/ (Release). Idempotent: a second run installs nothing and rebuilds only
 # what changed.
 #   scripts/setup.sh [--sanitize]   --sanitize builds build-asan/ with ASan + UBSan instead.
+#   SHELLFRAG_WERROR=ON scripts/setup.sh   turns warnings into errors (scripts/test.sh does).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -34,10 +35,11 @@ if ((${#missing[@]})); then
 fi
 
 build_dir=build
-cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-asan
-  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_SANITIZE=ON -DSHELLFRAG_BUILD_BENCH=OFF)
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_SANITIZE=ON -DSHELLFRAG_BUILD_BENCH=OFF
+              -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null

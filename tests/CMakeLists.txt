@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 include(GoogleTest)
 
 # One test program per module; the CLI tests run the real build/shellfrag.
@@ -6,7 +7,8 @@ function(shellfrag_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main shellfrag_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main shellfrag_warnings
+                        shellfrag_executable_defaults)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
@@ -17,9 +19,12 @@ shellfrag_test(compare_tests
   SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
           compare/interrupted_write_test.cpp
   LIBS shellfrag_compare)
+# Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
+target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
 shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_imaging)
-shellfrag_test(cli_tests SOURCES cli/cli_test.cpp LIBS shellfrag_compare)
+shellfrag_test(cli_tests SOURCES cli/cli_test.cpp LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests shellfrag)

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 
@@ -74,7 +75,12 @@ std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_
   Handle space = check(H5Dget_space(dataset.id()), where, "cannot read the dataspace");
   const hssize_t count = H5Sget_simple_extent_npoints(space.id());
   if (count < 0) throw InputError(where + ": cannot read the dataset size");
-  std::vector<T> values(static_cast<std::size_t>(count));
+  std::vector<T> values;
+  try {
+    values.resize(static_cast<std::size_t>(count));
+  } catch (const std::exception&) {  // bad_alloc, length_error: a corrupt dataspace
+    throw InputError(where + ": dataset claims " + std::to_string(count) + " values (corrupt?)");
+  }
   if (count > 0 && H5Dread(dataset.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     throw InputError(where + ": cannot read dataset (file truncated or corrupt?)");
   }
@@ -132,6 +138,7 @@ bool Group::has(std::string_view name) const {
   // Walk the path one link at a time: H5Lexists fails (rather than returning false) when an
   // intermediate link is missing.
   const std::string full(name);
+  if (full.empty()) return false;
   std::size_t start = full.front() == '/' ? 1 : 0;
   const hid_t base = full.front() == '/' ? file_->id() : self_.id();
   while (start <= full.size()) {
@@ -251,7 +258,10 @@ std::optional<std::string> Group::string_attribute(std::string_view name) const 
   const std::string at = where() + "@" + n;
   Handle attribute = check(H5Aopen(self_.id(), n.c_str(), H5P_DEFAULT), at, "cannot open attribute");
   Handle type = check(H5Aget_type(attribute.id()), at, "cannot read attribute type");
-  if (H5Tget_class(type.id()) != H5T_STRING) throw InputError(at + ": attribute is not a string");
+  Handle space = check(H5Aget_space(attribute.id()), at, "cannot read attribute dataspace");
+  if (H5Tget_class(type.id()) != H5T_STRING || H5Sget_simple_extent_npoints(space.id()) != 1) {
+    throw InputError(at + ": attribute is not a single string");
+  }
   if (H5Tis_variable_str(type.id()) > 0) {
     Handle memory_type = check(H5Tcopy(H5T_C_S1), at, "cannot create string type");
     H5Tset_size(memory_type.id(), H5T_VARIABLE);
@@ -267,6 +277,7 @@ std::optional<std::string> Group::string_attribute(std::string_view name) const 
     throw InputError(at + ": cannot read attribute");
   }
   buffer.resize(std::strlen(buffer.c_str()));  // strip null padding / terminator
+  if (H5Tget_strpad(type.id()) == H5T_STR_SPACEPAD) buffer.erase(buffer.find_last_not_of(' ') + 1);
   return buffer;
 }
 
@@ -306,15 +317,20 @@ std::vector<std::string> Group::attribute_names() const {
   return names;
 }
 
-File File::create(const std::filesystem::path& path) {
+File File::create(const std::filesystem::path& path, std::string display_name) {
   silence_hdf5_errors();
-  Handle props = check(H5Pcreate(H5P_FILE_CREATE), path.string(), "cannot create property list");
+  if (display_name.empty()) display_name = path.string();
+  Handle props = check(H5Pcreate(H5P_FILE_CREATE), display_name, "cannot create property list");
   H5Pset_attr_creation_order(props.id(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED);
+  errno = 0;
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, props.id(), H5P_DEFAULT);
-  if (id < 0) throw InputError(path.string() + ": cannot create HDF5 file");
+  if (id < 0) {
+    throw InputError(display_name + ": cannot create HDF5 file" +
+                     (errno ? std::string(": ") + std::strerror(errno) : ""));
+  }
   auto file = std::make_shared<Handle>(id);
-  Handle root = check(H5Gopen2(id, "/", H5P_DEFAULT), path.string(), "cannot open root group");
-  return File(std::move(file), std::move(root), path.string(), "/");
+  Handle root = check(H5Gopen2(id, "/", H5P_DEFAULT), display_name, "cannot open root group");
+  return File(std::move(file), std::move(root), display_name, "/");
 }
 
 File File::open_read(const std::filesystem::path& path) {
@@ -330,18 +346,33 @@ File File::open_read(const std::filesystem::path& path) {
 }
 
 void File::close() {
-  if (file_ && file_->valid()) H5Fflush(file_->id(), H5F_SCOPE_GLOBAL);
-  self_ = Handle();
+  if (!file_ || !file_->valid()) return;
+  self_ = Handle();  // the root group
+  const bool flushed = H5Fflush(file_->id(), H5F_SCOPE_GLOBAL) >= 0;
+  const std::int64_t id = file_->release();  // closed here, with its result checked
   file_.reset();
+  const bool closed = H5Fclose(id) >= 0;
+  if (!flushed || !closed) throw InputError(file_name_ + ": writing the HDF5 file failed (disk full or I/O error?)");
 }
 
-std::int64_t open_object_count() { return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL); }
+std::int64_t open_identifier_count() {
+  hsize_t dataspaces = 0, datatypes = 0, property_lists = 0;
+  H5Inmembers(H5I_DATASPACE, &dataspaces);
+  H5Inmembers(H5I_DATATYPE, &datatypes);
+  H5Inmembers(H5I_GENPROP_LST, &property_lists);
+  return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) +
+         static_cast<std::int64_t>(dataspaces + datatypes + property_lists);
+}
 
 bool has_hdf5_signature(const std::filesystem::path& path) {
   static constexpr std::array<char, 8> signature = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   std::ifstream in(path, std::ios::binary);
   std::array<char, 8> head{};
-  return in.read(head.data(), head.size()) && head == signature;
+  for (std::streamoff offset = 0; in.seekg(offset) && in.read(head.data(), head.size());
+       offset = offset ? 2 * offset : 512) {
+    if (head == signature) return true;
+  }
+  return false;
 }
 
 }  // namespace shellfrag::h5

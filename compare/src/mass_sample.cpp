@@ -57,9 +57,17 @@ void validate(const MassSample& sample, std::string_view where) {
   if (!std::isfinite(sample.resolution_limit) || sample.resolution_limit < 0.0) {
     throw InputError(at + ": resolution_limit = " + format_mass(sample.resolution_limit) + " must be finite and >= 0");
   }
-  for (const auto& [key, value] : sample.provenance) {
-    if (key.empty() || key.find_first_of("\n\r:") != std::string::npos) {
-      throw InputError(at + ": provenance key '" + key + "' must be non-empty, without ':' or line breaks");
+  if (sample.unit.find_first_of("\n\r") != std::string::npos) {
+    throw InputError(at + ": unit '" + sample.unit + "' must be one line");
+  }
+  for (std::size_t i = 0; i < sample.provenance.size(); ++i) {
+    const auto& [key, value] = sample.provenance[i];
+    if (key.empty() || key.find_first_of("\n\r:/") != std::string::npos || key.front() == ' ' || key.back() == ' ') {
+      throw InputError(at + ": provenance key '" + key +
+                       "' must be non-empty, without ':', '/', line breaks or surrounding blanks");
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (sample.provenance[j].first == key) throw InputError(at + ": provenance key '" + key + "' appears twice");
     }
     if (value.find_first_of("\n\r") != std::string::npos) {
       throw InputError(at + ": provenance value of '" + key + "' must be one line");

@@ -34,12 +34,15 @@ SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string
   return result;
 }
 
-void write_hdf5_sample(const MassSample& sample, const std::filesystem::path& path, std::string_view group_path) {
-  h5::File file = h5::File::create(path);
+void write_hdf5_sample(const MassSample& sample, const AtomicFile& out, std::string_view group_path) {
+  h5::File file = h5::File::create(out.temp_path(), out.final_path().string());
   file.set_attribute("shellfrag_kind", std::string_view("mass_sample"));
   file.set_attribute("written_by", std::string_view(written_by()));
-  h5::Group group = file.create_group(group_path);
-  write_mass_sample(group, sample);
+  {
+    h5::Group group = file.create_group(group_path);
+    write_mass_sample(group, sample);
+  }
+  file.close();
 }
 
 }  // namespace
@@ -88,17 +91,17 @@ SampleFile read_mass_sample(const std::filesystem::path& path, const SampleReadO
 
 void write_mass_sample(const MassSample& sample, const std::filesystem::path& path, SampleFormat format,
                        std::string_view hdf5_group) {
-  validate(sample, "sample for " + path.string());
+  validate(sample, path.string());
   AtomicFile out(path);
   switch (format) {
     case SampleFormat::hdf5:
-      write_hdf5_sample(sample, out.temp_path(), hdf5_group);
+      write_hdf5_sample(sample, out, hdf5_group);
       break;
     case SampleFormat::csv:
-      write_text_sample(sample, out.temp_path(), TextLayout::csv);
+      write_text_sample(sample, out, TextLayout::csv);
       break;
     case SampleFormat::text:
-      write_text_sample(sample, out.temp_path(), TextLayout::one_per_line);
+      write_text_sample(sample, out, TextLayout::one_per_line);
       break;
   }
   out.commit();

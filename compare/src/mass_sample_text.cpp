@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -79,15 +82,20 @@ std::string read_whole_file(const std::filesystem::path& path) {
   return content;
 }
 
-// Parses "# key: value" lines of shellfrag's own header into `file`.
+// Parses a "# key: value" line of shellfrag's own header into `file`. `comment` is the text
+// after '#'; the value is kept exactly as written after ": ", so that it round-trips.
 void read_header_line(std::string_view comment, SampleFile& file, const std::string& where) {
   const auto colon = comment.find(':');
   if (colon == std::string_view::npos) return;
   const std::string key(trim(comment.substr(0, colon)));
-  const std::string value(trim(comment.substr(colon + 1)));
-  auto number = [&] {
-    const auto x = parse_number(value);
-    if (!x) throw InputError(where + ": header value '" + value + "' of '" + key + "' is not a number");
+  std::string_view raw_value = comment.substr(colon + 1);
+  if (raw_value.starts_with(' ')) raw_value.remove_prefix(1);
+  const std::string value(raw_value);
+  auto metadata_number = [&] {
+    const auto x = parse_number(trim(value));
+    if (!x || !std::isfinite(*x) || *x < 0) {
+      throw InputError(where + ": header value '" + value + "' of '" + key + "' must be a finite number >= 0");
+    }
     return *x;
   };
   if (key == "written_by") {
@@ -95,10 +103,10 @@ void read_header_line(std::string_view comment, SampleFile& file, const std::str
   } else if (key == "unit") {
     file.sample.unit = value;
   } else if (key == "total_mass") {
-    file.sample.total_mass = number();
+    file.sample.total_mass = metadata_number();
     file.total_mass_stated = true;
   } else if (key == "resolution_limit") {
-    file.sample.resolution_limit = number();
+    file.sample.resolution_limit = metadata_number();
   } else if (key.starts_with("provenance.")) {
     file.sample.provenance.emplace_back(key.substr(11), value);
   }
@@ -125,12 +133,14 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
     ++line_number;
     const std::string where = name + ":" + std::to_string(line_number);
 
+    if (line.ends_with('\r')) line.remove_suffix(1);
     std::string_view body = trim(line);
     if (body.starts_with('#')) {
-      if (line_number == 1 && trim(body) == header_magic)
+      if (line_number == 1 && body == header_magic) {
         own_header = true;
-      else if (own_header && !seen_data)
-        read_header_line(body.substr(1), file, where);
+      } else if (own_header && !seen_data) {
+        read_header_line(line.substr(line.find('#') + 1), file, where);
+      }
       continue;
     }
     if (layout == TextLayout::one_per_line) body = trim(body.substr(0, body.find('#')));
@@ -173,12 +183,16 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
     throw InputError(name + ": no header row; a CSV mass list needs a header naming the '" + csv_column + "' column");
   }
   if (!file.total_mass_stated) file.sample.total_mass = sum_of_masses(file.sample.masses);
+  validate(file.sample, name);  // the header's total against the masses, provenance keys
   return file;
 }
 
-void write_text_sample(const MassSample& sample, const std::filesystem::path& path, TextLayout layout) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(path.string() + ": cannot open for writing");
+void write_text_sample(const MassSample& sample, const AtomicFile& file, TextLayout layout) {
+  const std::string name = file.final_path().string();
+  errno = 0;
+  std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
+  if (!out)
+    throw InputError(name + ": cannot open for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
   std::string text;
   text.reserve(sample.masses.size() * 12 + 512);
   text += std::string(header_magic) + "\n";
@@ -196,7 +210,7 @@ void write_text_sample(const MassSample& sample, const std::filesystem::path& pa
   }
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out.close();
-  if (!out) throw InputError(path.string() + ": write failed (disk full?)");
+  if (!out) throw InputError(name + ": write failed" + (errno ? std::string(": ") + std::strerror(errno) : ""));
 }
 
 }  // namespace shellfrag

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/core/atomic_file.hpp"
 
 namespace shellfrag {
 
@@ -11,7 +12,7 @@ enum class TextLayout { one_per_line, csv };
 
 SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout, const std::string& csv_column);
 
-// Writes to `path` as is (the caller provides the temporary name).
-void write_text_sample(const MassSample& sample, const std::filesystem::path& path, TextLayout layout);
+// Writes to out.temp_path(); messages name out.final_path(). The caller commits.
+void write_text_sample(const MassSample& sample, const AtomicFile& out, TextLayout layout);
 
 }  // namespace shellfrag

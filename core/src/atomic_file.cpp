@@ -25,11 +25,18 @@ std::filesystem::path temporary_name_beside(const std::filesystem::path& final_p
 }
 
 // fsync the file so that after rename the final name never refers to unwritten data.
-void flush_to_disk(const std::filesystem::path& path) {
+// Throws InputError naming `final_path` (the name the user knows) with the system's reason.
+void flush_to_disk(const std::filesystem::path& path, const std::filesystem::path& final_path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return;  // reported by rename below if the file is really missing
-  ::fsync(fd);
+  if (fd < 0) {
+    throw InputError(final_path.string() + ": the finished temporary file cannot be opened: " + std::strerror(errno));
+  }
+  const bool synced = ::fsync(fd) == 0;
+  const int sync_errno = errno;
   ::close(fd);
+  if (!synced) {
+    throw InputError(final_path.string() + ": flushing to disk failed: " + std::strerror(sync_errno));
+  }
 }
 
 }  // namespace
@@ -51,7 +58,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-  flush_to_disk(temp_);
+  flush_to_disk(temp_, final_);
   if (::rename(temp_.c_str(), final_.c_str()) != 0) {
     throw InputError(final_.string() +
                      ": cannot rename the finished temporary file into place: " + std::strerror(errno));

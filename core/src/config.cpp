@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
@@ -89,6 +90,8 @@ struct Config::State {
     for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
       auto [it, inserted] = table->insert(parts[i], toml::table{});
       table = it->second.as_table();
+      // A consumer asked for both "a" and "a.b": a bug in the consumer, not in the input.
+      if (table == nullptr) throw std::logic_error("config key '" + k + "' lies below a value");
     }
     table->insert_or_assign(parts.back(), value);
   }

@@ -7,13 +7,15 @@ scaling form of Wittel et al. (PRE 71, 016108): F(m) ~ m^-tau exp(-m/m0), tau = 
 counted in total_mass, left out of the list. Only the Python standard library; seeded.
 """
 import math
+import os
 import random
 
+# COUNT pieces in all, dust pieces included.
 TAU, M0, LOW, HIGH, DUST, COUNT, SEED = 1.35, 2.0e4, 1.0, 5.0e5, 10, 4000, 20050116
 
 rng = random.Random(SEED)
-masses, dust = [], 0
-while len(masses) + dust < COUNT:
+masses, dust_pieces, dust_pixels = [], 0, 0
+while len(masses) + dust_pieces < COUNT:
     # Inverse transform of the bounded power law, then rejection for the exponential cut-off.
     u = rng.random()
     a = 1.0 - TAU
@@ -22,17 +24,18 @@ while len(masses) + dust < COUNT:
         continue
     px = max(1, int(m))
     if px < DUST:
-        dust += px
+        dust_pieces += 1
+        dust_pixels += px
     else:
         masses.append(px)
 
-with open("synthetic-impact-px.txt", "w") as out:
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "synthetic-impact-px.txt"), "w") as out:
     out.write("# shellfrag mass sample\n")
     out.write("# unit: px\n")
-    out.write(f"# total_mass: {sum(masses) + dust}\n")
+    out.write(f"# total_mass: {sum(masses) + dust_pixels}\n")
     out.write(f"# resolution_limit: {DUST}\n")
     out.write("# provenance.origin: synthetic (data/samples/make_synthetic_impact_px.py), not a measurement\n")
     out.write(f"# provenance.model: m^-{TAU} exp(-m/{M0:g}) on [{LOW:g}, {HIGH:g}] px, seed {SEED}\n")
-    out.write(f"# provenance.dust: {DUST} px cut-off; dust pixels counted in total_mass only\n")
+    out.write(f"# provenance.dust: {dust_pieces} pieces under the {DUST} px cut-off, {dust_pixels} px, counted in total_mass only\n")
     for m in masses:
         out.write(f"{m}\n")

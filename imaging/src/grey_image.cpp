@@ -1,5 +1,10 @@
 #include "shellfrag/imaging/grey_image.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <mutex>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,6 +23,37 @@ void silence_opencv_log() {
   }();
   (void)done;
 }
+
+// libpng reports a damaged PNG on stderr itself ("libpng error: Read Error") before OpenCV
+// returns an empty image; our one-line error replaces it. Points fd 2 at /dev/null while
+// alive; a mutex keeps two decodes from interleaving the swap.
+class MutedStderr {
+ public:
+  MutedStderr() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~MutedStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  MutedStderr(const MutedStderr&) = delete;
+  MutedStderr& operator=(const MutedStderr&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
 
 }  // namespace
 
@@ -41,6 +77,7 @@ GreyImage read_grey_image(const std::filesystem::path& path) {
   }
   cv::Mat raw;
   try {
+    const MutedStderr quiet;
     raw = cv::imread(name, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot decode image (" + e.msg + ")");

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/imaging/grey_image.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
@@ -22,7 +23,7 @@ struct Result {
 Result shellfrag(const std::string& args) {
   testing::TempDir dir;
   const auto err_path = dir / "stderr";
-  const std::string command = std::string(SHELLFRAG_EXE) + " " + args + " 2>" + err_path.string();
+  const std::string command = "'" + std::string(SHELLFRAG_EXE) + "' " + args + " 2>'" + err_path.string() + "'";
   Result result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -42,8 +43,8 @@ std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 TEST(Cli, HelpListsTheSubcommands) {
   const Result r = shellfrag("--help");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_TRUE(contains(r.out, "info")) << r.out;
-  EXPECT_TRUE(contains(r.out, "convert")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\n  info ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\n  convert ")) << r.out;
 }
 
 TEST(Cli, VersionPrintsVersionAndCommit) {
@@ -93,6 +94,32 @@ TEST(Cli, UnknownOutputExtensionIsAUsageErrorAndWritesNothing) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, "out.xlsx")) << r.err;
   EXPECT_EQ(dir.entry_count(), 1u);
+}
+
+TEST(Cli, TotalMassBelowTheSumIsAUsageErrorNamingTheOption) {
+  testing::TempDir dir;
+  testing::write_file(dir / "m.txt", "10\n20\n");
+  const Result r = shellfrag("convert " + q(dir / "m.txt") + " -o " + q(dir / "m.h5") + " --total-mass 25");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--total-mass 25: must be finite and at least the sum of the masses")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "m.h5"));
+}
+
+TEST(Cli, ImagesAreDescribedAndADamagedOneFailsInOneLine) {
+  testing::TempDir dir;
+  imaging::GreyImage image{64, 48, 8, 1, std::vector<std::uint16_t>(64 * 48, 200)};
+  imaging::write_grey_image(image, dir / "scan.png");
+  Result r = shellfrag("info " + q(dir / "scan.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "kind: image, 64 x 48 px, 8-bit, grey")) << r.out;
+  EXPECT_EQ(r.err, "");
+
+  const std::string bytes = testing::read_file(dir / "scan.png");
+  testing::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  r = shellfrag("info " + q(dir / "cut.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "cut.png: cannot decode image")) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // no "libpng error" line
 }
 
 TEST(Cli, ConvertChainAndInfoReadEveryFormat) {
@@ -153,7 +180,7 @@ TEST(Cli, BundledDemoDataReads) {
   const Result r = shellfrag(std::string("info '") + SHELLFRAG_SOURCE_DIR + "/data/samples/synthetic-impact-px.txt'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "unit: px")) << r.out;
-  EXPECT_TRUE(contains(r.out, "synthetic")) << r.out;
+  EXPECT_TRUE(contains(r.out, "origin: synthetic")) << r.out;
 }
 
 }  // namespace

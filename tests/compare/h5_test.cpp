@@ -81,20 +81,42 @@ TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
 
 TEST(H5, NoHandleOutlivesItsOwner) {
   testing::TempDir dir;
-  ASSERT_EQ(open_object_count(), 0);
   MassSample sample{{1, 2, 3}, "px", 6, 1, {{"k", "v"}}};
+  write_mass_sample(sample, dir / "s.h5", SampleFormat::hdf5);  // the library's own ids now exist
+  const std::int64_t before = open_identifier_count();
   write_mass_sample(sample, dir / "s.h5", SampleFormat::hdf5);
-  EXPECT_EQ(open_object_count(), 0) << "after a write";
+  EXPECT_EQ(open_identifier_count(), before) << "after a write";
   (void)read_mass_sample(dir / "s.h5");
-  EXPECT_EQ(open_object_count(), 0) << "after a read";
+  EXPECT_EQ(open_identifier_count(), before) << "after a read";
   SampleReadOptions elsewhere;
   elsewhere.hdf5_group = "/none";
   EXPECT_THROW((void)read_mass_sample(dir / "s.h5", elsewhere), InputError);
-  EXPECT_EQ(open_object_count(), 0) << "after a failed read";
+  EXPECT_EQ(open_identifier_count(), before) << "after a failed read";
   const std::string bytes = testing::read_file(dir / "s.h5");
   testing::write_file(dir / "cut.h5", bytes.substr(0, bytes.size() / 2));
   EXPECT_THROW((void)read_mass_sample(dir / "cut.h5"), InputError);
-  EXPECT_EQ(open_object_count(), 0) << "after reading a truncated file";
+  EXPECT_EQ(open_identifier_count(), before) << "after reading a truncated file";
+  {
+    File file = File::create(dir / "open.h5");
+    Group group = file.create_group("g");
+    EXPECT_GT(open_identifier_count(), before);  // the count does see open objects
+  }
+  EXPECT_EQ(open_identifier_count(), before) << "after File and Group went out of scope";
+}
+
+TEST(H5, EmptyNameIsNotAChild) {
+  testing::TempDir dir;
+  File file = File::create(dir / "t.h5");
+  EXPECT_FALSE(file.has(""));
+}
+
+TEST(H5, SignatureAfterAUserBlockIsRecognised) {
+  testing::TempDir dir;
+  { File file = File::create(dir / "plain.h5"); }
+  const std::string bytes = testing::read_file(dir / "plain.h5");
+  testing::write_file(dir / "padded.h5", std::string(512, '\0') + bytes);
+  EXPECT_TRUE(has_hdf5_signature(dir / "plain.h5"));
+  EXPECT_TRUE(has_hdf5_signature(dir / "padded.h5"));
 }
 
 }  // namespace

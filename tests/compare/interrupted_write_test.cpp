@@ -30,10 +30,15 @@ TEST(InterruptedWrite, KilledWriterLeavesNoFileUnderTheFinalName) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      MassSample sample;
-      sample.masses.assign(size, 1.0);
-      sample.total_mass = static_cast<double>(size);
-      write_mass_sample(sample, final_path, SampleFormat::hdf5);
+      // Never unwind into gtest (or the parent's TempDir) from the child.
+      try {
+        MassSample sample;
+        sample.masses.assign(size, 1.0);
+        sample.total_mass = static_cast<double>(size);
+        write_mass_sample(sample, final_path, SampleFormat::hdf5);
+      } catch (...) {
+        ::_exit(1);
+      }
       ::_exit(0);
     }
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -50,13 +55,14 @@ TEST(InterruptedWrite, KilledWriterLeavesNoFileUnderTheFinalName) {
     }
     int status = 0;
     ::waitpid(child, &status, 0);
-    if (seen_temporary && WIFSIGNALED(status)) {
-      ++interrupted;
-      EXPECT_FALSE(std::filesystem::exists(final_path)) << "a killed writer left " << final_path;
+    ASSERT_TRUE(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 0)) << "writer failed";
+    // The invariant, however the race went: no file under the final name, or a complete one.
+    // (The kill can land between the rename and the exit.)
+    if (std::filesystem::exists(final_path)) {
+      EXPECT_EQ(read_mass_sample(final_path).sample.masses.size(), size) << "incomplete file under the final name";
     } else {
-      // The child won the race: then the file must be complete.
-      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-      EXPECT_EQ(read_mass_sample(final_path).sample.masses.size(), size);
+      ASSERT_TRUE(WIFSIGNALED(status)) << "writer exited normally but left no file";
+      ++interrupted;
     }
   }
   EXPECT_GE(interrupted, 1) << "never managed to kill the writer mid-write";

@@ -1,6 +1,7 @@
 #include "shellfrag/compare/mass_sample_io.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <random>
@@ -48,7 +49,11 @@ MassSample sample_of_size(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) s.masses.push_back(std::pow(10.0, exponent(engine)));
   s.total_mass = sum_of_masses(s.masses) * 1.25 + 1.0;
   s.resolution_limit = n > 0 ? s.masses.front() * 0.5 : 0.0;
-  s.provenance = {{"source", "round-trip test"}, {"seed", std::to_string(n)}, {"a key", "value: with colon"}};
+  s.provenance = {{"source", "round-trip test"},
+                  {"seed", std::to_string(n)},
+                  {"a key", "value: with colon"},
+                  {"padded", "  blanks kept  "},
+                  {"empty", ""}};
   return s;
 }
 
@@ -107,6 +112,30 @@ TEST(TextFormat, BadEntriesAreRejectedNamingTheLine) {
     const std::string message = read_error(dir / "m.txt");
     EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
   }
+}
+
+TEST(TextFormat, BadHeaderValuesAreRejectedNamingTheLine) {
+  TempDir dir;
+  const std::string magic = "# shellfrag mass sample\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {magic + "# total_mass: -5\n1\n", "m.txt:2: header value '-5' of 'total_mass' must be a finite number >= 0"},
+      {magic + "# unit: px\n# resolution_limit: nan\n1\n", "m.txt:3: header value 'nan' of 'resolution_limit'"},
+      {magic + "# total_mass: 2\n1\n5\n", "m.txt: total_mass = 2 is less than the sum of the fragment masses (6)"},
+      {magic + "# provenance.k: a\n# provenance.k: b\n1\n", "m.txt: provenance key 'k' appears twice"},
+  };
+  for (const auto& [content, expected] : cases) {
+    write_file(dir / "m.txt", content);
+    const std::string message = read_error(dir / "m.txt");
+    EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
+  }
+}
+
+TEST(TextFormat, HeaderLinesOfForeignFilesAreJustComments) {
+  TempDir dir;
+  write_file(dir / "m.txt", "# total_mass: -5\n# unit: whatever\n3\n");  // no shellfrag header line
+  const SampleFile file = read_mass_sample(dir / "m.txt");
+  EXPECT_EQ(file.sample.unit, "");
+  EXPECT_FALSE(file.total_mass_stated);
 }
 
 TEST(TextFormat, BinaryDataIsRejected) {
@@ -211,6 +240,42 @@ TEST(Hdf5Format, ForeignFileWithIntegerMassesAndNoAttributes) {
   EXPECT_EQ(back.written_by, "");
 }
 
+// Another tool's layout: an array of strings where a single string is expected must be an
+// error, not a buffer overflow; space-padded strings lose their padding.
+TEST(Hdf5Format, ForeignStringAttributesAreReadSafely) {
+  TempDir dir;
+  const auto path = dir / "foreign.h5";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t group = H5Gcreate2(file, "fragments", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t n = 3;
+    const double masses[3] = {1, 2, 3};
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t dataset = H5Dcreate2(group, "mass", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(dataset, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, masses);
+    const hid_t padded = H5Tcopy(H5T_C_S1);
+    H5Tset_size(padded, 8);
+    H5Tset_strpad(padded, H5T_STR_SPACEPAD);
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    const hid_t unit = H5Acreate2(group, "unit", padded, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(unit, padded, "px      ");
+    const hid_t text = H5Tcopy(H5T_C_S1);
+    H5Tset_size(text, H5T_VARIABLE);
+    const hid_t pair = H5Screate_simple(1, &n, nullptr);
+    const hid_t root = H5Gopen2(file, "/", H5P_DEFAULT);
+    const hid_t by = H5Acreate2(root, "written_by", text, pair, H5P_DEFAULT, H5P_DEFAULT);
+    const char* names[3] = {"a", "b", "c"};
+    H5Awrite(by, text, names);
+    for (const hid_t id : {by, root, pair, text, unit, scalar, padded, dataset, space}) H5Idec_ref(id);
+    H5Gclose(group);
+    H5Fclose(file);
+  }
+  const h5::File file = h5::File::open_read(path);
+  EXPECT_EQ(file.open_group("fragments").string_attribute("unit"), "px");
+  EXPECT_THROW((void)file.string_attribute("written_by"), InputError);
+  EXPECT_THROW((void)read_mass_sample(path), InputError);  // written_by is an array: said so, no crash
+}
+
 TEST(Hdf5Format, NegativeMassInsideTheFileIsNamedByIndex) {
   TempDir dir;
   const std::vector<double> masses{1.0, -2.0};
@@ -249,6 +314,22 @@ TEST(Formats, InvalidSampleIsNotWrittenAtAll) {
     EXPECT_THROW(write_mass_sample(s, dir / ("x" + extension(format)), format), InputError);
   }
   EXPECT_EQ(dir.entry_count(), 0u);
+}
+
+TEST(Formats, WriteFailuresNameTheFinalFileNotTheTemporaryOne) {
+  TempDir dir;
+  std::filesystem::create_directory(dir / "taken.h5");  // a directory where the result should go
+  for (const auto format : {SampleFormat::hdf5, SampleFormat::text}) {
+    try {
+      write_mass_sample(sample_of_size(3), dir / "taken.h5", format);
+      FAIL() << "wrote over a directory";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("taken.h5"), std::string::npos) << message;
+      EXPECT_EQ(message.find(".tmp-"), std::string::npos) << message;
+    }
+  }
+  EXPECT_EQ(dir.entry_count(), 1u);  // only the directory: the temporary files are gone
 }
 
 TEST(Formats, MissingFileIsNamed) {

@@ -51,6 +51,14 @@ TEST(MassSample, BadMetadataIsRejected) {
   s = valid_sample();
   s.provenance.emplace_back("key", "two\nlines");
   EXPECT_THROW(validate(s, "x"), InputError);
+  s = valid_sample();
+  s.unit = "px\n5";  // would inject a mass line into a text file
+  EXPECT_THROW(validate(s, "x"), InputError);
+  for (const std::string key : {"source", "a:b", "a/b", " lead", "trail ", " "}) {
+    s = valid_sample();
+    s.provenance.emplace_back(key, "v");  // "source" is there already: a duplicate
+    EXPECT_THROW(validate(s, "x"), InputError) << "key '" << key << "'";
+  }
 }
 
 TEST(MassSample, CompensatedSumKeepsSmallTerms) {

@@ -29,6 +29,12 @@ class Handle {
   ~Handle();
   [[nodiscard]] std::int64_t id() const { return id_; }
   [[nodiscard]] bool valid() const { return id_ >= 0; }
+  // Gives up ownership without closing; the caller closes (and can check the result).
+  [[nodiscard]] std::int64_t release() {
+    const std::int64_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   std::int64_t id_ = -1;
@@ -75,22 +81,27 @@ class Group {
 
 class File : public Group {
  public:
-  // Creates (truncates) `path`. Write results through AtomicFile and create its temp_path().
-  static File create(const std::filesystem::path& path);
+  // Creates (truncates) `path`. Write results through AtomicFile: create its temp_path() and
+  // pass the final path as `display_name`, so that messages name the file the user asked for.
+  static File create(const std::filesystem::path& path, std::string display_name = {});
   // Opens read-only. InputError when missing, not HDF5, truncated or corrupt.
   static File open_read(const std::filesystem::path& path);
-  // Flushes and closes; further use is an error. Lets a writer close before renaming.
+  // Flushes and closes the file; throws InputError if that fails (disk full, I/O error), so
+  // that a writer never renames a file whose last writes were lost. Close every Group of
+  // the file before. Further use of the File is an error.
   void close();
 
  private:
   using Group::Group;
 };
 
-// Number of HDF5 objects (files, groups, datasets, attributes, ...) open in this process:
-// 0 whenever no File or Group is alive. For tests and leak diagnostics.
-std::int64_t open_object_count();
+// Number of HDF5 identifiers open in this process: objects in files (files, groups,
+// datasets, attributes) plus dataspaces, datatypes and property lists (the library keeps
+// some of the last two for itself, so compare counts before and after). For leak tests.
+std::int64_t open_identifier_count();
 
-// True when the file starts with the HDF5 signature (cheap sniff, no HDF5 call).
+// True when the file carries the HDF5 signature where HDF5 looks for it: at offset 0, or
+// after a user block at 512, 1024, 2048, ... bytes (cheap sniff, no HDF5 call).
 bool has_hdf5_signature(const std::filesystem::path& path);
 
 }  // namespace shellfrag::h5

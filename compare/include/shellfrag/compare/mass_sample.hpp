@@ -24,7 +24,10 @@ struct MassSample {
 
 // Throws InputError (prefixed by `where`, e.g. the file name) unless every mass is finite and
 // > 0, total_mass is finite and not below the sum of the masses (relative slack 1e-9 for
-// rounding), resolution_limit is finite and >= 0, and provenance keys are non-empty.
+// rounding), resolution_limit is finite and >= 0, the unit and provenance values are one
+// line each, and provenance keys are unique, non-empty, without ':', '/' or surrounding
+// blanks
+// (so that every format, HDF5 attribute names included, can store them).
 void validate(const MassSample& sample, std::string_view where);
 
 // Sum of the masses (compensated summation, so 10^6 masses lose no digits).
