@@ -2,6 +2,7 @@ find_package(CLI11 2 REQUIRED CONFIG)
 
 add_executable(shellfrag
   main.cpp
+  command_line.cpp
   convert_command.cpp
   info_command.cpp)
 target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core

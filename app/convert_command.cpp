@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -68,6 +69,7 @@ void run_convert(const ConvertOptions& options) {
     if (key == "converted_from") source += " <- " + value;
   }
   set_provenance(sample.provenance, "converted_from", source);
+  set_provenance(sample.provenance, "command", command_line());
   for (const auto& assignment : options.provenance) {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) {

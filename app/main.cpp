@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/nearest_name.hpp"
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   for (const auto& command : shellfrag::app::commands) command.add(app);
+  shellfrag::app::remember_command_line(argc, argv);
 
   // CLI11 reports a misspelt subcommand only as "a subcommand is required": name it instead.
   const auto subcommands = valid_names(app, false);

@@ -147,10 +147,26 @@ TEST(Cli, ConvertChainAndInfoReadEveryFormat) {
     EXPECT_TRUE(contains(r.out, "eggs: 12")) << r.out;
     EXPECT_TRUE(contains(r.out, "written by: shellfrag ")) << r.out;
   }
+  // The command that wrote the file is in its provenance, quoted so that a shell can re-run it.
+  EXPECT_TRUE(contains(r.out, "command: shellfrag convert '" + (dir / "b.csv").string() + "' -o '" +
+                                  (dir / "c.txt").string() + "'\n") ||
+              contains(r.out, "command: shellfrag convert " + (dir / "b.csv").string() + " -o " +
+                                  (dir / "c.txt").string() + "\n"))
+      << r.out;
   // The conversion chain is kept in the provenance.
   EXPECT_TRUE(contains(r.out, "b.csv (csv) <- " + (dir / "a.h5").string() + " (hdf5) <- ")) << r.out;
   const SampleFile last = read_mass_sample(dir / "c.txt");
   EXPECT_EQ(last.sample.masses, (std::vector<double>{12, 5, 300, 7}));
+}
+
+TEST(Cli, RecordedCommandIsQuotedForTheShell) {
+  testing::TempDir dir;
+  testing::write_file(dir / "m.txt", "1\n2\n");
+  ASSERT_EQ(
+      shellfrag("convert " + q(dir / "m.txt") + " -o " + q(dir / "my file.h5") + " --provenance \"it's=x\"").exit_code,
+      0);
+  const Result r = shellfrag("info " + q(dir / "my file.h5"));
+  EXPECT_TRUE(contains(r.out, " -o '" + (dir / "my file.h5").string() + "' --provenance 'it'\\''s=x'\n")) << r.out;
 }
 
 TEST(Cli, InfoOnAForeignListSaysWhatIsAssumed) {
