@@ -33,7 +33,7 @@ std::vector<std::string> valid_names(const CLI::App& app, bool as_option) {
   return names;
 }
 
-// "unexpected argument '--ouptut' (did you mean '--output'?)"
+// "unknown option '--ouptut' (did you mean '--output'?)", "unknown subcommand 'infoo' ..."
 std::string explain_extras(const CLI::App& app, const CLI::ExtrasError& error) {
   std::string text = error.what();
   const auto colon = text.find(": ");

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -114,15 +116,10 @@ Config Config::from_file(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(path.string() + ": no such configuration file");
   }
-  auto state = std::make_unique<State>();
-  state->source = path.string();
-  try {
-    state->document = toml::parse_file(path.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(path.string() + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
-  return Config(std::move(state));
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path.string() + ": cannot read configuration file");
+  return from_string(text, path.string());
 }
 
 Config Config::from_string(std::string_view toml_text, std::string source_name) {
