@@ -1,6 +1,5 @@
 // shellfrag convert IN -o OUT: a mass sample from any format into any other, with the
 // metadata a plain list lacks (unit, total mass, resolution limit) given on the command line.
-#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -12,6 +11,7 @@
 #include "commands.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -26,12 +26,6 @@ struct ConvertOptions {
   std::optional<double> resolution_limit;
   std::vector<std::string> provenance;  // "key=value"
 };
-
-std::string shortest(double x) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return ec == std::errc{} ? std::string(buffer, end) : "?";
-}
 
 void set_provenance(Provenance& provenance, const std::string& key, const std::string& value) {
   for (auto& [k, v] : provenance) {
@@ -50,16 +44,17 @@ void run_convert(const ConvertOptions& options) {
   if (options.unit) sample.unit = *options.unit;
   if (options.total_mass) {
     const double sum = sum_of_masses(sample.masses);
-    if (!std::isfinite(*options.total_mass) || *options.total_mass < sum * (1.0 - 1e-9)) {
-      throw UsageError("--total-mass " + shortest(*options.total_mass) +
+    if (!std::isfinite(*options.total_mass) || !total_mass_covers(*options.total_mass, sum)) {
+      throw UsageError("--total-mass " + shortest_decimal(*options.total_mass) +
                        ": must be finite and at least the sum of the masses in " + options.input + " (" +
-                       shortest(sum) + ")");
+                       shortest_decimal(sum) + ")");
     }
     sample.total_mass = *options.total_mass;
   }
   if (options.resolution_limit) {
     if (!std::isfinite(*options.resolution_limit) || *options.resolution_limit < 0) {
-      throw UsageError("--resolution-limit " + shortest(*options.resolution_limit) + ": must be finite and >= 0");
+      throw UsageError("--resolution-limit " + shortest_decimal(*options.resolution_limit) +
+                       ": must be finite and >= 0");
     }
     sample.resolution_limit = *options.resolution_limit;
   }

@@ -5,7 +5,9 @@ find_package(tomlplusplus 3 REQUIRED)
 add_library(shellfrag_core
   src/atomic_file.cpp
   src/config.cpp
+  src/errors.cpp
   src/nearest_name.cpp
+  src/number_text.cpp
   src/version.cpp
   ${SHELLFRAG_VERSION_CPP})
 add_dependencies(shellfrag_core shellfrag_version_info)

@@ -13,7 +13,7 @@ function(shellfrag_test name)
 endfunction()
 
 shellfrag_test(core_tests
-  SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp
+  SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp

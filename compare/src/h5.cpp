@@ -325,8 +325,7 @@ File File::create(const std::filesystem::path& path, std::string display_name) {
   errno = 0;
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, props.id(), H5P_DEFAULT);
   if (id < 0) {
-    throw InputError(display_name + ": cannot create HDF5 file" +
-                     (errno ? std::string(": ") + std::strerror(errno) : ""));
+    throw InputError(display_name + ": cannot create HDF5 file" + errno_reason());
   }
   auto file = std::make_shared<Handle>(id);
   Handle root = check(H5Gopen2(id, "/", H5P_DEFAULT), display_name, "cannot open root group");

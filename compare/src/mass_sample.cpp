@@ -4,6 +4,7 @@
 
 #include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag {
 
@@ -13,11 +14,7 @@ std::string mass_problem(double mass) {
   return {};
 }
 
-std::string format_mass(double value) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return ec == std::errc{} ? std::string(buffer, end) : std::string("?");
-}
+bool total_mass_covers(double total_mass, double sum) { return total_mass >= sum * (1.0 - 1e-9); }
 
 double sum_of_masses(std::span<const double> masses) {
   // Neumaier's compensated sum.
@@ -43,19 +40,21 @@ void validate(const MassSample& sample, std::string_view where) {
   for (std::size_t i = 0; i < sample.masses.size(); ++i) {
     const std::string problem = mass_problem(sample.masses[i]);
     if (!problem.empty()) {
-      throw InputError(at + ": mass[" + std::to_string(i) + "] = " + format_mass(sample.masses[i]) + " " + problem);
+      throw InputError(at + ": mass[" + std::to_string(i) + "] = " + shortest_decimal(sample.masses[i]) + " " +
+                       problem);
     }
   }
   if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0) {
-    throw InputError(at + ": total_mass = " + format_mass(sample.total_mass) + " must be finite and >= 0");
+    throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) + " must be finite and >= 0");
   }
   const double sum = sum_of_masses(sample.masses);
-  if (sample.total_mass < sum * (1.0 - 1e-9)) {
-    throw InputError(at + ": total_mass = " + format_mass(sample.total_mass) +
-                     " is less than the sum of the fragment masses (" + format_mass(sum) + ")");
+  if (!total_mass_covers(sample.total_mass, sum)) {
+    throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) +
+                     " is less than the sum of the fragment masses (" + shortest_decimal(sum) + ")");
   }
   if (!std::isfinite(sample.resolution_limit) || sample.resolution_limit < 0.0) {
-    throw InputError(at + ": resolution_limit = " + format_mass(sample.resolution_limit) + " must be finite and >= 0");
+    throw InputError(at + ": resolution_limit = " + shortest_decimal(sample.resolution_limit) +
+                     " must be finite and >= 0");
   }
   if (sample.unit.find_first_of("\n\r") != std::string::npos) {
     throw InputError(at + ": unit '" + sample.unit + "' must be one line");

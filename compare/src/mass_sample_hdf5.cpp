@@ -2,6 +2,7 @@
 
 #include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag {
 
@@ -23,7 +24,7 @@ MassSample read_mass_sample(const h5::Group& group, bool* total_mass_stated) {
   for (std::size_t i = 0; i < sample.masses.size(); ++i) {
     const std::string problem = mass_problem(sample.masses[i]);
     if (!problem.empty()) {
-      throw InputError(where + "[" + std::to_string(i) + "] = " + format_mass(sample.masses[i]) + " " + problem);
+      throw InputError(where + "[" + std::to_string(i) + "] = " + shortest_decimal(sample.masses[i]) + " " + problem);
     }
   }
   sample.unit = group.string_attribute("unit").value_or("");

@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -15,6 +14,7 @@
 
 #include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
 
 namespace shellfrag {
@@ -191,15 +191,14 @@ void write_text_sample(const MassSample& sample, const AtomicFile& file, TextLay
   const std::string name = file.final_path().string();
   errno = 0;
   std::ofstream out(file.temp_path(), std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw InputError(name + ": cannot open for writing" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  if (!out) throw InputError(name + ": cannot open for writing" + errno_reason());
   std::string text;
   text.reserve(sample.masses.size() * 12 + 512);
   text += std::string(header_magic) + "\n";
   text += "# written_by: " + written_by() + "\n";
   text += "# unit: " + sample.unit + "\n";
-  text += "# total_mass: " + format_mass(sample.total_mass) + "\n";
-  text += "# resolution_limit: " + format_mass(sample.resolution_limit) + "\n";
+  text += "# total_mass: " + shortest_decimal(sample.total_mass) + "\n";
+  text += "# resolution_limit: " + shortest_decimal(sample.resolution_limit) + "\n";
   for (const auto& [key, value] : sample.provenance) text += "# provenance." + key + ": " + value + "\n";
   text += layout == TextLayout::csv ? "mass\n" : "# one mass per line\n";
   char buffer[32];
@@ -210,7 +209,7 @@ void write_text_sample(const MassSample& sample, const AtomicFile& file, TextLay
   }
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
   out.close();
-  if (!out) throw InputError(name + ": write failed" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  if (!out) throw InputError(name + ": write failed" + errno_reason());
 }
 
 }  // namespace shellfrag

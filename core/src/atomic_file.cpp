@@ -29,7 +29,7 @@ std::filesystem::path temporary_name_beside(const std::filesystem::path& final_p
 void flush_to_disk(const std::filesystem::path& path, const std::filesystem::path& final_path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) {
-    throw InputError(final_path.string() + ": the finished temporary file cannot be opened: " + std::strerror(errno));
+    throw InputError(final_path.string() + ": the finished temporary file cannot be opened" + errno_reason());
   }
   const bool synced = ::fsync(fd) == 0;
   const int sync_errno = errno;
@@ -60,8 +60,7 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::commit() {
   flush_to_disk(temp_, final_);
   if (::rename(temp_.c_str(), final_.c_str()) != 0) {
-    throw InputError(final_.string() +
-                     ": cannot rename the finished temporary file into place: " + std::strerror(errno));
+    throw InputError(final_.string() + ": cannot rename the finished temporary file into place" + errno_reason());
   }
   committed_ = true;
 }

@@ -13,21 +13,10 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/nearest_name.hpp"
+#include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag {
 namespace {
-
-std::string format_number(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
-}
-
-std::string format_limit(double x) {
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  return format_number(x);
-}
 
 // Every leaf (non-table) key of `table` as a dotted path.
 void collect_leaf_keys(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) {
@@ -70,7 +59,7 @@ bool NumberRange::contains(double x) const {
 }
 
 std::string NumberRange::describe() const {
-  return std::string(min_open || std::isinf(min) ? "(" : "[") + format_limit(min) + ", " + format_limit(max) +
+  return std::string(min_open || std::isinf(min) ? "(" : "[") + shortest_decimal(min) + ", " + shortest_decimal(max) +
          (max_open || std::isinf(max) ? ")" : "]");
 }
 
@@ -175,7 +164,7 @@ double Config::number(std::string_view key, double fallback, NumberRange range) 
     }
     value = node->value<double>().value();
     if (!range.contains(value)) {
-      throw InputError(state_->where(key) + " = " + format_number(value) + " is out of range, allowed " +
+      throw InputError(state_->where(key) + " = " + shortest_decimal(value) + " is out of range, allowed " +
                        range.describe());
     }
   }

@@ -28,6 +28,17 @@ std::string read_error(const std::filesystem::path& path, const SampleReadOption
   return "";
 }
 
+// Writes each case's content to `path` and expects reading it to fail with a message that
+// contains the case's expected text.
+void expect_read_errors(const std::filesystem::path& path,
+                        const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [content, expected] : cases) {
+    write_file(path, content);
+    const std::string message = read_error(path);
+    EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
+  }
+}
+
 std::string extension(SampleFormat format) {
   switch (format) {
     case SampleFormat::hdf5:
@@ -107,11 +118,7 @@ TEST(TextFormat, BadEntriesAreRejectedNamingTheLine) {
       {"1 2\n", "m.txt:1: '1 2' is not a number (expected one mass per line)"},
       {"1e999\n", "m.txt:1: '1e999' is not a number"},
   };
-  for (const auto& [content, expected] : cases) {
-    write_file(dir / "m.txt", content);
-    const std::string message = read_error(dir / "m.txt");
-    EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
-  }
+  expect_read_errors(dir / "m.txt", cases);
 }
 
 TEST(TextFormat, BadHeaderValuesAreRejectedNamingTheLine) {
@@ -123,11 +130,7 @@ TEST(TextFormat, BadHeaderValuesAreRejectedNamingTheLine) {
       {magic + "# total_mass: 2\n1\n5\n", "m.txt: total_mass = 2 is less than the sum of the fragment masses (6)"},
       {magic + "# provenance.k: a\n# provenance.k: b\n1\n", "m.txt: provenance key 'k' appears twice"},
   };
-  for (const auto& [content, expected] : cases) {
-    write_file(dir / "m.txt", content);
-    const std::string message = read_error(dir / "m.txt");
-    EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
-  }
+  expect_read_errors(dir / "m.txt", cases);
 }
 
 TEST(TextFormat, HeaderLinesOfForeignFilesAreJustComments) {
@@ -177,11 +180,7 @@ TEST(CsvFormat, BadFilesAreRejectedWithAClearMessage) {
       {"mass\nNaN\n", "f.csv:2: NaN is not a finite number"},
       {"# only comments\n", "f.csv: no header row"},
   };
-  for (const auto& [content, expected] : cases) {
-    write_file(dir / "f.csv", content);
-    const std::string message = read_error(dir / "f.csv");
-    EXPECT_NE(message.find(expected), std::string::npos) << "content: " << content << "\nmessage: " << message;
-  }
+  expect_read_errors(dir / "f.csv", cases);
 }
 
 class Hdf5Damage : public ::testing::Test {

@@ -26,9 +26,12 @@ struct MassSample {
 // > 0, total_mass is finite and not below the sum of the masses (relative slack 1e-9 for
 // rounding), resolution_limit is finite and >= 0, the unit and provenance values are one
 // line each, and provenance keys are unique, non-empty, without ':', '/' or surrounding
-// blanks
-// (so that every format, HDF5 attribute names included, can store them).
+// blanks (so that every format, HDF5 attribute names included, can store them).
 void validate(const MassSample& sample, std::string_view where);
+
+// A body is at least as heavy as its fragments: total_mass >= sum, with a relative slack of
+// 1e-9 for the rounding of a total computed elsewhere.
+bool total_mass_covers(double total_mass, double sum);
 
 // Sum of the masses (compensated summation, so 10^6 masses lose no digits).
 double sum_of_masses(std::span<const double> masses);

@@ -35,4 +35,8 @@ class NumericalError : public Error {
   [[nodiscard]] int exit_code() const noexcept override { return 1; }
 };
 
+// ": No space left on device" for the current errno, "" when errno is 0: appended to a
+// message about a failed system call (set errno = 0 before the call when it may not set it).
+std::string errno_reason();
+
 }  // namespace shellfrag
