@@ -24,7 +24,11 @@ target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
 shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_imaging)
-shellfrag_test(cli_tests SOURCES cli/cli_test.cpp LIBS shellfrag_compare shellfrag_imaging)
+# End-to-end runs of the real command line, one file per subcommand family.
+shellfrag_test(cli_tests
+  SOURCES
+    cli/cli_test.cpp
+  LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests shellfrag)

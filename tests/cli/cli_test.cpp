@@ -1,44 +1,20 @@
 // End-to-end tests of the real command line: build/shellfrag run as a user runs it.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
+#include "support/run_shellfrag.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-// Runs `shellfrag ARGS` through the shell (arguments are quoted by the caller).
-Result shellfrag(const std::string& args) {
-  testing::TempDir dir;
-  const auto err_path = dir / "stderr";
-  const std::string command = "'" + std::string(SHELLFRAG_EXE) + "' " + args + " 2>'" + err_path.string() + "'";
-  Result result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = testing::read_file(err_path);
-  return result;
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+using testing::contains;
+using testing::q;
+using testing::Result;
+using testing::shellfrag;
 
 TEST(Cli, HelpListsTheSubcommands) {
   const Result r = shellfrag("--help");
