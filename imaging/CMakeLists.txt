@@ -2,8 +2,20 @@
 find_package(OpenCVImaging REQUIRED)
 
 add_library(shellfrag_imaging
-  src/grey_image.cpp)
+  src/grey_image.cpp
+  src/image_resolution.cpp
+  src/image_inputs.cpp
+  src/scan_settings.cpp
+  src/threshold.cpp
+  src/illumination.cpp
+  src/foreground_mask.cpp
+  src/labelling.cpp
+  src/object_measure.cpp
+  src/split_touching.cpp
+  src/scan_image.cpp
+  src/overlay.cpp
+  src/experiment.cpp)
 target_include_directories(shellfrag_imaging PUBLIC include)
-target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare
+target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare shellfrag_core
                       PRIVATE OpenCVImaging::OpenCVImaging shellfrag_warnings)
 target_include_directories(shellfrag_imaging SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})

@@ -3,12 +3,17 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cv_image.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 
@@ -55,7 +60,65 @@ class MutedStderr {
   int saved_ = -1;
 };
 
+// CRC-32 of PNG chunks (ISO 3309, polynomial 0xEDB88320), over chunk type and data.
+std::uint32_t png_crc(const unsigned char* data, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFU;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ data[i]) & 0xFFU] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFU;
+}
+
+void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
+}
+
+// Inserts a pHYs chunk (pixels per metre, unit metre) right after IHDR, where PNG wants it.
+void insert_png_resolution(std::vector<unsigned char>& png, const Resolution& r) {
+  std::vector<unsigned char> chunk;
+  put_u32(chunk, 9);
+  for (const char c : {'p', 'H', 'Y', 's'}) chunk.push_back(static_cast<unsigned char>(c));
+  put_u32(chunk, static_cast<std::uint32_t>(std::lround(r.dpi_x / 0.0254)));
+  put_u32(chunk, static_cast<std::uint32_t>(std::lround(r.dpi_y / 0.0254)));
+  chunk.push_back(1);
+  put_u32(chunk, png_crc(chunk.data() + 4, chunk.size() - 4));
+  constexpr std::size_t after_ihdr = 8 + 25;  // signature, then IHDR (length, type, 13 bytes, CRC)
+  png.insert(png.begin() + after_ihdr, chunk.begin(), chunk.end());
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
 }  // namespace
+
+cv::Mat as_mat(const GreyImage& image) {
+  return {image.height, image.width, CV_16U, const_cast<std::uint16_t*>(image.values.data())};
+}
+
+void write_png(const cv::Mat& image, const std::filesystem::path& path, const std::optional<Resolution>& resolution) {
+  const std::string name = path.string();
+  std::vector<unsigned char> bytes;
+  try {
+    if (!cv::imencode(".png", image, bytes)) throw InputError(name + ": cannot encode PNG");
+  } catch (const cv::Exception& e) {
+    throw InputError(name + ": cannot encode PNG (" + e.msg + ")");
+  }
+  if (resolution) insert_png_resolution(bytes, *resolution);
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.flush();
+  if (!out) throw InputError(name + ": cannot write image" + errno_reason());
+}
 
 bool looks_like_image(const std::filesystem::path& path) {
   silence_opencv_log();
@@ -75,10 +138,16 @@ GreyImage read_grey_image(const std::filesystem::path& path) {
   if (!looks_like_image(path)) {
     throw InputError(name + ": not an image in a format this build reads (PNG, TIFF, JPEG, BMP)");
   }
+  std::vector<unsigned char> bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (in.bad()) throw InputError(name + ": cannot read image file" + errno_reason());
+  }
   cv::Mat raw;
   try {
     const MutedStderr quiet;
-    raw = cv::imread(name, cv::IMREAD_UNCHANGED);
+    raw = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot decode image (" + e.msg + ")");
   }
@@ -89,6 +158,8 @@ GreyImage read_grey_image(const std::filesystem::path& path) {
     throw InputError(name + ": unsupported sample type (only 8- and 16-bit unsigned images)");
   }
   GreyImage image;
+  image.resolution = parse_resolution(bytes, name);
+  bytes = {};
   image.width = raw.cols;
   image.height = raw.rows;
   image.bit_depth = raw.depth() == CV_16U ? 16 : 8;
@@ -134,10 +205,23 @@ void write_grey_image(const GreyImage& image, const std::filesystem::path& path)
   } else {
     out = wide;
   }
+  const std::string ext = lower_extension(path);
+  if (ext == ".png") {
+    AtomicFile file(path);
+    write_png(out, file.temp_path(), image.resolution);
+    file.commit();
+    return;
+  }
+  std::vector<int> params;
+  if (image.resolution && (ext == ".tif" || ext == ".tiff")) {
+    params = {cv::IMWRITE_TIFF_RESUNIT, 2,
+              cv::IMWRITE_TIFF_XDPI,    static_cast<int>(std::lround(image.resolution->dpi_x)),
+              cv::IMWRITE_TIFF_YDPI,    static_cast<int>(std::lround(image.resolution->dpi_y))};
+  }
   AtomicFile file(path);  // its temporary name ends in the final name: OpenCV picks the encoder by it
   bool written = false;
   try {
-    written = cv::imwrite(file.temp_path().string(), out);
+    written = cv::imwrite(file.temp_path().string(), out, params);
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot write image (" + e.msg + ")");
   }

@@ -2,25 +2,33 @@
 // A scanned image as grey values, read without exposing OpenCV to the rest of the program.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
+
+#include "shellfrag/imaging/image_resolution.hpp"
 
 namespace shellfrag::imaging {
 
 struct GreyImage {
   int width = 0;
   int height = 0;
-  int bit_depth = 8;                  // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
-  int source_channels = 1;            // 1 grey, 3 colour, 4 colour with alpha
-  std::vector<std::uint16_t> values;  // row-major, width * height grey values
+  int bit_depth = 8;                     // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
+  int source_channels = 1;               // 1 grey, 3 colour, 4 colour with alpha
+  std::vector<std::uint16_t> values;     // row-major, width * height grey values
+  std::optional<Resolution> resolution;  // from the file's metadata (image_resolution.hpp)
 };
 
 // Reads PNG, TIFF (8 and 16 bit), JPEG or BMP. Colour is converted to grey by the luma rule
 // of ITU-R BT.601, Y = 0.299 R + 0.587 G + 0.114 B (OpenCV's cvtColor); alpha is dropped.
-// Throws InputError naming the file when it is missing, not a readable image, or empty.
+// The resolution comes from the file's metadata (see image_resolution.hpp), nullopt if none.
+// Throws InputError naming the file when it is missing, not a readable image, or empty, or
+// when its metadata states an absurd resolution.
 GreyImage read_grey_image(const std::filesystem::path& path);
 
 // Writes `image` as PNG, TIFF or BMP (chosen by the extension; 16-bit needs PNG or TIFF),
-// through a temporary name and rename. Throws InputError naming the file on failure.
+// through a temporary name and rename. A resolution is written into PNG (pHYs, whole pixels
+// per metre, so 600 dpi reads back as 599.9988) and TIFF (whole dots per inch); BMP and
+// JPEG get none. Throws InputError naming the file on failure.
 void write_grey_image(const GreyImage& image, const std::filesystem::path& path);
 
 // True when OpenCV recognises the file's bytes as an image format it can decode.

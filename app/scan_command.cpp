@@ -1,0 +1,235 @@
+// shellfrag scan IMAGE_OR_FOLDER...: scanned fragment images -> per-fragment pixel masses, one
+// experiment file (HDF5), a fragment table (CSV) and QC overlays. Settings come from a TOML
+// file (--config), --set KEY=VALUE and the options below, which override the file; the
+// resolved settings are stored in every output. Nothing is written unless every image scans.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/config.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/imaging/experiment.hpp"
+#include "shellfrag/imaging/grey_image.hpp"
+#include "shellfrag/imaging/image_inputs.hpp"
+#include "shellfrag/imaging/overlay.hpp"
+#include "shellfrag/imaging/scan_image.hpp"
+#include "shellfrag/imaging/scan_settings.hpp"
+
+namespace shellfrag::app {
+namespace {
+
+using namespace shellfrag::imaging;
+
+struct ScanOptions {
+  std::vector<std::string> inputs;
+  std::string output, csv, overlay, config;
+  std::vector<std::string> set;
+  std::optional<double> dpi;
+  std::optional<std::string> foreground, threshold, flat;
+  std::optional<int> adaptive_block, background_radius, connectivity;
+  std::optional<double> adaptive_offset, split_fraction;
+  std::optional<std::int64_t> dust;
+  bool background = false, no_fill_holes = false, exclude_border = false, split = false;
+};
+
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The configuration: the file (or nothing), then the options, then --set.
+Config build_config(const ScanOptions& o) {
+  Config config = o.config.empty() ? Config::empty("command line") : Config::from_file(o.config);
+  if (o.dpi) {
+    if (!std::isfinite(*o.dpi) || *o.dpi < min_dpi || *o.dpi > max_dpi) {
+      throw UsageError("--dpi " + shortest_decimal(*o.dpi) + ": out of range, allowed [" + shortest_decimal(min_dpi) +
+                       ", " + shortest_decimal(max_dpi) + "] dots per inch");
+    }
+    config.set("dpi=" + shortest_decimal(*o.dpi));
+  }
+  if (o.foreground) config.set("foreground=" + toml_string(*o.foreground));
+  if (o.threshold) {
+    if (*o.threshold == "otsu" || *o.threshold == "adaptive") {
+      config.set("threshold.method=" + toml_string(*o.threshold));
+    } else {
+      std::size_t used = 0;
+      double t = 0;
+      try {
+        t = std::stod(*o.threshold, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != o.threshold->size() || !std::isfinite(t)) {
+        throw UsageError("--threshold '" + *o.threshold + "': expected otsu, adaptive or a grey value");
+      }
+      config.set("threshold.method=\"fixed\"");
+      config.set("threshold.value=" + shortest_decimal(t));
+    }
+  }
+  if (o.adaptive_block) config.set("threshold.block=" + std::to_string(*o.adaptive_block));
+  if (o.adaptive_offset) config.set("threshold.offset=" + shortest_decimal(*o.adaptive_offset));
+  if (o.flat) {
+    config.set("illumination.method=\"flat\"");
+    config.set("illumination.flat=" + toml_string(*o.flat));
+  }
+  if (o.background) config.set("illumination.method=\"background\"");
+  if (o.background_radius) config.set("illumination.radius=" + std::to_string(*o.background_radius));
+  if (o.connectivity) config.set("labelling.connectivity=" + std::to_string(*o.connectivity));
+  if (o.no_fill_holes) config.set("labelling.fill_holes=false");
+  if (o.exclude_border) config.set("labelling.exclude_border=true");
+  if (o.dust) config.set("dust=" + std::to_string(*o.dust));
+  if (o.split) config.set("split.enabled=true");
+  if (o.split_fraction) config.set("split.peak_fraction=" + shortest_decimal(*o.split_fraction));
+  for (const auto& assignment : o.set) config.set(assignment);
+  return config;
+}
+
+std::string describe(const std::string& name, const ImageScan& s) {
+  std::ostringstream line;
+  line << name << ": " << s.width << " x " << s.height << " px, " << s.bit_depth << "-bit, ";
+  if (s.resolution) {
+    line << shortest_decimal(s.resolution->dpi_x);
+    if (s.resolution->dpi_y != s.resolution->dpi_x) line << " x " << shortest_decimal(s.resolution->dpi_y);
+    line << " dpi (" << s.resolution->source << ")";
+  } else {
+    line << "no resolution (areas in px only)";
+  }
+  line << "; threshold " << name_of(s.threshold_method);
+  if (s.threshold) line << ' ' << shortest_decimal(*s.threshold);
+  line << "; " << s.count(ObjectKind::fragment) << " fragments, " << s.count(ObjectKind::dust) << " dust ("
+       << s.pixels(ObjectKind::dust) << " px)";
+  if (s.count(ObjectKind::border) > 0) {
+    line << ", " << s.count(ObjectKind::border) << " excluded at the border (" << s.pixels(ObjectKind::border)
+         << " px)";
+  }
+  if (s.objects_split > 0) line << ", " << s.objects_split << " objects split";
+  line << "; total " << s.total_px() << " px";
+  return line.str();
+}
+
+std::string overlay_name(const std::string& image_name) {
+  return std::filesystem::path(image_name).stem().string() + std::filesystem::path(image_name).extension().string() +
+         ".overlay.png";
+}
+
+void run_scan(const ScanOptions& o) {
+  if (!o.output.empty()) {
+    std::string ext = std::filesystem::path(o.output).extension().string();
+    if (ext != ".h5" && ext != ".hdf5") {
+      throw UsageError("-o " + o.output + ": an experiment file is HDF5; use the extension .h5 or .hdf5");
+    }
+  }
+  Config config = build_config(o);
+  Experiment experiment;
+  experiment.settings = read_scan_settings(config);
+  experiment.settings_toml = config.resolved();
+  experiment.command = command_line();
+  const ScanSettings& settings = experiment.settings;
+  const ImageInputs inputs = collect_image_inputs(o.inputs);
+
+  std::optional<GreyImage> flat;
+  if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file);
+
+  std::vector<std::unique_ptr<AtomicFile>> overlays;  // committed only when everything succeeded
+  const bool made_overlay_dir = !o.overlay.empty() && !std::filesystem::exists(o.overlay);
+  if (!o.overlay.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.overlay, ec);
+    if (ec) throw InputError(o.overlay + ": cannot create overlay folder (" + ec.message() + ")");
+  }
+  try {
+    for (const auto& file : inputs.files) {
+      const GreyImage image = read_grey_image(file);
+      ImageScan scan = scan_image(image, settings, flat ? &*flat : nullptr, file.string());
+      experiment.add(file.string(), std::move(scan));
+      ScannedImage& added = experiment.images.back();
+      if (!o.overlay.empty()) {
+        overlays.push_back(std::make_unique<AtomicFile>(std::filesystem::path(o.overlay) / overlay_name(added.name)));
+        write_overlay(image, added.scan, overlays.back()->temp_path());
+      }
+      added.scan.labels = {};  // the label image is no longer needed
+      std::cout << describe(file.string(), added.scan) << '\n';
+    }
+    std::unique_ptr<AtomicFile> h5_file, csv_file;
+    if (!o.output.empty()) {
+      h5_file = std::make_unique<AtomicFile>(o.output);
+      write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
+    }
+    if (!o.csv.empty()) {
+      csv_file = std::make_unique<AtomicFile>(o.csv);
+      std::ofstream out(csv_file->temp_path(), std::ios::binary);
+      write_fragment_csv(experiment, out);
+      out.flush();
+      if (!out) throw InputError(o.csv + ": cannot write" + errno_reason());
+    }
+    if (h5_file) h5_file->commit();
+    if (csv_file) csv_file->commit();
+    for (auto& overlay : overlays) overlay->commit();
+  } catch (...) {
+    overlays.clear();
+    std::error_code ignored;
+    if (made_overlay_dir) std::filesystem::remove(o.overlay, ignored);  // only when empty
+    throw;
+  }
+  for (const auto& note : inputs.notes) std::cout << "note: " << note << '\n';
+
+  const MassSample px = pooled_sample(experiment, false);
+  std::cout << "experiment: " << experiment.images.size() << " image(s), " << px.masses.size() << " fragments, total "
+            << shortest_decimal(px.total_mass) << " px (dust and excluded objects included)";
+  if (experiment.every_image_has_resolution()) {
+    std::cout << ", " << shortest_decimal(pooled_sample(experiment, true).total_mass) << " mm2";
+  } else {
+    std::cout << "; no mm2 sample: not every image has a resolution (give --dpi)";
+  }
+  std::cout << '\n';
+  if (!o.output.empty()) std::cout << "wrote " << o.output << '\n';
+  if (!o.csv.empty()) std::cout << "wrote " << o.csv << '\n';
+  if (!o.overlay.empty()) std::cout << "wrote " << overlays.size() << " overlay(s) to " << o.overlay << '\n';
+}
+
+}  // namespace
+
+void add_scan_command(CLI::App& app) {
+  auto o = std::make_shared<ScanOptions>();
+  CLI::App* sub =
+      app.add_subcommand("scan", "Label scanned fragment images into per-fragment pixel masses (one experiment file)");
+  sub->add_option("images", o->inputs, "Image files (PNG, TIFF, JPEG, BMP) or folders of them")->required();
+  sub->add_option("-o,--output", o->output, "Experiment file to write (.h5)");
+  sub->add_option("--csv", o->csv, "Fragment table to write (CSV)");
+  sub->add_option("--overlay", o->overlay, "Folder for one QC overlay PNG per image");
+  sub->add_option("--config", o->config, "TOML file of scan settings (see README)");
+  sub->add_option("--set", o->set, "Override a setting KEY=VALUE (repeatable), e.g. --set threshold.offset=5");
+  sub->add_option("--dpi", o->dpi, "Resolution of every image in dots per inch, overriding the files' own");
+  sub->add_option("--foreground", o->foreground, "dark (default: fragments darker than the background) or bright");
+  sub->add_option("--threshold", o->threshold, "otsu (default), adaptive, or a fixed grey value T");
+  sub->add_option("--adaptive-block", o->adaptive_block, "Window side in px of the adaptive threshold (odd)");
+  sub->add_option("--adaptive-offset", o->adaptive_offset, "Offset in grey levels of the adaptive threshold");
+  sub->add_option("--flat", o->flat, "Correct illumination by dividing by this blank scan");
+  sub->add_flag("--background-correction", o->background,
+                "Correct illumination by dividing by a background estimated from the image");
+  sub->add_option("--background-radius", o->background_radius,
+                  "Half-size in px of the background estimate's window (> half the largest fragment)");
+  sub->add_option("--connectivity", o->connectivity, "8 (default) or 4");
+  sub->add_flag("--no-fill-holes", o->no_fill_holes, "Leave holes inside fragments out of their mass");
+  sub->add_flag("--exclude-border", o->exclude_border, "Leave fragments touching the image edge out of the sample");
+  sub->add_option("--dust", o->dust, "Fragments with fewer pixels are dust (counted, not in the sample)");
+  sub->add_flag("--split", o->split, "Separate touching fragments (distance transform + watershed)");
+  sub->add_option("--split-fraction", o->split_fraction,
+                  "Marker level of --split as a fraction of the largest distance");
+  sub->callback([o] { run_scan(*o); });
+}
+
+}  // namespace shellfrag::app

@@ -1,0 +1,29 @@
+#pragma once
+// The quality-control picture of one scanned image: the scan in grey, every fragment of the
+// sample tinted in its own colour and numbered with its label at its centroid, dust in red,
+// fragments excluded for touching the border in blue (both unnumbered), so that a person
+// sees at a glance whether the segmentation is right.
+#include <filesystem>
+
+#include "shellfrag/imaging/grey_image.hpp"
+#include "shellfrag/imaging/scan_image.hpp"
+
+namespace shellfrag::imaging {
+
+// Colour (8-bit RGB) of fragment `label` in the overlay: a fixed, seed-free hash, never
+// close to grey, red or blue.
+struct Rgb {
+  unsigned char r, g, b;
+};
+Rgb fragment_colour(std::int64_t label);
+
+// Colours of the other kinds.
+inline constexpr Rgb dust_colour{230, 0, 0};
+inline constexpr Rgb border_colour{0, 70, 255};
+
+// Writes the overlay of `scan` (whose labels must be present) over `image` as PNG to `path`
+// directly (callers wanting atomic output pass an AtomicFile's temp_path()). The overlay
+// carries the image's resolution. InputError naming the file on failure.
+void write_overlay(const GreyImage& image, const ImageScan& scan, const std::filesystem::path& path);
+
+}  // namespace shellfrag::imaging

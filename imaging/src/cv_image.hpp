@@ -1,0 +1,19 @@
+#pragma once
+// Inside imaging/ only: GreyImage <-> cv::Mat, and PNG output of any OpenCV image.
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <optional>
+
+#include "shellfrag/imaging/grey_image.hpp"
+
+namespace shellfrag::imaging {
+
+// A CV_16U view of the image's values (no copy; valid while `image` lives, not to be written).
+cv::Mat as_mat(const GreyImage& image);
+
+// Encodes `image` (8/16-bit, 1, 3 or 4 channels) as PNG, adds a pHYs chunk when a
+// resolution is given, and writes it to `path` as it is (callers go through AtomicFile).
+// InputError naming the file.
+void write_png(const cv::Mat& image, const std::filesystem::path& path, const std::optional<Resolution>& resolution);
+
+}  // namespace shellfrag::imaging
