@@ -55,8 +55,7 @@ Config build_config(const ScanOptions& o) {
   Config config = o.config.empty() ? Config::empty("command line") : Config::from_file(o.config);
   if (o.dpi) {
     if (!std::isfinite(*o.dpi) || *o.dpi < min_dpi || *o.dpi > max_dpi) {
-      throw UsageError("--dpi " + shortest_decimal(*o.dpi) + ": out of range, allowed [" + shortest_decimal(min_dpi) +
-                       ", " + shortest_decimal(max_dpi) + "] dots per inch");
+      throw UsageError("--dpi " + shortest_decimal(*o.dpi) + ": out of range, allowed " + dpi_range_text());
     }
     config.set("dpi=" + shortest_decimal(*o.dpi));
   }

@@ -23,11 +23,19 @@ shellfrag_test(compare_tests
 target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
-shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_imaging)
+shellfrag_test(imaging_tests
+  SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/scan_image_test.cpp
+          imaging/experiment_test.cpp
+  LIBS shellfrag_imaging)
+# The imaging tests draw their synthetic scans with OpenCV (imaging/ is the one module that may).
+find_package(OpenCVImaging REQUIRED)
+target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
+target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
   SOURCES
     cli/cli_test.cpp
+    cli/scan_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -37,7 +37,12 @@ cv::Mat foreground_mask(const cv::Mat& grey, const ScanSettings& settings, int m
   switch (settings.threshold) {
     case ThresholdMethod::otsu: {
       const auto counts = histogram(grey, max_value);
-      threshold_used = otsu_threshold(counts) + 0.5;  // between level t (dark side) and t + 1
+      const auto t = otsu_threshold(counts);
+      if (!t) {  // one grey level: a blank page, all background
+        threshold_used.reset();
+        return cv::Mat::zeros(grey.size(), CV_8U);
+      }
+      threshold_used = *t + 0.5;  // between level t (dark side) and t + 1
       return compare_with(grey, *threshold_used, settings.foreground);
     }
     case ThresholdMethod::fixed:

@@ -132,8 +132,12 @@ std::optional<Resolution> bmp_resolution(Bytes b, const std::string& name) {
 
 std::string dpi_problem(double dpi) {
   if (std::isfinite(dpi) && dpi >= min_dpi && dpi <= max_dpi) return "";
-  return "dpi " + shortest_decimal(dpi) + " which is out of range: allowed [" + shortest_decimal(min_dpi) + ", " +
-         shortest_decimal(max_dpi) + "] dots per inch";
+  return "dpi " + shortest_decimal(dpi) + " which is out of range: allowed " + dpi_range_text();
+}
+
+std::string dpi_range_text() {
+  return "[" + std::to_string(static_cast<long>(min_dpi)) + ", " + std::to_string(static_cast<long>(max_dpi)) +
+         "] dots per inch";
 }
 
 std::optional<Resolution> parse_resolution(std::span<const unsigned char> bytes, const std::string& name) {

@@ -1,5 +1,7 @@
 // Separation of touching fragments: distance transform, markers at its peaks, watershed.
+// (cv::watershed floods by colour differences, not by a relief, so the flooding is our own.)
 #include <opencv2/imgproc.hpp>
+#include <queue>
 
 #include "pipeline_stages.hpp"
 
@@ -23,34 +25,44 @@ bool split_one(cv::Mat& labels, int& count, const ImageObject& object, double pe
   cv::Mat markers;
   const int parts = cv::connectedComponents(peaks, markers, 8, CV_32S) - 1;
   if (parts < 2) return false;
-  // Background marker parts + 1; unknown object pixels 0.
-  const int outside = parts + 1;
-  markers.setTo(outside, mask == 0);
-  cv::Mat relief;
-  distance.convertTo(relief, CV_8U, -255.0 / largest, 255.0);  // basins at the peaks
-  cv::Mat relief3;
-  cv::cvtColor(relief, relief3, cv::COLOR_GRAY2BGR);
-  cv::watershed(relief3, markers);
-  // Watershed lines (-1) and pixels flooded from outside go to a neighbouring part (a pixel
-  // that none reaches stays with part 1).
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int y = 1; y + 1 < mask.rows; ++y) {
-      for (int x = 1; x + 1 < mask.cols; ++x) {
-        if (mask.at<unsigned char>(y, x) == 0) continue;
-        std::int32_t& m = markers.at<std::int32_t>(y, x);
-        if (m >= 1 && m <= parts) continue;
-        for (const auto& [dy, dx] : {std::pair{-1, 0}, std::pair{0, -1}, std::pair{0, 1}, std::pair{1, 0},
-                                     std::pair{-1, -1}, std::pair{-1, 1}, std::pair{1, -1}, std::pair{1, 1}}) {
-          const std::int32_t n = markers.at<std::int32_t>(y + dy, x + dx);
-          if (n >= 1 && n <= parts && mask.at<unsigned char>(y + dy, x + dx) != 0) {
-            m = n;
-            changed = true;
-            break;
-          }
+  // Watershed by priority flooding (F. Meyer, 1991) of the negated distance: from the
+  // markers, the unlabelled object pixel of largest distance next to a labelled one takes
+  // that label, until every pixel of the object has one (no watershed lines, no pixel lost).
+  // Ties go first-in first-out, so that the result does not depend on the queue.
+  struct Item {
+    float distance;
+    std::int64_t order;
+    int x, y;
+    std::int32_t label;
+    bool operator<(const Item& other) const {
+      return distance != other.distance ? distance < other.distance : order > other.order;
+    }
+  };
+  std::priority_queue<Item> queue;
+  std::int64_t order = 0;
+  const auto push_neighbours = [&](int x, int y, std::int32_t label) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx == 0 && dy == 0) || mask.at<unsigned char>(ny, nx) == 0 || markers.at<std::int32_t>(ny, nx) != 0) {
+          continue;
         }
+        queue.push({distance.at<float>(ny, nx), order++, nx, ny, label});
       }
     }
+  };
+  for (int y = 1; y + 1 < mask.rows; ++y) {
+    for (int x = 1; x + 1 < mask.cols; ++x) {
+      if (markers.at<std::int32_t>(y, x) > 0) push_neighbours(x, y, markers.at<std::int32_t>(y, x));
+    }
+  }
+  while (!queue.empty()) {
+    const Item item = queue.top();
+    queue.pop();
+    std::int32_t& m = markers.at<std::int32_t>(item.y, item.x);
+    if (m != 0) continue;
+    m = item.label;
+    push_neighbours(item.x, item.y, item.label);
   }
   const int first_new = count + 1;
   count += parts - 1;

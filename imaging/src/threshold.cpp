@@ -4,18 +4,17 @@
 
 namespace shellfrag::imaging {
 
-int otsu_threshold(std::span<const std::uint64_t> histogram) {
+std::optional<int> otsu_threshold(std::span<const std::uint64_t> histogram) {
   const std::size_t levels = histogram.size();
   long double n = 0, sum = 0;
-  std::size_t lowest = levels, occupied = 0;
+  std::size_t occupied = 0;
   for (std::size_t i = 0; i < levels; ++i) {
     if (histogram[i] == 0) continue;
-    if (lowest == levels) lowest = i;
     ++occupied;
     n += static_cast<long double>(histogram[i]);
     sum += static_cast<long double>(i) * static_cast<long double>(histogram[i]);
   }
-  if (occupied < 2) return lowest == levels ? 0 : static_cast<int>(lowest);
+  if (occupied < 2) return std::nullopt;
   // Between-class variance times n^2: (sum0 n - sum n0)^2 / (n0 (n - n0)), exact in long double
   // for 16-bit images of up to ~10^9 pixels.
   long double n0 = 0, sum0 = 0, best = -1;

@@ -12,10 +12,10 @@ namespace shellfrag::imaging {
 struct GreyImage {
   int width = 0;
   int height = 0;
-  int bit_depth = 8;                     // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
-  int source_channels = 1;               // 1 grey, 3 colour, 4 colour with alpha
-  std::vector<std::uint16_t> values;     // row-major, width * height grey values
-  std::optional<Resolution> resolution;  // from the file's metadata (image_resolution.hpp)
+  int bit_depth = 8;                                    // 8 or 16: the range of `values` is [0, 2^bit_depth - 1]
+  int source_channels = 1;                              // 1 grey, 3 colour, 4 colour with alpha
+  std::vector<std::uint16_t> values;                    // row-major, width * height grey values
+  std::optional<Resolution> resolution = std::nullopt;  // from the file's metadata (image_resolution.hpp)
 };
 
 // Reads PNG, TIFF (8 and 16 bit), JPEG or BMP. Colour is converted to grey by the luma rule

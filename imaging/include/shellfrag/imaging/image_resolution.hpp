@@ -31,6 +31,9 @@ struct Resolution {
 inline constexpr double min_dpi = 1.0;
 inline constexpr double max_dpi = 100000.0;
 
+// "[1, 100000] dots per inch", for messages.
+std::string dpi_range_text();
+
 // "dpi 0 is out of range: allowed [1, 100000] dots per inch" when `dpi` is absurd (<= 0,
 // non-finite or outside [min_dpi, max_dpi]); "" when it is fine.
 std::string dpi_problem(double dpi);

@@ -1,0 +1,189 @@
+// End-to-end tests of `shellfrag scan`: synthetic scans written with write_grey_image, the
+// real build/shellfrag run on them, its files read back.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/imaging/grey_image.hpp"
+#include "support/run_shellfrag.hpp"
+#include "support/temp_dir.hpp"
+
+namespace shellfrag {
+namespace {
+
+using imaging::GreyImage;
+using testing::contains;
+using testing::q;
+using testing::Result;
+using testing::shellfrag;
+
+// A white page with dark rectangles {x, y, w, h}.
+GreyImage page(int w, int h, const std::vector<std::array<int, 4>>& boxes, int bit_depth = 8) {
+  const int white = (1 << bit_depth) - 1;
+  GreyImage image{w, h, bit_depth, 1, std::vector<std::uint16_t>(static_cast<std::size_t>(w * h), white), {}};
+  for (const auto& [x0, y0, bw, bh] : boxes) {
+    for (int y = y0; y < y0 + bh; ++y) {
+      for (int x = x0; x < x0 + bw; ++x) image.values[static_cast<std::size_t>(y * w + x)] = white / 8;
+    }
+  }
+  return image;
+}
+
+std::size_t lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(ScanCli, FolderToExperimentCsvAndOverlays) {
+  testing::TempDir dir;
+  std::filesystem::create_directory(dir / "scans");
+  GreyImage a = page(80, 60, {{5, 5, 10, 10}, {30, 20, 20, 5}, {60, 40, 1, 2}});  // 100, 100, dust 2
+  a.resolution = imaging::Resolution{600, 600, ""};
+  imaging::write_grey_image(a, dir / "scans" / "egg1.png");
+  GreyImage b = page(50, 50, {{10, 10, 7, 3}, {0, 30, 4, 4}}, 16);  // 21, 16 on the border
+  b.resolution = imaging::Resolution{300, 300, ""};
+  imaging::write_grey_image(b, dir / "scans" / "egg2.tif");
+  testing::write_file(dir / "scans" / "README.txt", "notes\n");
+
+  const Result r = shellfrag("scan " + q(dir / "scans") + " -o " + q(dir / "exp.h5") + " --csv " + q(dir / "f.csv") +
+                             " --overlay " + q(dir / "qc") + " --dust 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "egg1.png: 80 x 60 px, 8-bit, 599.9988 dpi (PNG pHYs)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "2 fragments, 1 dust (2 px)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "egg2.tif: 50 x 50 px, 16-bit, 300 dpi (TIFF")) << r.out;
+  EXPECT_TRUE(contains(r.out, "skipped 1 non-image entry")) << r.out;
+  EXPECT_TRUE(contains(r.out, "experiment: 2 image(s), 4 fragments, total 239 px")) << r.out;
+
+  const std::string csv = testing::read_file(dir / "f.csv");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "image,label,area_px,area_mm2,cx,cy,bbox_x,bbox_y,bbox_w,bbox_h,perimeter_px,eq_diameter_px,touches_border");
+  EXPECT_EQ(lines(csv), 5u);
+  EXPECT_TRUE(contains(csv, "\negg2.tif,2,16,")) << csv;
+  EXPECT_TRUE(contains(csv, ",0,30,4,4,16,")) << csv;
+
+  const h5::File file = h5::File::open_read(dir / "exp.h5");
+  const MassSample px = read_mass_sample(file.open_group("fragments"));
+  EXPECT_EQ(px.masses, (std::vector<double>{100, 100, 21, 16}));
+  EXPECT_EQ(px.total_mass, 239);
+  EXPECT_EQ(px.resolution_limit, 3);
+  EXPECT_TRUE(file.has("fragments_mm2"));
+  EXPECT_TRUE(contains(file.string_attribute("settings").value_or(""), "dust = 3"));
+  EXPECT_TRUE(contains(file.string_attribute("command").value_or(""), "--dust 3"));
+  EXPECT_TRUE(contains(file.string_attribute("written_by").value_or(""), "shellfrag "));
+  EXPECT_EQ(file.open_group("images").children(), (std::vector<std::string>{"egg1.png", "egg2.tif"}));
+  EXPECT_EQ(file.open_group("images/egg2.tif").read_int64("touches_border"), (std::vector<std::int64_t>{0, 1}));
+
+  const GreyImage overlay = imaging::read_grey_image(dir / "qc" / "egg1.png.overlay.png");
+  EXPECT_EQ(overlay.width, 80);
+  EXPECT_EQ(overlay.source_channels, 3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "qc" / "egg2.tif.overlay.png"));
+
+  // `info` reads the experiment's pooled sample.
+  const Result info = shellfrag("info " + q(dir / "exp.h5"));
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_TRUE(contains(info.out, "count: 4")) << info.out;
+}
+
+TEST(ScanCli, SettingsFromTomlAndUnknownKeys) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(40, 40, {{0, 5, 5, 5}, {20, 20, 6, 6}}), dir / "a.png");
+  testing::write_file(dir / "s.toml", "[labelling]\nexclude_border = true\nconnectivity = 4\n");
+  Result r = shellfrag("scan " + q(dir / "a.png") + " --config " + q(dir / "s.toml") + " -o " + q(dir / "e.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "1 fragments, 0 dust (0 px), 1 excluded at the border (25 px)")) << r.out;
+  const h5::File file = h5::File::open_read(dir / "e.h5");
+  EXPECT_TRUE(contains(file.string_attribute("settings").value_or(""), "connectivity = 4"));
+
+  testing::write_file(dir / "bad.toml", "[labelling]\nconectivity = 4\n");
+  r = shellfrag("scan " + q(dir / "a.png") + " --config " + q(dir / "bad.toml") + " -o " + q(dir / "x.h5"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "'labelling.conectivity' is not a known key (did you mean 'labelling.connectivity'?)"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  r = shellfrag("scan " + q(dir / "a.png") + " --set threshold.method=otsuu -o " + q(dir / "x.h5"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "did you mean 'otsu'")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+}
+
+TEST(ScanCli, NoResolutionIsSaidAndAreasStayInPixels) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(30, 30, {{5, 5, 4, 4}}), dir / "a.png");
+  Result r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "e.h5") + " --csv " + q(dir / "f.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "no resolution (areas in px only)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "no mm2 sample")) << r.out;
+  EXPECT_TRUE(contains(testing::read_file(dir / "f.csv"), "\na.png,1,16,,")) << testing::read_file(dir / "f.csv");
+  EXPECT_FALSE(h5::File::open_read(dir / "e.h5").has("fragments_mm2"));
+  // --dpi supplies one.
+  r = shellfrag("scan " + q(dir / "a.png") + " --dpi 254 --csv " + q(dir / "g.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(testing::read_file(dir / "g.csv"), "\na.png,1,16,0.1599999999"))
+      << testing::read_file(dir / "g.csv");
+}
+
+TEST(ScanCli, AllWhiteImageIsAValidEmptyResult) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(30, 30, {}), dir / "white.png");
+  const Result r = shellfrag("scan " + q(dir / "white.png") + " -o " + q(dir / "e.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "0 fragments")) << r.out;
+  const MassSample s = read_mass_sample(h5::File::open_read(dir / "e.h5").open_group("fragments"));
+  EXPECT_TRUE(s.masses.empty());
+  EXPECT_EQ(s.total_mass, 0);
+}
+
+// Every bad input: one line on stderr naming the problem, non-zero exit, nothing written.
+TEST(ScanCli, BadInputWritesNothing) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(200, 200, {{5, 5, 50, 50}}), dir / "good.png");
+  const std::string bytes = testing::read_file(dir / "good.png");
+  testing::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  testing::write_file(dir / "text.png", "this is not an image\n");
+  // A PNG whose header says 0 x 0 pixels.
+  std::string zero = bytes;
+  for (int i = 16; i < 24; ++i) zero[static_cast<std::size_t>(i)] = 0;
+  testing::write_file(dir / "zero.png", zero);
+  struct Case {
+    std::string args;
+    int exit_code;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {q(dir / "absent.png"), 1, "absent.png: no such image file or folder"},
+      {q(dir / "text.png"), 1, "text.png: not an image"},
+      {q(dir / "cut.png"), 1, "cut.png: cannot decode image"},
+      {q(dir / "zero.png"), 1, "zero.png: cannot decode image"},
+      {q(dir / "good.png") + " --dpi 0", 2, "--dpi 0: out of range, allowed [1, 100000]"},
+      {q(dir / "good.png") + " --dpi -300", 2, "--dpi -300: out of range"},
+      {q(dir / "good.png") + " --dpi 1e9", 2, "--dpi 1e+09: out of range"},
+      {q(dir / "good.png") + " --dpi nan", 2, "--dpi"},
+      {q(dir / "good.png") + " --threshold darkish", 2, "--threshold 'darkish'"},
+      {q(dir / "good.png") + " --threshold 300", 1, "threshold 300 lies outside the 8-bit grey range"},
+      {q(dir / "good.png") + " --connectivity 6", 1, "must be 4 or 8"},
+      {q(dir / "good.png") + " --flat " + q(dir / "absent.png"), 1, "absent.png: no such image file"},
+      // A good image first: its outputs must not appear either.
+      {q(dir / "good.png") + " " + q(dir / "cut.png"), 1, "cut.png"},
+  };
+  for (const auto& c : cases) {
+    const Result r = shellfrag("scan " + c.args + " -o " + q(dir / "e.h5") + " --csv " + q(dir / "f.csv") +
+                               " --overlay " + q(dir / "qc"));
+    EXPECT_EQ(r.exit_code, c.exit_code) << c.args << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, c.message)) << c.args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "e.h5")) << c.args;
+    EXPECT_FALSE(std::filesystem::exists(dir / "f.csv")) << c.args;
+    EXPECT_FALSE(std::filesystem::exists(dir / "qc")) << c.args;
+  }
+  // Nothing stray beside the inputs (no temporary files).
+  EXPECT_EQ(dir.entry_count(), 4u);
+  const Result r = shellfrag("scan " + q(dir / "good.png") + " -o " + q(dir / "e.txt"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "use the extension .h5")) << r.err;
+}
+
+}  // namespace
+}  // namespace shellfrag
