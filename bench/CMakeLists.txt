@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 # Benchmarks print figures; they are not tests and never run under ctest.
 add_executable(bench_mass_sample_io mass_sample_io_bench.cpp)
 target_link_libraries(bench_mass_sample_io PRIVATE shellfrag_compare benchmark::benchmark shellfrag_warnings)
+
+# Labelling a 600-dpi A4 scan with ~2000 fragments (plain main; prints stage times and memory).
+add_executable(bench_scan scan_bench.cpp)
+target_link_libraries(bench_scan PRIVATE shellfrag_imaging shellfrag_warnings)

@@ -1,4 +1,6 @@
 // Connected-component labelling with holes filled into the enclosing object.
+#include <algorithm>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -7,38 +9,43 @@
 namespace shellfrag::imaging {
 
 std::int64_t label_objects(const cv::Mat& mask, int connectivity, bool fill_holes, cv::Mat& labels, int& count) {
-  count = cv::connectedComponents(mask, labels, connectivity, CV_32S) - 1;
+  cv::Mat stats, centroids;
+  count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S) - 1;
   if (!fill_holes) return 0;
-  cv::Mat background_mask;
-  cv::bitwise_not(mask, background_mask);
-  cv::Mat background;
-  const int n = cv::connectedComponents(background_mask, background, connectivity == 8 ? 4 : 8, CV_32S);
-  // Background components reaching the edge are the outside, not holes.
-  std::vector<char> outside(static_cast<std::size_t>(n), 0);
-  const int w = mask.cols, h = mask.rows;
-  for (int x = 0; x < w; ++x) {
-    outside[static_cast<std::size_t>(background.at<std::int32_t>(0, x))] = 1;
-    outside[static_cast<std::size_t>(background.at<std::int32_t>(h - 1, x))] = 1;
-  }
-  for (int y = 0; y < h; ++y) {
-    outside[static_cast<std::size_t>(background.at<std::int32_t>(y, 0))] = 1;
-    outside[static_cast<std::size_t>(background.at<std::int32_t>(y, w - 1))] = 1;
-  }
-  // The enclosing object of a hole is the one just above the hole's first pixel in raster
-  // order: that pixel's upper neighbour is foreground (a background one would belong to the
-  // hole and come earlier), and objects inside the hole lie strictly below its top row.
-  std::vector<std::int32_t> parent(static_cast<std::size_t>(n), -1);
+  // The holes of object L are the parts of its complement (taken with the other
+  // connectivity, 8 <-> 4, so that the two are topologically consistent) that cannot reach
+  // the outside of its bounding box. Working inside each box keeps the cost near the
+  // objects' area. Smaller boxes first: an object lying in a hole of another has the
+  // smaller box, so it fills its own holes before the enclosing one fills the rest.
+  std::vector<int> order(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), 1);
+  const auto box_area = [&](int l) {
+    return static_cast<std::int64_t>(stats.at<int>(l, cv::CC_STAT_WIDTH)) * stats.at<int>(l, cv::CC_STAT_HEIGHT);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return box_area(a) < box_area(b); });
+  const int hole_connectivity = connectivity == 8 ? 4 : 8;
   std::int64_t filled = 0;
-  for (int y = 1; y < h - 1; ++y) {
-    const auto* b = background.ptr<std::int32_t>(y);
-    const auto* above = labels.ptr<std::int32_t>(y - 1);
-    auto* l = labels.ptr<std::int32_t>(y);
-    for (int x = 1; x < w - 1; ++x) {
-      const auto k = static_cast<std::size_t>(b[x]);
-      if (b[x] == 0 || outside[k] != 0) continue;
-      if (parent[k] < 0) parent[k] = above[x];
-      l[x] = parent[k];
-      ++filled;
+  cv::Mat outside;
+  for (const int l : order) {
+    const cv::Rect box(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                       stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+    if (box.width < 3 || box.height < 3) continue;  // too thin to enclose anything
+    cv::Mat region = labels(box);                   // a view: writes go to `labels`
+    // 255 = not L, with a one-pixel frame of "outside"; flooding the frame leaves the holes.
+    outside.create(box.height + 2, box.width + 2, CV_8U);
+    outside.setTo(255);
+    cv::Mat inner = outside(cv::Rect(1, 1, box.width, box.height));
+    cv::compare(region, cv::Scalar(l), inner, cv::CMP_NE);
+    cv::floodFill(outside, cv::Point(0, 0), cv::Scalar(0), nullptr, cv::Scalar(), cv::Scalar(), hole_connectivity);
+    for (int y = 0; y < box.height; ++y) {
+      const auto* hole = inner.ptr<unsigned char>(y);
+      auto* row = region.ptr<std::int32_t>(y);
+      for (int x = 0; x < box.width; ++x) {
+        if (hole[x] != 0 && row[x] == 0) {
+          row[x] = l;
+          ++filled;
+        }
+      }
     }
   }
   return filled;

@@ -24,11 +24,11 @@ cv::Mat foreground_mask(const cv::Mat& grey, const ScanSettings& settings, int m
                         std::optional<double>& threshold_used);
 
 // Connected components of `mask` (labelling.cpp) under `connectivity` (4 or 8): CV_32S
-// labels 0 background, 1..count. With fill_holes, every background component that does not
-// reach the image edge (components of the background taken with the other connectivity, 8
-// <-> 4, so that the two are topologically consistent) takes the label of the object that
-// encloses it; objects lying inside a hole stay objects of their own. Returns the number of
-// hole pixels filled.
+// labels 0 background, 1..count. With fill_holes, every background pixel enclosed by an
+// object (in a part of the object's complement, taken with the other connectivity, 8 <-> 4,
+// that does not reach the image's outside) takes the label of the innermost such object;
+// objects lying inside a hole stay objects of their own. Returns the number of hole pixels
+// filled.
 std::int64_t label_objects(const cv::Mat& mask, int connectivity, bool fill_holes, cv::Mat& labels, int& count);
 
 // Per-object measurement (object_measure.cpp), objects in label order; renumbers `labels`

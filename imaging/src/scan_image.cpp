@@ -90,12 +90,14 @@ ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const
   // The label image lives in scan.labels; OpenCV writes into it in place.
   scan.labels.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), 0);
   cv::Mat labels(image.height, image.width, CV_32S, scan.labels.data());
+  clock.lap("allocate labels");
   int count = 0;
   scan.hole_px = label_objects(mask, settings.connectivity, settings.fill_holes, labels, count);
   mask.release();
   clock.lap("label");
 
   scan.objects = measure_objects(labels, count);
+  clock.lap("measure");
   if (settings.split) {
     scan.objects_split = split_touching(labels, count, scan.objects, settings.split_peak_fraction);
     if (scan.objects_split > 0) scan.objects = measure_objects(labels, count);
@@ -108,11 +110,16 @@ ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const
       o.kind = ObjectKind::border;
     }
   }
-  clock.lap("measure");
   if (labels.data != reinterpret_cast<unsigned char*>(scan.labels.data())) {
     throw std::logic_error("scan_image: OpenCV reallocated the label image");
   }
   return scan;
 }
+
+}  // namespace shellfrag::imaging
+
+namespace shellfrag::imaging {
+
+void set_image_threads(int threads) { cv::setNumThreads(threads); }
 
 }  // namespace shellfrag::imaging

@@ -77,3 +77,11 @@ ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const
                      const std::string& name = "image");
 
 }  // namespace shellfrag::imaging
+
+namespace shellfrag::imaging {
+
+// The number of threads OpenCV may use in the stages above (1 for a single-core figure;
+// results do not depend on it: labels are renumbered in raster order).
+void set_image_threads(int threads);
+
+}  // namespace shellfrag::imaging
