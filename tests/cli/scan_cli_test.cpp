@@ -187,3 +187,40 @@ TEST(ScanCli, BadInputWritesNothing) {
 
 }  // namespace
 }  // namespace shellfrag
+
+namespace shellfrag {
+namespace {
+
+// Every option reaches the settings stored in the file.
+TEST(ScanCli, OptionsAreResolvedIntoTheStoredSettings) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(60, 60, {{5, 5, 10, 10}}), dir / "a.png");
+  imaging::write_grey_image(page(60, 60, {}), dir / "flat.png");
+  const Result r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "e.h5") + " --flat " + q(dir / "flat.png") +
+                             " --foreground dark --threshold 100 --connectivity 4 --no-fill-holes --exclude-border"
+                             " --dust 7 --split --split-fraction 0.75 --dpi 1200 --set threshold.offset=3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "1200 dpi (--dpi); threshold fixed 100; 1 fragments")) << r.out;
+  const std::string settings = h5::File::open_read(dir / "e.h5").string_attribute("settings").value_or("");
+  for (const char* expected : {"dpi = 1200", "dust = 7", "method = 'flat'", "connectivity = 4", "fill_holes = false",
+                               "exclude_border = true", "enabled = true", "peak_fraction = 0.75", "method = 'fixed'",
+                               "value = 100", "offset = 3", "foreground = 'dark'", "flat.png"}) {
+    EXPECT_TRUE(contains(settings, expected)) << expected << " in\n" << settings;
+  }
+}
+
+TEST(ScanCli, SplitIsReported) {
+  testing::TempDir dir;
+  // Two squares joined by a thin bridge: one object, two after --split.
+  imaging::write_grey_image(page(80, 40, {{5, 5, 25, 25}, {30, 16, 6, 3}, {36, 5, 25, 25}}), dir / "a.png");
+  Result r = shellfrag("scan " + q(dir / "a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "; 1 fragments")) << r.out;
+  r = shellfrag("scan " + q(dir / "a.png") + " --split");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "; 2 fragments")) << r.out;
+  EXPECT_TRUE(contains(r.out, "1 objects split; total 1268 px")) << r.out;
+}
+
+}  // namespace
+}  // namespace shellfrag

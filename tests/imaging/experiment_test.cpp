@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "scan_test_images.hpp"
@@ -10,6 +11,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/image_inputs.hpp"
+#include "shellfrag/imaging/overlay.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {
@@ -121,6 +123,55 @@ TEST(ImageInputs, FoldersAreSortedAndNonImagesSkipped) {
   EXPECT_THROW(collect_image_inputs({(dir / "scans" / "b.png").string(), (dir / "scans").string()}), InputError);
   std::filesystem::create_directory(dir / "empty");
   EXPECT_THROW(collect_image_inputs({(dir / "empty").string()}), InputError);
+}
+
+}  // namespace
+}  // namespace shellfrag::imaging
+
+namespace shellfrag::imaging {
+namespace {
+
+TEST(Overlay, KindsAreColouredApartAndFragmentsNumbered) {
+  ::shellfrag::testing::TempDir dir;
+  cv::Mat m = testing::page(120, 80);
+  testing::square(m, 30, 20, 40, 40);  // fragment
+  testing::square(m, 90, 10, 2, 2);    // dust
+  testing::square(m, 0, 70, 20, 10);   // on the border
+  const GreyImage image = testing::to_grey(m);
+  ScanSettings settings;
+  settings.dust_px = 5;
+  settings.exclude_border = true;
+  const ImageScan scan = scan_image(image, settings);
+  write_overlay(image, scan, dir / "o.png");
+  const cv::Mat o = cv::imread((dir / "o.png").string(), cv::IMREAD_COLOR);  // BGR
+  ASSERT_EQ(o.cols, 120);
+  const auto at = [&](int x, int y) { return o.at<cv::Vec3b>(y, x); };
+  EXPECT_GT(at(90, 10)[2], 2 * at(90, 10)[0]);               // dust: red
+  EXPECT_GT(at(10, 75)[0], 2 * at(10, 75)[2]);               // border: blue
+  ASSERT_EQ(scan.objects.at(1).kind, ObjectKind::fragment);  // raster order: dust, fragment, border
+  const Rgb c = fragment_colour(scan.objects[1].label);
+  const cv::Vec3b f = at(32, 22);  // fragment corner, away from its number
+  EXPECT_NEAR(f[2], (65 * c.r + 35 * testing::shell) / 100, 1);
+  EXPECT_NEAR(f[1], (65 * c.g + 35 * testing::shell) / 100, 1);
+  EXPECT_EQ(at(5, 5), cv::Vec3b(testing::paper, testing::paper, testing::paper));  // paper untouched
+  // The number: black text pixels near the centroid (49.5, 39.5).
+  cv::Mat centre = o(cv::Rect(40, 30, 20, 20)).clone(), grey;
+  cv::cvtColor(centre, grey, cv::COLOR_BGR2GRAY);
+  double darkest = 255;
+  cv::minMaxLoc(grey, &darkest);
+  EXPECT_LT(darkest, 30);
+  // Distinct labels get distinct colours.
+  const Rgb c2 = fragment_colour(scan.objects[1].label + 1);
+  EXPECT_TRUE(c.r != c2.r || c.g != c2.g || c.b != c2.b);
+}
+
+TEST(GreyConversion, ColourScanFollowsTheLumaRule) {
+  ::shellfrag::testing::TempDir dir;
+  cv::Mat colour(10, 10, CV_8UC3, cv::Scalar(200, 100, 50));  // B, G, R
+  ASSERT_TRUE(cv::imwrite((dir / "c.png").string(), colour));
+  const GreyImage image = read_grey_image(dir / "c.png");
+  EXPECT_EQ(image.source_channels, 3);
+  EXPECT_EQ(image.values[0], static_cast<std::uint16_t>(std::lround(0.299 * 50 + 0.587 * 100 + 0.114 * 200)));
 }
 
 }  // namespace
