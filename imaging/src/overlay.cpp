@@ -9,9 +9,11 @@
 namespace shellfrag::imaging {
 
 Rgb fragment_colour(std::int64_t label) {
-  // Hue from the golden-ratio sequence, restricted to green..magenta away from pure red/blue.
-  const double hue = 60.0 + std::fmod(static_cast<double>(label) * 0.6180339887498949 * 360.0, 200.0);
-  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue / 2.0, 200, 230));
+  // Hue from the golden-ratio sequence within yellow..cyan (45..195 degrees), well away from
+  // the red of dust and the blue of excluded objects; brightness alternates between labels.
+  const double hue = 45.0 + std::fmod(static_cast<double>(label) * 0.6180339887498949, 1.0) * 150.0;
+  const double value = label % 2 == 0 ? 150 : 225;
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(hue / 2.0, 210, value));
   cv::Mat rgb;
   cv::cvtColor(hsv, rgb, cv::COLOR_HSV2RGB);
   const auto p = rgb.at<cv::Vec3b>(0, 0);

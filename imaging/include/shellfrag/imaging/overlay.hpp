@@ -10,8 +10,8 @@
 
 namespace shellfrag::imaging {
 
-// Colour (8-bit RGB) of fragment `label` in the overlay: a fixed, seed-free hash, never
-// close to grey, red or blue.
+// Colour (8-bit RGB) of fragment `label` in the overlay: a fixed function of the label,
+// hues between yellow and cyan only, never close to grey, red or blue.
 struct Rgb {
   unsigned char r, g, b;
 };
