@@ -8,6 +8,7 @@ add_library(shellfrag_imaging
   src/scan_settings.cpp
   src/threshold.cpp
   src/illumination.cpp
+  src/square_filter.cpp
   src/foreground_mask.cpp
   src/labelling.cpp
   src/object_measure.cpp

@@ -25,7 +25,7 @@ target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
 shellfrag_test(imaging_tests
   SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/scan_image_test.cpp
-          imaging/experiment_test.cpp
+          imaging/experiment_test.cpp imaging/square_filter_test.cpp
   LIBS shellfrag_imaging)
 # The imaging tests draw their synthetic scans with OpenCV (imaging/ is the one module that may).
 find_package(OpenCVImaging REQUIRED)

@@ -1,7 +1,10 @@
 // Illumination correction: divide by the shading, measured (flat) or estimated (background).
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "pipeline_stages.hpp"
+#include "square_filter.hpp"
 
 namespace shellfrag::imaging {
 
@@ -12,21 +15,21 @@ cv::Mat correct_illumination(const cv::Mat& grey, Illumination method, Foregroun
   if (method == Illumination::flat) {
     shading = *flat;
   } else {
-    // Closing removes dark objects, opening bright ones, narrower than the square.
-    const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, {2 * radius + 1, 2 * radius + 1});
-    const int op = foreground == Foreground::dark ? cv::MORPH_CLOSE : cv::MORPH_OPEN;
-    cv::morphologyEx(grey, shading, op, square, {-1, -1}, 1, cv::BORDER_REPLICATE);
+    // Closing (max, then min) removes dark objects, opening bright ones, narrower than the square.
+    shading = foreground == Foreground::dark ? square_closing(grey, radius) : square_opening(grey, radius);
   }
-  cv::Mat s;
-  shading.convertTo(s, CV_32F);
-  cv::max(s, 1.0, s);  // an estimated background of 0 (black bright-foreground scans)
-  const double level = cv::mean(s)[0];
-  cv::Mat ratio;
-  grey.convertTo(ratio, CV_32F);
-  cv::divide(ratio, s, ratio, level);
-  cv::min(ratio, static_cast<double>(max_value), ratio);
-  cv::Mat corrected;
-  ratio.convertTo(corrected, CV_16U);  // rounds to nearest, saturates at 0
+  // corrected = round(I * level / max(S, 1)), clipped; one pass, no floating-point images.
+  const double level = cv::mean(shading)[0];
+  cv::Mat corrected(grey.size(), CV_16U);
+  for (int y = 0; y < grey.rows; ++y) {
+    const auto* in = grey.ptr<std::uint16_t>(y);
+    const auto* s = shading.ptr<std::uint16_t>(y);
+    auto* out = corrected.ptr<std::uint16_t>(y);
+    for (int x = 0; x < grey.cols; ++x) {
+      const double v = std::round(in[x] * level / std::max<double>(s[x], 1.0));
+      out[x] = static_cast<std::uint16_t>(std::min<double>(v, max_value));
+    }
+  }
   return corrected;
 }
 

@@ -11,10 +11,10 @@
 namespace shellfrag::imaging {
 
 // Illumination correction (illumination.cpp). `grey` CV_16U with values in [0, max_value].
-// Models multiplicative shading, I = R * S(x, y): returns round(I * mean(S) / S) clipped to
-// [0, max_value], CV_16U. S is the flat (`flat`, CV_16U, same size; values below 1 taken as 1) or, for
-// Illumination::background, the image's morphological closing (dark foreground: a max then min filter over a (2r+1)^2
-// square removes every dark object narrower than 2r+1) or opening (bright foreground).
+// Models multiplicative shading, I = R * S(x, y): returns round(I * mean(S) / max(S, 1))
+// clipped to [0, max_value], CV_16U. S is the flat (`flat`, CV_16U, same size) or, for
+// Illumination::background, the image's closing by a (2r+1)^2 square (square_filter.hpp;
+// removes every dark object narrower than 2r+1) for dark foreground, its opening for bright.
 cv::Mat correct_illumination(const cv::Mat& grey, Illumination method, Foreground foreground, int radius,
                              const cv::Mat* flat, int max_value);
 
