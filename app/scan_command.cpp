@@ -107,7 +107,11 @@ std::string describe(const std::string& name, const ImageScan& s) {
     line << "no resolution (areas in px only)";
   }
   line << "; threshold " << name_of(s.threshold_method);
-  if (s.threshold) line << ' ' << shortest_decimal(*s.threshold);
+  if (s.threshold) {
+    line << ' ' << shortest_decimal(*s.threshold);
+  } else if (s.threshold_method == ThresholdMethod::otsu) {
+    line << " (one grey level: no foreground)";
+  }
   line << "; " << s.count(ObjectKind::fragment) << " fragments, " << s.count(ObjectKind::dust) << " dust ("
        << s.pixels(ObjectKind::dust) << " px)";
   if (s.count(ObjectKind::border) > 0) {

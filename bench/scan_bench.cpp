@@ -2,10 +2,11 @@
 // fragments, labelled on one core (target: <= 2 s). Prints the time per stage, the total,
 // the peak resident memory (getrusage ru_maxrss) and whether every drawn fragment was found.
 //
-//   build/bench/bench_scan [--threads N] [--repeat R] [--split 1] [--background R]
+//   build/bench/bench_scan [--threads N] [--repeat R] [--split 1] [--background R] [--write PAGE.png]
 //
 // --split 1 adds the watershed split, --background R the illumination correction with a
-// background estimated over a (2R+1)^2 window (both off by default, as in `scan`).
+// background estimated over a (2R+1)^2 window (both off by default, as in `scan`); --write
+// saves the page (with its 600 dpi) to try `shellfrag scan` on it.
 //
 // The page is drawn here (seeded): star-shaped fragments of random size and shape, one per
 // cell of a 40 x 50 grid so that none touch, every fifth with a hole, plus dust specks.
@@ -77,17 +78,23 @@ double peak_rss_mib() {
 
 int main(int argc, char** argv) {
   int threads = 1, repeat = 3, split = 0, background = 0;
+  std::string write;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--threads") == 0) threads = std::stoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--repeat") == 0) repeat = std::stoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--split") == 0) split = std::stoi(argv[i + 1]);
     if (std::strcmp(argv[i], "--background") == 0) background = std::stoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--write") == 0) write = argv[i + 1];
   }
   set_image_threads(threads);
   const Page page = draw_page();
   std::printf("page: %d x %d px (A4 at 600 dpi), %d fragments drawn, %d dust specks; OpenCV threads: %d\n",
               page.image.width, page.image.height, page.fragments, page.specks, threads);
   std::printf("memory after drawing: peak RSS %.0f MiB\n", peak_rss_mib());
+  if (!write.empty()) {
+    write_grey_image(page.image, write);
+    std::printf("wrote %s\n", write.c_str());
+  }
   ScanSettings settings;
   settings.dust_px = 10;
   settings.split = split != 0;

@@ -130,7 +130,7 @@ TEST(ScanCli, AllWhiteImageIsAValidEmptyResult) {
   imaging::write_grey_image(page(30, 30, {}), dir / "white.png");
   const Result r = shellfrag("scan " + q(dir / "white.png") + " -o " + q(dir / "e.h5"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(contains(r.out, "0 fragments")) << r.out;
+  EXPECT_TRUE(contains(r.out, "threshold otsu (one grey level: no foreground); 0 fragments")) << r.out;
   const MassSample s = read_mass_sample(h5::File::open_read(dir / "e.h5").open_group("fragments"));
   EXPECT_TRUE(s.masses.empty());
   EXPECT_EQ(s.total_mass, 0);
