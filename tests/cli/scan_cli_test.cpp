@@ -103,6 +103,10 @@ TEST(ScanCli, SettingsFromTomlAndUnknownKeys) {
   EXPECT_TRUE(contains(r.err, "'labelling.conectivity' is not a known key (did you mean 'labelling.connectivity'?)"))
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  // --set takes one value: the image after it stays an image.
+  r = shellfrag("scan --set dust=30 " + q(dir / "a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "1 dust (25 px)")) << r.out;
   r = shellfrag("scan " + q(dir / "a.png") + " --set threshold.method=otsuu -o " + q(dir / "x.h5"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.err, "did you mean 'otsu'")) << r.err;
