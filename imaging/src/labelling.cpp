@@ -10,7 +10,9 @@ namespace shellfrag::imaging {
 
 std::int64_t label_objects(const cv::Mat& mask, int connectivity, bool fill_holes, cv::Mat& labels, int& count) {
   cv::Mat stats, centroids;
-  count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S) - 1;
+  // BBDT (8-way; SAUF for 4-way): with statistics about twice as fast here as the default
+  // Spaghetti of OpenCV 4.6 (bench_scan). The partition is the same for every algorithm.
+  count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, connectivity, CV_32S, cv::CCL_BBDT) - 1;
   if (!fill_holes) return 0;
   // The holes of object L are the parts of its complement (taken with the other
   // connectivity, 8 <-> 4, so that the two are topologically consistent) that cannot reach

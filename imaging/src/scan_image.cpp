@@ -1,6 +1,9 @@
 #include "shellfrag/imaging/scan_image.hpp"
 
+#include <sys/mman.h>
+
 #include <chrono>
+#include <cstdint>
 #include <opencv2/core.hpp>
 
 #include "cv_image.hpp"
@@ -24,6 +27,16 @@ class StageClock {
   std::vector<std::pair<std::string, double>>& out_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
+
+// Asks the kernel to back a large, not yet touched buffer with 2 MiB pages. Faulting in
+// the 140 MB label image of an A4 scan page by page costs about 0.5 s in the VMs we run on
+// (bench_scan), with huge pages a few hundredths. Only advice: ignored where unsupported.
+void advise_huge_pages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 }  // namespace
 
@@ -88,7 +101,10 @@ ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const
   clock.lap("threshold");
 
   // The label image lives in scan.labels; OpenCV writes into it in place.
-  scan.labels.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), 0);
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  scan.labels.reserve(pixels);
+  advise_huge_pages(scan.labels.data(), pixels * sizeof(std::int32_t));
+  scan.labels.assign(pixels, 0);
   cv::Mat labels(image.height, image.width, CV_32S, scan.labels.data());
   clock.lap("allocate labels");
   int count = 0;
