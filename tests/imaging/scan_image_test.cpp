@@ -321,6 +321,32 @@ TEST(ScanImage, SplitSeparatesTwoTouchingDiscsAndKeepsEveryPixel) {
   EXPECT_EQ(lone.objects_split, 0);
 }
 
+TEST(ScanImage, ResultDoesNotDependOnTheThreadCount) {
+  cv::Mat m = page(400, 300);
+  cv::RNG rng(7);
+  for (int k = 0; k < 150; ++k) {
+    cv::circle(m, {rng.uniform(0, 400), rng.uniform(0, 300)}, rng.uniform(1, 12), cv::Scalar(shell), cv::FILLED);
+  }
+  const GreyImage image = to_grey(m);
+  set_image_threads(1);
+  const ImageScan one = scan_image(image, ScanSettings{});
+  set_image_threads(4);
+  const ImageScan four = scan_image(image, ScanSettings{});
+  set_image_threads(-1);  // OpenCV's default again
+  EXPECT_EQ(one.labels, four.labels);
+  ASSERT_EQ(one.objects.size(), four.objects.size());
+  for (std::size_t i = 0; i < one.objects.size(); ++i) {
+    EXPECT_EQ(one.objects[i].area_px, four.objects[i].area_px);
+    EXPECT_EQ(one.objects[i].label, static_cast<std::int64_t>(i + 1));
+  }
+  // Labels follow the raster order of each object's first pixel.
+  std::int64_t next = 1;
+  for (const std::int32_t l : one.labels) {
+    if (l == next) ++next;
+    ASSERT_LT(l, next) << "label " << l << " appears before label " << next;
+  }
+}
+
 TEST(ScanImage, SixteenBitImageAndDpiSetting) {
   cv::Mat m(40, 40, CV_16U, cv::Scalar(60000));
   cv::rectangle(m, cv::Rect(5, 5, 10, 10), cv::Scalar(9000), cv::FILLED);
