@@ -328,11 +328,10 @@ TEST(ScanImage, ResultDoesNotDependOnTheThreadCount) {
     cv::circle(m, {rng.uniform(0, 400), rng.uniform(0, 300)}, rng.uniform(1, 12), cv::Scalar(shell), cv::FILLED);
   }
   const GreyImage image = to_grey(m);
+  // OpenCV's default (all cores) first: its TBB backend cannot raise the count again later.
+  const ImageScan four = scan_image(image, ScanSettings{});
   set_image_threads(1);
   const ImageScan one = scan_image(image, ScanSettings{});
-  set_image_threads(4);
-  const ImageScan four = scan_image(image, ScanSettings{});
-  set_image_threads(-1);  // OpenCV's default again
   EXPECT_EQ(one.labels, four.labels);
   ASSERT_EQ(one.objects.size(), four.objects.size());
   for (std::size_t i = 0; i < one.objects.size(); ++i) {
