@@ -329,13 +329,13 @@ TEST(ScanImage, ResultDoesNotDependOnTheThreadCount) {
   }
   const GreyImage image = to_grey(m);
   // OpenCV's default (all cores) first: its TBB backend cannot raise the count again later.
-  const ImageScan four = scan_image(image, ScanSettings{});
+  const ImageScan many = scan_image(image, ScanSettings{});
   set_image_threads(1);
   const ImageScan one = scan_image(image, ScanSettings{});
-  EXPECT_EQ(one.labels, four.labels);
-  ASSERT_EQ(one.objects.size(), four.objects.size());
+  EXPECT_EQ(one.labels, many.labels);
+  ASSERT_EQ(one.objects.size(), many.objects.size());
   for (std::size_t i = 0; i < one.objects.size(); ++i) {
-    EXPECT_EQ(one.objects[i].area_px, four.objects[i].area_px);
+    EXPECT_EQ(one.objects[i].area_px, many.objects[i].area_px);
     EXPECT_EQ(one.objects[i].label, static_cast<std::int64_t>(i + 1));
   }
   // Labels follow the raster order of each object's first pixel.

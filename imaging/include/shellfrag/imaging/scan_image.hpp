@@ -81,7 +81,8 @@ ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const
 namespace shellfrag::imaging {
 
 // The number of threads OpenCV may use in the stages above (1 for a single-core figure;
-// results do not depend on it: labels are renumbered in raster order).
+// results do not depend on it: labels are renumbered in raster order). With Debian's
+// OpenCV (TBB backend) the count can be lowered once but not raised again in a process.
 void set_image_threads(int threads);
 
 }  // namespace shellfrag::imaging
