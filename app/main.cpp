@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   for (const auto& command : shellfrag::app::commands) command.add(app);
+  // A repeatable option takes one value per occurrence: `--provenance k=v IN` leaves IN the input
+  // (CLI11's default lets a vector option swallow the positional arguments after it).
+  for (auto* sub : app.get_subcommands({}))
+    for (auto* option : sub->get_options())
+      if (option->nonpositional()) option->allow_extra_args(false);
   shellfrag::app::remember_command_line(argc, argv);
 
   // CLI11 reports a misspelt subcommand only as "a subcommand is required": name it instead.

@@ -48,6 +48,20 @@ TEST(Cli, UsageErrorsExitWithTwoAndSuggestTheNearestName) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
+TEST(Cli, RepeatableOptionsTakeOneValueEach) {
+  testing::TempDir dir;
+  testing::write_file(dir / "p.txt", "1\n2\n3\n");
+  // The input after a repeatable option stays the input.
+  const Result r =
+      shellfrag("convert --provenance a=b --provenance c=d " + q(dir / "p.txt") + " -o " + q(dir / "p.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto file = read_mass_sample(dir / "p.h5");
+  EXPECT_EQ(file.sample.masses.size(), 3u);
+  bool found = false;
+  for (const auto& [key, value] : file.sample.provenance) found = found || (key == "c" && value == "d");
+  EXPECT_TRUE(found);
+}
+
 TEST(Cli, InputErrorsExitWithOneNamingTheFile) {
   testing::TempDir dir;
   Result r = shellfrag("info " + q(dir / "absent.h5"));
