@@ -247,6 +247,35 @@ void Group::set_attribute(std::string_view name, std::int64_t value) {
   set_number_attribute(self_.id(), where(), std::string(name), value, H5T_STD_I64LE, H5T_NATIVE_INT64);
 }
 
+void Group::set_attribute(std::string_view name, std::span<const std::int64_t> values) {
+  const std::string n(name);
+  const hsize_t dims[1] = {values.size()};
+  Handle space = check(H5Screate_simple(1, dims, nullptr), where(), "cannot create dataspace");
+  if (H5Aexists(self_.id(), n.c_str()) > 0) H5Adelete(self_.id(), n.c_str());
+  Handle attribute = check(H5Acreate2(self_.id(), n.c_str(), H5T_STD_I64LE, space.id(), H5P_DEFAULT, H5P_DEFAULT),
+                           where() + "@" + n, "cannot create attribute");
+  if (H5Awrite(attribute.id(), H5T_NATIVE_INT64, values.data()) < 0) {
+    throw InputError(where() + "@" + n + ": cannot write attribute");
+  }
+}
+
+std::optional<std::vector<std::int64_t>> Group::int64_attribute_values(std::string_view name) const {
+  if (!has_attribute(name)) return std::nullopt;
+  const std::string n(name);
+  const std::string at = where() + "@" + n;
+  Handle attribute = check(H5Aopen(self_.id(), n.c_str(), H5P_DEFAULT), at, "cannot open attribute");
+  Handle type = check(H5Aget_type(attribute.id()), at, "cannot read the attribute type");
+  if (H5Tget_class(type.id()) != H5T_INTEGER) throw InputError(at + ": not an integer attribute");
+  Handle space = check(H5Aget_space(attribute.id()), at, "cannot read the attribute dataspace");
+  const hssize_t count = H5Sget_simple_extent_npoints(space.id());
+  if (count < 0) throw InputError(at + ": cannot read the attribute dataspace");
+  std::vector<std::int64_t> values(static_cast<std::size_t>(count));
+  if (count > 0 && H5Aread(attribute.id(), H5T_NATIVE_INT64, values.data()) < 0) {
+    throw InputError(at + ": cannot read attribute");
+  }
+  return values;
+}
+
 bool Group::has_attribute(std::string_view name) const {
   const std::string n(name);
   return H5Aexists(self_.id(), n.c_str()) > 0;

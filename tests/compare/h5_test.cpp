@@ -45,6 +45,23 @@ TEST(H5, DatasetsAttributesAndGroupsRoundTrip) {
   EXPECT_EQ(file.children(), (std::vector<std::string>{"a"}));
 }
 
+TEST(H5, Int64ArrayAttributesRoundTrip) {
+  testing::TempDir dir;
+  const auto path = dir / "v.h5";
+  {
+    File file = File::create(path);
+    const std::vector<std::int64_t> version{1, 1};
+    file.set_attribute("version", std::span<const std::int64_t>(version));
+    file.set_attribute("scalar", std::int64_t{-5});
+    file.set_attribute("real", 2.5);
+  }
+  const File file = File::open_read(path);
+  EXPECT_EQ(file.int64_attribute_values("version"), (std::vector<std::int64_t>{1, 1}));
+  EXPECT_EQ(file.int64_attribute_values("scalar"), (std::vector<std::int64_t>{-5}));
+  EXPECT_FALSE(file.int64_attribute_values("absent").has_value());
+  EXPECT_THROW((void)file.int64_attribute_values("real"), InputError);
+}
+
 TEST(H5, ShapeMismatchIsRejected) {
   testing::TempDir dir;
   File file = File::create(dir / "t.h5");

@@ -63,10 +63,14 @@ class Group {
   void set_attribute(std::string_view name, std::string_view value);
   void set_attribute(std::string_view name, double value);
   void set_attribute(std::string_view name, std::int64_t value);
+  // A 1-D int64 array attribute (H5MD's `version` = [1, 1]).
+  void set_attribute(std::string_view name, std::span<const std::int64_t> values);
   [[nodiscard]] bool has_attribute(std::string_view name) const;
   // nullopt when absent; InputError when present with another type.
   [[nodiscard]] std::optional<std::string> string_attribute(std::string_view name) const;
   [[nodiscard]] std::optional<double> number_attribute(std::string_view name) const;
+  // The values of an integer attribute (scalar or 1-D); nullopt when absent.
+  [[nodiscard]] std::optional<std::vector<std::int64_t>> int64_attribute_values(std::string_view name) const;
   [[nodiscard]] std::vector<std::string> attribute_names() const;  // in creation order when tracked
 
  protected:

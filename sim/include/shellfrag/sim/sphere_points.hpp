@@ -15,4 +15,11 @@ using Vec3 = std::array<double, 3>;  // Cartesian position [m]
 // the same points with any compiler and standard library.
 std::vector<Vec3> uniform_sphere_points(std::size_t count, double radius, std::uint64_t seed);
 
+// A hard-core point process: random sequential addition of uniform points, each rejected
+// when closer than `min_distance` [m] (chord) to one already placed, until `count` points
+// exist. Random sequential addition jams at an area fraction of about 0.547 of disks of
+// diameter min_distance, i.e. min_distance <~ 0.83 sqrt(4 pi R^2 / count); throws
+// InputError when 200 * count draws do not give `count` points.
+std::vector<Vec3> hard_core_sphere_points(std::size_t count, double radius, double min_distance, std::uint64_t seed);
+
 }  // namespace shellfrag::sim

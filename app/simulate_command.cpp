@@ -1,0 +1,89 @@
+// shellfrag simulate SCENE.toml [-o run.h5] [--set key=value]... [--seed N] [--threads N]:
+// runs the shell DEM of a scene and writes its run file (H5MD + fragments + XDMF sidecar).
+#include <unistd.h>
+
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "shellfrag/core/config.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/sim/run_file.hpp"
+#include "shellfrag/sim/simulation.hpp"
+
+namespace shellfrag::app {
+namespace {
+
+struct SimulateOptions {
+  std::string scene;
+  std::string output;
+  std::vector<std::string> set;
+  std::optional<std::uint64_t> seed;
+  int threads = 1;
+};
+
+void print_progress(const sim::Progress& p) {
+  const double eta = p.time > 0 ? p.wall_seconds * (p.max_time - p.time) / p.time : 0.0;
+  std::fprintf(stderr, "\rstep %lld  t = %.4g s  broken %zu  ETA <= %.0f s   ", static_cast<long long>(p.step), p.time,
+               p.broken, eta);
+  std::fflush(stderr);
+}
+
+void run_simulate(const SimulateOptions& options) {
+  if (options.threads < 1 || options.threads > 1024) {
+    throw UsageError("--threads " + std::to_string(options.threads) + ": must be in [1, 1024]");
+  }
+  Config config = Config::from_file(options.scene);
+  for (const auto& assignment : options.set) config.set(assignment);
+  if (options.seed) config.set("seed=" + std::to_string(*options.seed));
+  sim::Scene scene = sim::read_scene(config);
+  scene.threads = options.threads;
+  std::string output = options.output;
+  if (output.empty()) output = std::filesystem::path(options.scene).stem().string() + ".h5";
+
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  const sim::SimulationResult result =
+      sim::simulate(scene, terminal ? std::function<void(const sim::Progress&)>(print_progress) : nullptr);
+  if (terminal) std::fputs("\n", stderr);
+
+  sim::RunInfo info{config.resolved(), options.scene, command_line(), scene.seed, options.threads};
+  sim::write_run_file(output, result, info);
+  const auto& obs = result.observables;
+  std::cout << "wrote " << output << " and " << sim::xdmf_path(output).string() << "\n"
+            << "mesh: " << result.mesh.positions.size() << " nodes, " << result.mesh.springs.size() << " springs, "
+            << result.mesh.triangles.size() << " triangles, M_tot = " << shortest_decimal(result.total_mass) << " kg\n"
+            << "dt: " << shortest_decimal(result.dt) << " s (stable limit for " << scene.integrator << ": "
+            << shortest_decimal(result.stable_dt)
+            << " s, omega_max = " << shortest_decimal(result.stability.power_omega) << " rad/s)\n"
+            << "steps: " << result.steps << " to t = " << shortest_decimal(result.end_time)
+            << " s, stop: " << result.stop_reason << ", wall " << shortest_decimal(result.wall_seconds) << " s\n"
+            << "broken springs: " << result.breaks.size() << " of " << result.mesh.springs.size() << "\n"
+            << "fragments: " << result.fragments.mass.size() << ", largest "
+            << shortest_decimal(result.fragments.mass.front()) << " kg ("
+            << shortest_decimal(result.fragments.mass.front() / result.total_mass) << " of M_tot)\n"
+            << "final: E_kin = " << shortest_decimal(obs.kinetic.back())
+            << " J, E_el = " << shortest_decimal(obs.elastic.back()) << " J, dv = " << shortest_decimal(obs.dv.back())
+            << ", energy residual = " << shortest_decimal(obs.residual.back()) << " J\n";
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* sub = app.add_subcommand("simulate", "Run the shell DEM of a scene (TOML) into a run file (H5MD + XDMF)");
+  sub->add_option("scene", options->scene, "Scene file (TOML; see data/scenes/)")->required();
+  sub->add_option("-o,--output", options->output, "Run file to write (default: SCENE-NAME.h5)");
+  sub->add_option("--set", options->set, "Override a scene key: KEY=VALUE (repeatable), e.g. load.pressure=2000");
+  sub->add_option("--seed", options->seed, "Seed of the mesh (overrides the scene's seed)");
+  sub->add_option("--threads", options->threads, "OpenMP threads (results do not depend on it)")->capture_default_str();
+  sub->callback([options] { run_simulate(*options); });
+}
+
+}  // namespace shellfrag::app

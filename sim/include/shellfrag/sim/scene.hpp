@@ -1,0 +1,56 @@
+#pragma once
+// A scene: everything a user sets for one simulation, validated (ranges, choices, unknown
+// keys) when read from TOML. Engine state lives elsewhere (shell_model.hpp). Defaults are the
+// paper's Table I values (PRE 71, 016108): R = 1 m, th = 5e-5 m, rho = 1300 kg/m^3,
+// Y = 1e9 Pa, eps_c = 0.03, gamma_d = 0.1 kg/s, N ~ 21000.
+#include <cstdint>
+#include <string>
+
+namespace shellfrag {
+class Config;
+}
+
+namespace shellfrag::sim {
+
+enum class PointProcess { uniform, hard_core };
+enum class Loading { pressure, impact };
+enum class DampingKind { spring, node };
+
+struct Scene {
+  // [mesh]
+  std::int64_t nodes = 21000;
+  double radius = 1.0;  // R [m]
+  PointProcess points = PointProcess::uniform;
+  double min_distance = 0.5;  // hard core: fraction of the mean spacing sqrt(4 pi R^2 / N)
+  // [material]
+  double youngs_modulus = 1e9;    // Y [Pa]
+  double thickness = 5e-5;        // th [m]
+  double density = 1300.0;        // rho [kg/m^3]
+  double breaking_strain = 0.03;  // eps_c
+  // [load]
+  Loading loading = Loading::pressure;
+  double pressure = 0.0;  // P0 [Pa] (pressure scenes)
+  double velocity = 0.0;  // v0 [m/s] radial, outwards (impact scenes; from energy if given)
+  double energy = 0.0;    // E0 = M_tot v0^2 / 2 [J] when given instead of velocity, else 0
+  // [damping]
+  double damping = 0.1;  // gamma_d [kg/s]; 0 = none
+  DampingKind damping_kind = DampingKind::spring;
+  // [time]
+  std::string integrator = "gear";
+  double dt = 0.0;  // [s]; 0 = "auto"
+  bool allow_unstable_dt = false;
+  double max_time = 0.05;    // [s]
+  double quiet_time = 0.01;  // [s]: stop when no spring broke for this long
+  // [output]
+  std::int64_t observe_every = 100;  // steps between observables
+  std::int64_t snapshot_every = 0;   // steps between position snapshots; 0 = none
+  // top level
+  std::uint64_t seed = 1;
+  std::int64_t threads = 1;  // set by --threads, not stored in the scene file
+};
+
+// Reads and validates a scene; calls config.finish() (unknown keys rejected). The caller
+// applies --set and --seed to `config` before. Throws InputError naming key and range.
+Scene read_scene(Config& config);
+
+}  // namespace shellfrag::sim

@@ -1,0 +1,111 @@
+#pragma once
+// The engine state of the shell DEM: node positions, velocities and accelerations in
+// structure-of-arrays form, the springs (sorted by their first node) and the force terms a
+// scene uses. evaluate() computes the accelerations of the current state and breaks every
+// spring whose strain exceeds eps_c (PRE 71, 016108, section "Simulations").
+//
+// Determinism: every loop runs over fixed blocks (kBlock items) whose partial sums are added
+// in block order, and each node gathers its forces in a fixed order, so the result is the
+// same bit for bit with any number of threads.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "shellfrag/sim/force_terms.hpp"
+#include "shellfrag/sim/scene.hpp"
+#include "shellfrag/sim/shell_mesh.hpp"
+
+namespace shellfrag::sim {
+
+// The physical parameters the model needs, in SI units (taken from a Scene).
+struct ModelParameters {
+  double youngs_modulus = 1e9;    // Y [Pa]
+  double thickness = 5e-5;        // th [m]
+  double density = 1300.0;        // rho [kg/m^3]
+  double breaking_strain = 0.03;  // eps_c
+  double pressure = 0.0;          // P0 [Pa]; 0: no pressure term at all
+  double damping = 0.0;           // gamma [kg/s]; 0: no damping term at all
+  DampingKind damping_kind = DampingKind::spring;
+  int threads = 1;
+};
+
+// One broken spring: when, which, and its strain at that moment.
+struct SpringBreak {
+  std::int64_t step = 0;
+  double time = 0.0;  // [s]
+  std::int32_t spring = 0;
+  double strain = 0.0;
+};
+
+class ShellModel {
+ public:
+  static constexpr std::size_t kBlock = 2048;  // items per block of a deterministic reduction
+
+  // Node mass m_i = rho th A_i [kg]; spring stiffness k_ij = Y th w_ij / L_ij [N/m].
+  ShellModel(const ShellMesh& mesh, const ModelParameters& parameters);
+
+  [[nodiscard]] std::size_t node_count() const { return nodes_; }
+  [[nodiscard]] std::size_t spring_count() const { return spring_i.size(); }
+  [[nodiscard]] const ModelParameters& parameters() const { return parameters_; }
+  [[nodiscard]] int threads() const { return parameters_.threads; }
+
+  // State: 3N values each, in three blocks (all x, then all y, then all z) [m, m/s, m/s^2].
+  std::vector<double> position, velocity, acceleration;
+  // Per node [kg] and per spring (i < j; stiffness [N/m], rest length [m], intact 1 / broken 0).
+  std::vector<double> mass, inverse_mass;
+  std::vector<std::int32_t> spring_i, spring_j;
+  std::vector<double> stiffness, rest_length;
+  std::vector<std::uint8_t> intact;
+  std::vector<std::array<std::int32_t, 3>> triangles;
+
+  // The step and time stamped on breaks found by the next evaluate().
+  void set_clock(std::int64_t step, double time) {
+    step_ = step;
+    time_ = time;
+  }
+  // acceleration = F(position, velocity) / m; breaks springs with strain > eps_c (for good).
+  void evaluate();
+
+  // Results of the last evaluate() and the history of breaks.
+  [[nodiscard]] double dissipation_power() const { return dissipation_power_; }  // [W]
+  [[nodiscard]] double pressure_power() const { return pressure_power_; }        // sum F . v [W]
+  [[nodiscard]] const std::vector<SpringBreak>& breaks() const { return breaks_; }
+  [[nodiscard]] double broken_energy() const { return broken_energy_; }  // sum k (L-L0)^2/2 at break [J]
+  [[nodiscard]] std::size_t intact_count() const { return spring_count() - breaks_.size(); }
+
+  // Observables (deterministic reductions).
+  [[nodiscard]] double kinetic_energy() const;                   // sum m |v|^2 / 2 [J]
+  [[nodiscard]] double elastic_energy() const;                   // sum over intact springs k (L-L0)^2 / 2 [J]
+  [[nodiscard]] double volume() const;                           // sum over triangles a.(b x c) / 6 [m^3]
+  [[nodiscard]] std::array<double, 3> momentum() const;          // [kg m/s]
+  [[nodiscard]] std::array<double, 3> angular_momentum() const;  // about 0 [kg m^2/s]
+  [[nodiscard]] double total_mass() const { return total_mass_; }
+
+ private:
+  template <class Dashpot>
+  void spring_pass(const Dashpot& dashpot);
+  void pressure_pass();
+  void gather_pass();
+
+  ModelParameters parameters_;
+  std::size_t nodes_ = 0;
+  double total_mass_ = 0.0;
+  std::int64_t step_ = 0;
+  double time_ = 0.0;
+  // Per-spring forces on node i (three blocks of E), per-triangle force on each of its nodes.
+  std::vector<double> spring_force_, triangle_force_;
+  // Node n gathers +spring_force_ over springs [plus_begin_[n], plus_begin_[n+1]) (n = i) and
+  // -spring_force_ over minus_[minus_begin_[n] ...] (n = j); triangle forces likewise.
+  std::vector<std::int32_t> plus_begin_, minus_begin_, minus_, triangle_begin_, triangle_of_;
+  std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge
+  std::vector<double> block_power_, block_pressure_power_;
+  std::vector<std::vector<SpringBreak>> block_breaks_;
+  std::vector<double> block_broken_energy_;
+  std::vector<SpringBreak> breaks_;
+  double dissipation_power_ = 0.0;
+  double pressure_power_ = 0.0;
+  double broken_energy_ = 0.0;
+};
+
+}  // namespace shellfrag::sim

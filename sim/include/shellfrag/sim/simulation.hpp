@@ -1,0 +1,84 @@
+#pragma once
+// One simulation: scene in, result out (the library entry point behind `shellfrag simulate`).
+//   mesh -> model -> stability check -> initial load -> steps until quiet or max time ->
+//   fragments.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "shellfrag/sim/fragments.hpp"
+#include "shellfrag/sim/scene.hpp"
+#include "shellfrag/sim/shell_mesh.hpp"
+#include "shellfrag/sim/shell_model.hpp"
+#include "shellfrag/sim/stability.hpp"
+
+namespace shellfrag::sim {
+
+// Time series sampled every `observe_every` steps (and at the last step). Energies [J].
+struct Observables {
+  std::vector<std::int64_t> step;
+  std::vector<double> time;              // [s]
+  std::vector<double> kinetic;           // E_kin = sum m v^2 / 2
+  std::vector<double> elastic;           // E_el = sum over intact springs k (L - L0)^2 / 2
+  std::vector<double> pressure_work;     // W = sum over steps of the pressure power sum F . v dt;
+                                         // equals P0 (V - V0) while the surface is intact
+  std::vector<double> dissipated;        // integral of the damping power, sum over steps P dt
+  std::vector<double> broken;            // sum of k (L - L0)^2 / 2 of springs at their break
+  std::vector<double> residual;          // E_kin + E_el + dissipated + broken - W - E_kin(0)
+  std::vector<double> volume;            // V [m^3]
+  std::vector<double> dv;                // (V - V0) / V0
+  std::vector<std::int64_t> intact;      // intact springs
+  std::vector<double> largest_fragment;  // mass of the heaviest fragment [kg]
+};
+
+struct Snapshots {  // positions, only when the scene asks (output.snapshot_every > 0)
+  std::vector<std::int64_t> step;
+  std::vector<double> time;
+  std::vector<double> position;  // frames x N x 3 [m], row-major
+};
+
+struct SimulationResult {
+  ShellMesh mesh;                 // initial mesh (positions at rest)
+  std::vector<double> node_mass;  // [kg]
+  double total_mass = 0.0;        // M_tot [kg]
+  double initial_velocity = 0.0;  // v0 [m/s] (impact)
+  StabilityEstimate stability;
+  double stable_dt = 0.0;  // the largest dt the integrator accepts: kSafety (omega dt)_max / omega
+  double dt = 0.0;         // used [s]
+  std::int64_t steps = 0;
+  double end_time = 0.0;    // [s]
+  std::string stop_reason;  // "quiet" (no break for quiet_time) or "max_time"
+  double wall_seconds = 0.0;
+  Observables observables;
+  Snapshots snapshots;
+  std::vector<SpringBreak> breaks;
+  std::vector<std::uint8_t> intact;    // final, per spring
+  std::vector<double> stiffness;       // per spring [N/m]
+  std::vector<double> final_position;  // N x 3 [m]
+  Fragments fragments;
+};
+
+struct Progress {
+  std::int64_t step = 0;
+  double time = 0.0, max_time = 0.0;  // [s]
+  std::size_t broken = 0;
+  double wall_seconds = 0.0;
+};
+
+// Fraction of the integrator's stability limit below which dt must stay (margin for the
+// power iteration converging from below, dashpot damping and pressure stiffening); "auto"
+// takes half of the allowed maximum.
+inline constexpr double kSafety = 0.9;
+inline constexpr double kAutoFraction = 0.5;
+
+// The mesh of a scene (points by its point process and seed, then CGAL).
+ShellMesh make_mesh(const Scene& scene);
+ModelParameters model_parameters(const Scene& scene);
+
+// Runs the scene. Throws NumericalError before stepping if dt exceeds the stable limit (unless
+// allow_unstable_dt) and when the state becomes non-finite. `progress` (may be empty) is
+// called about once per second of wall time.
+SimulationResult simulate(const Scene& scene, const std::function<void(const Progress&)>& progress = {});
+
+}  // namespace shellfrag::sim

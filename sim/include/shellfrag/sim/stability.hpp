@@ -1,0 +1,28 @@
+#pragma once
+// The stability limit of explicit time stepping on the shell: dt < (omega dt)_max / omega_max
+// with omega_max^2 the largest eigenvalue of M^-1 K (K: stiffness matrix of the springs,
+// linearised at the rest state, K = sum_ij k_ij e_ij e_ij^T blocks).
+#include <cstdint>
+
+namespace shellfrag::sim {
+
+class ShellModel;
+
+struct StabilityEstimate {
+  // Upper bound from x^T K x = sum k (e.(x_i - x_j))^2 <= 2 sum k (|x_i|^2 + |x_j|^2):
+  // omega_max^2 <= max_i 2 sum_j k_ij / m_i (a per-node Gershgorin-type bound) [rad/s].
+  double gershgorin_omega = 0.0;
+  // Rayleigh quotient of a power iteration on M^-1/2 K M^-1/2 (a lower bound converging to
+  // omega_max from below) [rad/s].
+  double power_omega = 0.0;
+  std::int64_t iterations = 0;
+  // 2 / power_omega: the central-difference (Verlet) limit of this mesh [s].
+  [[nodiscard]] double limit_dt() const { return 2.0 / power_omega; }
+};
+
+// Power iteration until the Rayleigh quotient changes by less than `tolerance` (relative)
+// over 10 iterations, at most `max_iterations`. Deterministic (fixed start vector).
+StabilityEstimate estimate_stability(const ShellModel& model, double tolerance = 1e-7,
+                                     std::int64_t max_iterations = 5000);
+
+}  // namespace shellfrag::sim

@@ -1,0 +1,66 @@
+// Gear's predictor-corrector for second-order equations with 5 values (4th order), in the
+// form of Allen & Tildesley, "Computer Simulation of Liquids" (1987), section 3.2 and
+// appendix E: values x, v, a, b = da/dt, c = d2a/dt2 are predicted by their Taylor series,
+// the force is evaluated once at the predicted x and v, and with
+// delta = (a_evaluated - a_predicted) dt^2 / 2 each scaled value r_n = x^(n) dt^n / n!
+// is corrected by alpha_n delta, alpha = (19/120, 3/4, 1, 1/2, 1/12).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "shellfrag/sim/integrator.hpp"
+#include "shellfrag/sim/shell_model.hpp"
+
+namespace shellfrag::sim {
+namespace {
+
+constexpr double kAlpha0 = 19.0 / 120.0, kAlpha1 = 3.0 / 4.0, kAlpha3 = 1.0 / 2.0, kAlpha4 = 1.0 / 12.0;
+
+class GearIntegrator final : public Integrator {
+ public:
+  void start(ShellModel& model, double) override {
+    model.evaluate();
+    a_ = model.acceleration;
+    b_.assign(a_.size(), 0.0);
+    c_.assign(a_.size(), 0.0);
+  }
+  void step(ShellModel& model, double dt) override {
+    const auto count = static_cast<std::int64_t>(model.position.size());
+    double* __restrict x = model.position.data();
+    double* __restrict v = model.velocity.data();
+    double* __restrict a = a_.data();
+    double* __restrict b = b_.data();
+    double* __restrict c = c_.data();
+    const double dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0, dt4 = dt * dt * dt * dt / 24.0;
+    const double dtb = dt * dt / 2.0, dtc = dt * dt * dt / 6.0, dtc2 = dt * dt / 2.0;
+#pragma omp parallel for num_threads(model.threads()) schedule(static)
+    for (std::int64_t k = 0; k < count; ++k) {  // predictor
+      x[k] += dt * v[k] + dt2 * a[k] + dt3 * b[k] + dt4 * c[k];
+      v[k] += dt * a[k] + dtb * b[k] + dtc * c[k];
+      a[k] += dt * b[k] + dtc2 * c[k];
+      b[k] += dt * c[k];
+    }
+    model.evaluate();
+    const double* __restrict evaluated = model.acceleration.data();
+    const double cx = kAlpha0 * dt * dt / 2.0, cv = kAlpha1 * dt / 2.0, cb = kAlpha3 * 3.0 / dt,
+                 cc = kAlpha4 * 12.0 / (dt * dt);
+#pragma omp parallel for num_threads(model.threads()) schedule(static)
+    for (std::int64_t k = 0; k < count; ++k) {  // corrector
+      const double delta = evaluated[k] - a[k];
+      x[k] += cx * delta;
+      v[k] += cv * delta;
+      a[k] = evaluated[k];  // alpha_2 = 1
+      b[k] += cb * delta;
+      c[k] += cc * delta;
+    }
+  }
+
+ private:
+  std::vector<double> a_, b_, c_;  // corrected a, b, c per coordinate (3N)
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_gear_integrator() { return std::make_unique<GearIntegrator>(); }
+
+}  // namespace shellfrag::sim

@@ -1,0 +1,74 @@
+#include "shellfrag/sim/scene.hpp"
+
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "shellfrag/core/config.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/sim/integrator.hpp"
+
+namespace shellfrag::sim {
+
+Scene read_scene(Config& config) {
+  Scene s;
+  const auto positive = NumberRange::positive();
+  s.seed = static_cast<std::uint64_t>(config.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+
+  s.nodes = config.integer("mesh.nodes", s.nodes, 8, 50'000'000);
+  s.radius = config.number("mesh.radius", s.radius, positive);
+  const std::array<std::string, 2> processes{"uniform", "hard_core"};
+  s.points =
+      config.choice("mesh.points", "uniform", processes) == "uniform" ? PointProcess::uniform : PointProcess::hard_core;
+  if (s.points == PointProcess::hard_core) {
+    s.min_distance = config.number("mesh.min_distance", s.min_distance, {0.0, 0.8, true, false});
+  }
+
+  s.youngs_modulus = config.number("material.youngs_modulus", s.youngs_modulus, positive);
+  s.thickness = config.number("material.thickness", s.thickness, positive);
+  s.density = config.number("material.density", s.density, positive);
+  s.breaking_strain = config.number("material.breaking_strain", s.breaking_strain, positive);
+
+  const std::array<std::string, 2> loadings{"pressure", "impact"};
+  s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;
+  if (s.loading == Loading::pressure) {
+    s.pressure = config.required_number("load.pressure", NumberRange::non_negative());
+  } else if (config.contains("load.energy")) {
+    s.energy = config.required_number("load.energy", NumberRange::non_negative());
+    if (config.contains("load.velocity")) {
+      throw InputError(config.source() + ": load.velocity and load.energy both given; give one");
+    }
+  } else {
+    s.velocity = config.required_number("load.velocity", NumberRange::any());
+  }
+
+  s.damping = config.number("damping.gamma", s.damping, NumberRange::non_negative());
+  if (s.damping > 0.0) {
+    const std::array<std::string, 2> kinds{"spring", "node"};
+    s.damping_kind =
+        config.choice("damping.kind", "spring", kinds) == "spring" ? DampingKind::spring : DampingKind::node;
+  }
+
+  std::vector<std::string> names;
+  for (const auto& entry : integrator_table) names.emplace_back(entry.name);
+  s.integrator = config.choice("time.integrator", s.integrator, names);
+  if (config.is_text("time.dt")) {
+    const std::array<std::string, 1> automatic{"auto"};
+    config.choice("time.dt", "auto", automatic);
+    s.dt = 0.0;
+  } else {
+    s.dt = config.contains("time.dt") ? config.required_number("time.dt", positive) : 0.0;
+    if (!config.contains("time.dt")) config.choice("time.dt", "auto", std::array<std::string, 1>{"auto"});
+  }
+  s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
+  s.max_time = config.number("time.max_time", s.max_time, positive);
+  s.quiet_time = config.number("time.quiet_time", s.quiet_time, positive);
+
+  s.observe_every = config.integer("output.observe_every", s.observe_every, 1, 1'000'000'000);
+  s.snapshot_every = config.integer("output.snapshot_every", s.snapshot_every, 0, 1'000'000'000);
+  config.finish();
+  return s;
+}
+
+}  // namespace shellfrag::sim

@@ -1,0 +1,313 @@
+#include "shellfrag/sim/shell_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shellfrag::sim {
+namespace {
+
+constexpr std::size_t kBlock = ShellModel::kBlock;
+
+std::int64_t block_count(std::size_t count) { return static_cast<std::int64_t>((count + kBlock - 1) / kBlock); }
+
+// Sum of term(n), n in [0, count), over fixed blocks added in block order: the same bits
+// with any number of threads.
+template <class Term>
+double blocked_sum(std::size_t count, int threads, Term term) {
+  const std::int64_t blocks = block_count(count);
+  std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t end = std::min(count, static_cast<std::size_t>(b + 1) * kBlock);
+    double sum = 0.0;
+    for (std::size_t n = static_cast<std::size_t>(b) * kBlock; n < end; ++n) sum += term(n);
+    partial[static_cast<std::size_t>(b)] = sum;
+  }
+  double total = 0.0;
+  for (const double p : partial) total += p;
+  return total;
+}
+
+// CSR lists: for each node the items (in ascending order) whose `node_of(item, c)` is it.
+void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of, std::vector<std::int32_t>& begin,
+               std::vector<std::int32_t>& list) {
+  begin.assign(nodes + 1, 0);
+  for (std::size_t t = 0; t < items; ++t) {
+    for (int c = 0; c < per_item; ++c) ++begin[static_cast<std::size_t>(node_of(t, c)) + 1];
+  }
+  for (std::size_t n = 0; n < nodes; ++n) begin[n + 1] += begin[n];
+  list.assign(static_cast<std::size_t>(begin[nodes]), 0);
+  std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t t = 0; t < items; ++t) {
+    for (int c = 0; c < per_item; ++c)
+      list[static_cast<std::size_t>(fill[node_of(t, c)]++)] = static_cast<std::int32_t>(t);
+  }
+}
+
+}  // namespace
+
+ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
+    : parameters_(parameters), nodes_(mesh.positions.size()) {
+  const std::size_t n = nodes_;
+  const std::size_t e = mesh.springs.size();
+  position.resize(3 * n);
+  velocity.assign(3 * n, 0.0);
+  acceleration.assign(3 * n, 0.0);
+  mass.resize(n);
+  inverse_mass.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) position[d * n + i] = mesh.positions[i][d];
+    mass[i] = parameters.density * parameters.thickness * mesh.node_area[i];
+    inverse_mass[i] = 1.0 / mass[i];
+    total_mass_ += mass[i];
+  }
+  spring_i.resize(e);
+  spring_j.resize(e);
+  stiffness.resize(e);
+  rest_length = mesh.rest_length;
+  intact.assign(e, 1);
+  for (std::size_t s = 0; s < e; ++s) {
+    spring_i[s] = mesh.springs[s][0];
+    spring_j[s] = mesh.springs[s][1];
+    stiffness[s] = parameters.youngs_modulus * parameters.thickness * mesh.dual_length[s] / mesh.rest_length[s];
+  }
+  triangles = mesh.triangles;
+  spring_force_.assign(3 * e, 0.0);
+  // Springs are sorted by i: node n's "plus" springs are one contiguous range.
+  plus_begin_.assign(n + 1, 0);
+  for (std::size_t s = 0; s < e; ++s) ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
+  for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
+  build_csr(
+      n, e, 1, [&](std::size_t s, int) { return spring_j[s]; }, minus_begin_, minus_);
+  if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
+    triangle_force_.assign(3 * triangles.size(), 0.0);
+    build_csr(
+        n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
+    // The three springs along each triangle's edges (springs of node a: one sorted range).
+    triangle_springs_.resize(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      for (int c = 0; c < 3; ++c) {
+        const auto [a, b] = std::minmax(triangles[t][c], triangles[t][(c + 1) % 3]);
+        const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a)];
+        const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a) + 1];
+        triangle_springs_[t][c] = static_cast<std::int32_t>(std::lower_bound(first, last, b) - spring_j.begin());
+      }
+    }
+    block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
+  }
+  const auto blocks = static_cast<std::size_t>(block_count(e));
+  block_power_.assign(blocks, 0.0);
+  block_broken_energy_.assign(blocks, 0.0);
+  block_breaks_.resize(blocks);
+  for (auto& b : block_breaks_) b.reserve(16);
+}
+
+template <class Dashpot>
+void ShellModel::spring_pass(const Dashpot& dashpot) {
+  const std::size_t n = nodes_;
+  const std::size_t e = spring_count();
+  const double* __restrict x = position.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict f = spring_force_.data();
+  const double eps_c = parameters_.breaking_strain;
+  const std::int64_t blocks = block_count(e);
+#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
+    const std::size_t end = std::min(e, begin + kBlock);
+    double power = 0.0;
+    for (std::size_t s = begin; s < end; ++s) {
+      const std::size_t i = static_cast<std::size_t>(spring_i[s]);
+      const std::size_t j = static_cast<std::size_t>(spring_j[s]);
+      const double dx = x[j] - x[i], dy = x[n + j] - x[n + i], dz = x[2 * n + j] - x[2 * n + i];
+      const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double rest = rest_length[s];
+      if (intact[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
+        intact[s] = 0;  // removed for good (paper: "the spring breaks")
+        const auto u = static_cast<std::size_t>(b);
+        block_breaks_[u].push_back({step_, time_, static_cast<std::int32_t>(s), (length - rest) / rest});
+        block_broken_energy_[u] += LinearSpring::energy(stiffness[s], rest, length);
+      }
+      const double alive = intact[s];
+      const double inv_length = 1.0 / length;
+      double tension = LinearSpring::tension(stiffness[s], rest, length);
+      if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
+        const double rate =
+            ((v[j] - v[i]) * dx + (v[n + j] - v[n + i]) * dy + (v[2 * n + j] - v[2 * n + i]) * dz) * inv_length;
+        tension += dashpot.tension(rate);
+        power += alive * dashpot.power(rate);
+      }
+      const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
+      f[s] = scale * dx;
+      f[e + s] = scale * dy;
+      f[2 * e + s] = scale * dz;
+    }
+    block_power_[static_cast<std::size_t>(b)] = power;
+  }
+}
+
+void ShellModel::pressure_pass() {
+  const std::size_t n = nodes_;
+  const std::size_t nt = triangles.size();
+  const double* __restrict x = position.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict f = triangle_force_.data();
+  const TrianglePressure term{parameters_.pressure};
+  const std::int64_t blocks = block_count(nt);
+#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    double power = 0.0;
+    const std::size_t end = std::min(nt, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t t = static_cast<std::size_t>(b) * kBlock; t < end; ++t) {
+      const auto [ia, ib, ic] = triangles[t];
+      const auto a = static_cast<std::size_t>(ia), bb = static_cast<std::size_t>(ib), c = static_cast<std::size_t>(ic);
+      // Gas pushes on the intact surface only: a triangle with a broken edge lies over a crack.
+      const auto& edge = triangle_springs_[t];
+      const double on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
+                        intact[static_cast<std::size_t>(edge[2])];
+      const std::array<double, 3> ab{x[bb] - x[a], x[n + bb] - x[n + a], x[2 * n + bb] - x[2 * n + a]};
+      const std::array<double, 3> ac{x[c] - x[a], x[n + c] - x[n + a], x[2 * n + c] - x[2 * n + a]};
+      const auto force = term.force_per_node(ab, ac);
+      for (std::size_t d = 0; d < 3; ++d) {
+        f[d * nt + t] = on * force[d];
+        power += on * force[d] * (v[d * n + a] + v[d * n + bb] + v[d * n + c]);
+      }
+    }
+    block_pressure_power_[static_cast<std::size_t>(b)] = power;
+  }
+}
+
+void ShellModel::gather_pass() {
+  const std::size_t n = nodes_;
+  const std::size_t e = spring_count();
+  const std::size_t nt = triangles.size();
+  const double* __restrict fs = spring_force_.data();
+  const double* __restrict ft = triangle_force_.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict a = acceleration.data();
+  const bool pressure = !triangle_force_.empty();
+  const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
+  const NodeDamping damping{parameters_.damping};
+#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    for (auto s = static_cast<std::size_t>(plus_begin_[i]); s < static_cast<std::size_t>(plus_begin_[i + 1]); ++s) {
+      fx += fs[s];
+      fy += fs[e + s];
+      fz += fs[2 * e + s];
+    }
+    for (auto k = static_cast<std::size_t>(minus_begin_[i]); k < static_cast<std::size_t>(minus_begin_[i + 1]); ++k) {
+      const auto s = static_cast<std::size_t>(minus_[k]);
+      fx -= fs[s];
+      fy -= fs[e + s];
+      fz -= fs[2 * e + s];
+    }
+    if (pressure) {
+      for (auto k = static_cast<std::size_t>(triangle_begin_[i]); k < static_cast<std::size_t>(triangle_begin_[i + 1]);
+           ++k) {
+        const auto t = static_cast<std::size_t>(triangle_of_[k]);
+        fx += ft[t];
+        fy += ft[nt + t];
+        fz += ft[2 * nt + t];
+      }
+    }
+    if (node_damping) {
+      fx += damping.force(v[i]);
+      fy += damping.force(v[n + i]);
+      fz += damping.force(v[2 * n + i]);
+    }
+    const double inv_m = inverse_mass[i];
+    a[i] = fx * inv_m;
+    a[n + i] = fy * inv_m;
+    a[2 * n + i] = fz * inv_m;
+  }
+}
+
+void ShellModel::evaluate() {
+  const bool dashpot = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::spring;
+  if (dashpot) {
+    spring_pass(SpringDashpot{parameters_.damping});
+  } else {
+    spring_pass(NoDashpot{});
+  }
+  pressure_power_ = 0.0;
+  if (!triangle_force_.empty()) {
+    pressure_pass();
+    for (const double p : block_pressure_power_) pressure_power_ += p;
+  }
+  gather_pass();
+  // Merge in block order: breaks sorted by spring within a step, independent of threads.
+  double power = 0.0;
+  for (std::size_t b = 0; b < block_power_.size(); ++b) {
+    power += block_power_[b];
+    if (!block_breaks_[b].empty()) {
+      breaks_.insert(breaks_.end(), block_breaks_[b].begin(), block_breaks_[b].end());
+      block_breaks_[b].clear();
+      broken_energy_ += block_broken_energy_[b];
+      block_broken_energy_[b] = 0.0;
+    }
+  }
+  if (parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node) {
+    const double gamma = parameters_.damping;
+    const std::size_t n = nodes_;
+    power += blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+      const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
+      return gamma * (vx * vx + vy * vy + vz * vz);
+    });
+  }
+  dissipation_power_ = power;
+}
+
+double ShellModel::kinetic_energy() const {
+  const std::size_t n = nodes_;
+  return blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+    const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
+    return 0.5 * mass[i] * (vx * vx + vy * vy + vz * vz);
+  });
+}
+
+double ShellModel::elastic_energy() const {
+  const std::size_t n = nodes_;
+  return blocked_sum(spring_count(), parameters_.threads, [&](std::size_t s) {
+    if (intact[s] == 0) return 0.0;
+    const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
+    const double dx = position[j] - position[i], dy = position[n + j] - position[n + i],
+                 dz = position[2 * n + j] - position[2 * n + i];
+    return LinearSpring::energy(stiffness[s], rest_length[s], std::sqrt(dx * dx + dy * dy + dz * dz));
+  });
+}
+
+double ShellModel::volume() const {
+  const std::size_t n = nodes_;
+  return blocked_sum(triangles.size(), parameters_.threads, [&](std::size_t t) {
+    const auto& [a, b, c] = triangles[t];
+    const double ax = position[a], ay = position[n + a], az = position[2 * n + a];
+    const double bx = position[b], by = position[n + b], bz = position[2 * n + b];
+    const double cx = position[c], cy = position[n + c], cz = position[2 * n + c];
+    return (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)) / 6.0;
+  });
+}
+
+std::array<double, 3> ShellModel::momentum() const {
+  const std::size_t n = nodes_;
+  std::array<double, 3> p{};
+  for (int d = 0; d < 3; ++d) {
+    p[d] = blocked_sum(n, parameters_.threads, [&](std::size_t i) { return mass[i] * velocity[d * n + i]; });
+  }
+  return p;
+}
+
+std::array<double, 3> ShellModel::angular_momentum() const {
+  const std::size_t n = nodes_;
+  std::array<double, 3> l{};
+  for (int d = 0; d < 3; ++d) {
+    const std::size_t d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    l[d] = blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+      return mass[i] * (position[d1 * n + i] * velocity[d2 * n + i] - position[d2 * n + i] * velocity[d1 * n + i]);
+    });
+  }
+  return l;
+}
+
+}  // namespace shellfrag::sim

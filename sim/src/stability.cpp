@@ -1,0 +1,67 @@
+#include "shellfrag/sim/stability.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "shellfrag/sim/shell_model.hpp"
+
+namespace shellfrag::sim {
+
+StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, std::int64_t max_iterations) {
+  const auto n = static_cast<Eigen::Index>(model.node_count());
+  const std::size_t e = model.spring_count();
+  const std::size_t un = model.node_count();
+  StabilityEstimate result;
+  // Unit spring directions at rest, and the Gershgorin bound.
+  Eigen::Matrix3Xd direction(3, static_cast<Eigen::Index>(e));
+  std::vector<double> stiffness_sum(un, 0.0);
+  for (std::size_t s = 0; s < e; ++s) {
+    const auto i = static_cast<std::size_t>(model.spring_i[s]), j = static_cast<std::size_t>(model.spring_j[s]);
+    Eigen::Vector3d d(model.position[j] - model.position[i], model.position[un + j] - model.position[un + i],
+                      model.position[2 * un + j] - model.position[2 * un + i]);
+    direction.col(static_cast<Eigen::Index>(s)) = d.normalized();
+    stiffness_sum[i] += model.stiffness[s];
+    stiffness_sum[j] += model.stiffness[s];
+  }
+  double bound = 0.0;
+  for (std::size_t i = 0; i < un; ++i) bound = std::max(bound, 2.0 * stiffness_sum[i] / model.mass[i]);
+  result.gershgorin_omega = std::sqrt(bound);
+
+  // Power iteration on S = M^-1/2 K M^-1/2 (symmetric, same eigenvalues as M^-1 K).
+  Eigen::VectorXd inv_sqrt_mass(n);
+  for (Eigen::Index i = 0; i < n; ++i) inv_sqrt_mass[i] = 1.0 / std::sqrt(model.mass[static_cast<std::size_t>(i)]);
+  Eigen::Matrix3Xd x(3, n), y(3, n);
+  std::mt19937_64 engine(20050116);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) x(d, i) = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+  }
+  x /= x.norm();
+  double lambda = 0.0, lambda_before = 0.0;
+  for (std::int64_t it = 1; it <= max_iterations; ++it) {
+    y.setZero();
+    for (std::size_t s = 0; s < e; ++s) {
+      const auto i = model.spring_i[s], j = model.spring_j[s];
+      const Eigen::Vector3d u = direction.col(static_cast<Eigen::Index>(s));
+      const double stretch = u.dot(x.col(j) * inv_sqrt_mass[j] - x.col(i) * inv_sqrt_mass[i]);
+      const Eigen::Vector3d f = model.stiffness[s] * stretch * u;
+      y.col(i) += f * inv_sqrt_mass[i];
+      y.col(j) -= f * inv_sqrt_mass[j];
+    }
+    y = -y;                            // S x = M^-1/2 K M^-1/2 x; the loop built -K
+    lambda = x.cwiseProduct(y).sum();  // Rayleigh quotient (|x| = 1)
+    result.iterations = it;
+    if (it % 10 == 0) {
+      if (std::abs(lambda - lambda_before) <= tolerance * lambda) break;
+      lambda_before = lambda;
+    }
+    const double norm = y.norm();
+    if (!(norm > 0.0)) break;
+    x = y / norm;
+  }
+  result.power_omega = std::sqrt(std::max(lambda, 0.0));
+  return result;
+}
+
+}  // namespace shellfrag::sim
