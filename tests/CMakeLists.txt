@@ -22,12 +22,16 @@ shellfrag_test(compare_tests
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
 target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
-shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
+shellfrag_test(sim_tests
+  SOURCES sim/sphere_points_test.cpp sim/shell_mesh_test.cpp sim/shell_model_test.cpp sim/simulation_test.cpp
+          sim/scene_test.cpp
+  LIBS shellfrag_sim)
 shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_imaging)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
   SOURCES
     cli/cli_test.cpp
+    cli/simulate_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -47,7 +47,9 @@ void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of,
 }  // namespace
 
 ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
-    : parameters_(parameters), nodes_(mesh.positions.size()) {
+    : parameters_(parameters),
+      nodes_(mesh.positions.size()),
+      team_(static_cast<std::int64_t>(nodes_) >= parameters.parallel_min_nodes ? std::max(1, parameters.threads) : 1) {
   const std::size_t n = nodes_;
   const std::size_t e = mesh.springs.size();
   position.resize(3 * n);
@@ -111,7 +113,7 @@ void ShellModel::spring_pass(const Dashpot& dashpot) {
   double* __restrict f = spring_force_.data();
   const double eps_c = parameters_.breaking_strain;
   const std::int64_t blocks = block_count(e);
-#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+#pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
     const std::size_t end = std::min(e, begin + kBlock);
@@ -154,7 +156,7 @@ void ShellModel::pressure_pass() {
   double* __restrict f = triangle_force_.data();
   const TrianglePressure term{parameters_.pressure};
   const std::int64_t blocks = block_count(nt);
-#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+#pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
     double power = 0.0;
     const std::size_t end = std::min(nt, static_cast<std::size_t>(b + 1) * kBlock);
@@ -188,7 +190,7 @@ void ShellModel::gather_pass() {
   const bool pressure = !triangle_force_.empty();
   const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
   const NodeDamping damping{parameters_.damping};
-#pragma omp parallel for num_threads(parameters_.threads) schedule(static)
+#pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double fx = 0.0, fy = 0.0, fz = 0.0;
@@ -251,7 +253,7 @@ void ShellModel::evaluate() {
   if (parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node) {
     const double gamma = parameters_.damping;
     const std::size_t n = nodes_;
-    power += blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+    power += blocked_sum(n, team_, [&](std::size_t i) {
       const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
       return gamma * (vx * vx + vy * vy + vz * vz);
     });
@@ -261,7 +263,7 @@ void ShellModel::evaluate() {
 
 double ShellModel::kinetic_energy() const {
   const std::size_t n = nodes_;
-  return blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+  return blocked_sum(n, team_, [&](std::size_t i) {
     const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
     return 0.5 * mass[i] * (vx * vx + vy * vy + vz * vz);
   });
@@ -269,7 +271,7 @@ double ShellModel::kinetic_energy() const {
 
 double ShellModel::elastic_energy() const {
   const std::size_t n = nodes_;
-  return blocked_sum(spring_count(), parameters_.threads, [&](std::size_t s) {
+  return blocked_sum(spring_count(), team_, [&](std::size_t s) {
     if (intact[s] == 0) return 0.0;
     const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
     const double dx = position[j] - position[i], dy = position[n + j] - position[n + i],
@@ -280,7 +282,7 @@ double ShellModel::elastic_energy() const {
 
 double ShellModel::volume() const {
   const std::size_t n = nodes_;
-  return blocked_sum(triangles.size(), parameters_.threads, [&](std::size_t t) {
+  return blocked_sum(triangles.size(), team_, [&](std::size_t t) {
     const auto& [a, b, c] = triangles[t];
     const double ax = position[a], ay = position[n + a], az = position[2 * n + a];
     const double bx = position[b], by = position[n + b], bz = position[2 * n + b];
@@ -293,7 +295,7 @@ std::array<double, 3> ShellModel::momentum() const {
   const std::size_t n = nodes_;
   std::array<double, 3> p{};
   for (int d = 0; d < 3; ++d) {
-    p[d] = blocked_sum(n, parameters_.threads, [&](std::size_t i) { return mass[i] * velocity[d * n + i]; });
+    p[d] = blocked_sum(n, team_, [&](std::size_t i) { return mass[i] * velocity[d * n + i]; });
   }
   return p;
 }
@@ -303,7 +305,7 @@ std::array<double, 3> ShellModel::angular_momentum() const {
   std::array<double, 3> l{};
   for (int d = 0; d < 3; ++d) {
     const std::size_t d1 = (d + 1) % 3, d2 = (d + 2) % 3;
-    l[d] = blocked_sum(n, parameters_.threads, [&](std::size_t i) {
+    l[d] = blocked_sum(n, team_, [&](std::size_t i) {
       return mass[i] * (position[d1 * n + i] * velocity[d2 * n + i] - position[d2 * n + i] * velocity[d1 * n + i]);
     });
   }

@@ -31,6 +31,7 @@ ModelParameters model_parameters(const Scene& scene) {
   p.damping = scene.damping;
   p.damping_kind = scene.damping_kind;
   p.threads = static_cast<int>(scene.threads);
+  p.parallel_min_nodes = scene.parallel_min_nodes;
   return p;
 }
 

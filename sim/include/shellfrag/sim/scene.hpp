@@ -46,7 +46,8 @@ struct Scene {
   std::int64_t snapshot_every = 0;   // steps between position snapshots; 0 = none
   // top level
   std::uint64_t seed = 1;
-  std::int64_t threads = 1;  // set by --threads, not stored in the scene file
+  std::int64_t threads = 1;                // set by --threads, not stored in the scene file
+  std::int64_t parallel_min_nodes = 5000;  // not in the scene file (see ModelParameters)
 };
 
 // Reads and validates a scene; calls config.finish() (unknown keys rejected). The caller

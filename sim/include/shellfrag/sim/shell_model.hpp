@@ -28,6 +28,9 @@ struct ModelParameters {
   double damping = 0.0;           // gamma [kg/s]; 0: no damping term at all
   DampingKind damping_kind = DampingKind::spring;
   int threads = 1;
+  // Below this many nodes everything runs on one thread: a step is then too short for the
+  // fork/join of a thread team to pay (results are the same either way).
+  std::int64_t parallel_min_nodes = 5000;
 };
 
 // One broken spring: when, which, and its strain at that moment.
@@ -48,7 +51,7 @@ class ShellModel {
   [[nodiscard]] std::size_t node_count() const { return nodes_; }
   [[nodiscard]] std::size_t spring_count() const { return spring_i.size(); }
   [[nodiscard]] const ModelParameters& parameters() const { return parameters_; }
-  [[nodiscard]] int threads() const { return parameters_.threads; }
+  [[nodiscard]] int threads() const { return team_; }  // threads the loops use
 
   // State: 3N values each, in three blocks (all x, then all y, then all z) [m, m/s, m/s^2].
   std::vector<double> position, velocity, acceleration;
@@ -90,6 +93,7 @@ class ShellModel {
 
   ModelParameters parameters_;
   std::size_t nodes_ = 0;
+  int team_ = 1;
   double total_mass_ = 0.0;
   std::int64_t step_ = 0;
   double time_ = 0.0;

@@ -1,0 +1,98 @@
+// End-to-end runs of `shellfrag simulate` on the small bundled scenes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <string>
+
+#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/compare/mass_sample_io.hpp"
+#include "support/run_shellfrag.hpp"
+#include "support/temp_dir.hpp"
+
+namespace shellfrag {
+namespace {
+
+using testing::contains;
+using testing::q;
+using testing::Result;
+using testing::shellfrag;
+
+std::string scene(const std::string& name) { return std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/" + name; }
+
+void check_run_file(const std::filesystem::path& path, const std::string& kind) {
+  const h5::File file = h5::File::open_read(path);
+  EXPECT_EQ(file.open_group("h5md").int64_attribute_values("version"), (std::vector<std::int64_t>{1, 1}));
+  EXPECT_TRUE(file.has("h5md/creator"));
+  const auto mass = file.read_doubles("particles/shell/mass");
+  EXPECT_EQ(mass.size(), 2000u);
+  EXPECT_EQ(file.shape("particles/shell/initial_position"), (std::vector<std::uint64_t>{2000, 3}));
+  EXPECT_EQ(file.shape("connectivity/springs"), (std::vector<std::uint64_t>{5994, 2}));
+  EXPECT_EQ(file.shape("connectivity/triangles"), (std::vector<std::uint64_t>{3996, 3}));
+  EXPECT_FALSE(file.has("particles/shell/position"));  // no snapshots asked for
+  for (const char* name :
+       {"kinetic_energy", "elastic_energy", "pressure_work", "dissipated_energy", "broken_spring_energy",
+        "energy_residual", "volume", "relative_volume_change", "intact_springs", "largest_fragment_mass"}) {
+    EXPECT_TRUE(file.has(std::string("observables/") + name + "/value")) << name;
+  }
+  const auto parameters = file.open_group("parameters");
+  EXPECT_TRUE(contains(*parameters.string_attribute("scene"), "kind = '" + kind + "'"));
+  EXPECT_EQ(parameters.number_attribute("seed"), 2005.0);
+  EXPECT_GT(*parameters.open_group("stability").number_attribute("omega_max_power_iteration"), 0.0);
+  const auto run = file.open_group("run");
+  EXPECT_GT(*run.number_attribute("steps"), 100.0);
+  EXPECT_GT(*run.number_attribute("steps_per_second"), 0.0);
+  EXPECT_TRUE(run.string_attribute("stop_reason").has_value());
+  const auto breaks = file.read_int64("breaks/spring");
+  EXPECT_GT(breaks.size(), 1000u);
+  // The fragment-mass sample, read by compare's reader: kg, sums to M_tot.
+  const SampleFile sample = read_mass_sample(path.string());
+  EXPECT_EQ(sample.sample.unit, "kg");
+  const double sum = std::accumulate(sample.sample.masses.begin(), sample.sample.masses.end(), 0.0);
+  const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+  EXPECT_NEAR(sum, total, 1e-12);
+  EXPECT_NEAR(sample.sample.total_mass, total, 1e-12);
+  EXPECT_DOUBLE_EQ(sample.sample.resolution_limit, *std::min_element(mass.begin(), mass.end()));
+  EXPECT_GT(sample.sample.masses.size(), 20u);
+}
+
+TEST(SimulateCli, SmallImpactSceneEndToEnd) {
+  testing::TempDir dir;
+  const auto out = dir / "impact.h5";
+  const Result r = shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "fragments: ")) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no progress line when stderr is not a terminal
+  check_run_file(out, "impact");
+  const std::string xdmf = testing::read_file(dir / "impact.xdmf");
+  EXPECT_TRUE(contains(xdmf, "impact.h5:/connectivity/triangle_fragment")) << xdmf;
+}
+
+TEST(SimulateCli, SmallPressureSceneEndToEndWithSetAndSeed) {
+  testing::TempDir dir;
+  const auto out = dir / "p.h5";
+  const Result r = shellfrag("simulate " + q(scene("pressure-small.toml")) + " -o " + q(out) +
+                             " --set time.max_time=0.006 --seed 2005 --threads 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  check_run_file(out, "pressure");
+  const h5::File file = h5::File::open_read(out);
+  EXPECT_TRUE(contains(*file.open_group("parameters").string_attribute("scene"), "max_time = 0.006"));
+}
+
+TEST(SimulateCli, BadInputIsRefusedAndNothingIsWritten) {
+  testing::TempDir dir;
+  const auto out = dir / "x.h5";
+  Result r = shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(out) + " --set time.dt=1e-3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "exceeds the stable limit")) << r.err;
+  r = shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(out) + " --set mesh.nodez=5");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "did you mean 'mesh.nodes'")) << r.err;
+  r = shellfrag("simulate " + q(dir / "missing.toml") + " -o " + q(out));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << "something was written";
+}
+
+}  // namespace
+}  // namespace shellfrag

@@ -1,0 +1,159 @@
+// Forces of the shell model on tiny hand-made systems, against hand-computed values.
+#include "shellfrag/sim/shell_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "shellfrag/sim/fragments.hpp"
+#include "shellfrag/sim/sphere_points.hpp"
+
+namespace shellfrag::sim {
+namespace {
+
+// Two nodes 2 m apart along x, one spring with w = 0.5 m: k = Y th w / L = 1e9 * 1e-3 * 0.25.
+ShellMesh two_nodes() {
+  ShellMesh m;
+  m.radius = 1.0;
+  m.positions = {{-1, 0, 0}, {1, 0, 0}};
+  m.springs = {{0, 1}};
+  m.node_area = {2.0, 3.0};
+  m.rest_length = {2.0};
+  m.dual_length = {0.5};
+  return m;
+}
+
+ModelParameters parameters() {
+  ModelParameters p;
+  p.youngs_modulus = 1e9;
+  p.thickness = 1e-3;
+  p.density = 1000.0;
+  p.breaking_strain = 0.03;
+  return p;
+}
+
+TEST(ShellModel, TwoNodesSpringForceAndEnergy) {
+  ShellModel model(two_nodes(), parameters());
+  EXPECT_DOUBLE_EQ(model.mass[0], 1000.0 * 1e-3 * 2.0);
+  EXPECT_DOUBLE_EQ(model.stiffness[0], 1e9 * 1e-3 * 0.5 / 2.0);
+  // Stretch by 1% along x (below eps_c): tension k * 0.02 m pulls both nodes together.
+  model.position[1] = 1.02;
+  model.evaluate();
+  const double tension = 2.5e5 * 0.02;
+  EXPECT_NEAR(model.acceleration[0], tension / 2.0, 1e-9);   // node 0 pulled to +x
+  EXPECT_NEAR(model.acceleration[1], -tension / 3.0, 1e-9);  // node 1 pulled to -x
+  EXPECT_NEAR(model.elastic_energy(), 0.5 * 2.5e5 * 0.02 * 0.02, 1e-9);
+  EXPECT_TRUE(model.breaks().empty());
+}
+
+TEST(ShellModel, SpringBreaksAboveTheCriticalStrainForGood) {
+  ShellModel model(two_nodes(), parameters());
+  model.position[1] = 1.0 + 2.0 * 0.031;  // strain 0.031 > 0.03
+  model.set_clock(7, 0.5);
+  model.evaluate();
+  ASSERT_EQ(model.breaks().size(), 1u);
+  EXPECT_EQ(model.breaks()[0].step, 7);
+  EXPECT_DOUBLE_EQ(model.breaks()[0].time, 0.5);
+  EXPECT_NEAR(model.breaks()[0].strain, 0.031, 1e-12);
+  EXPECT_NEAR(model.broken_energy(), 0.5 * 2.5e5 * 0.062 * 0.062, 1e-9);
+  EXPECT_EQ(model.acceleration[0], 0.0);
+  model.position[1] = 1.0;  // back to rest: still broken
+  model.evaluate();
+  EXPECT_EQ(model.intact_count(), 0u);
+  EXPECT_EQ(model.breaks().size(), 1u);
+}
+
+TEST(ShellModel, SpringDashpotOpposesElongationRate) {
+  auto p = parameters();
+  p.damping = 0.5;
+  ShellModel model(two_nodes(), p);
+  model.velocity[1] = 3.0;  // spring lengthening at 3 m/s, at rest length
+  model.evaluate();
+  EXPECT_NEAR(model.acceleration[0], 0.5 * 3.0 / 2.0, 1e-12);
+  EXPECT_NEAR(model.acceleration[1], -0.5 * 3.0 / 3.0, 1e-12);
+  EXPECT_NEAR(model.dissipation_power(), 0.5 * 9.0, 1e-12);
+  model.velocity[1] = 0.0;  // rigid translation along y: no damping of free flight
+  model.velocity[2] = model.velocity[3] = 4.0;
+  model.evaluate();
+  EXPECT_EQ(model.dissipation_power(), 0.0);
+}
+
+TEST(ShellModel, NodeDampingOpposesVelocity) {
+  auto p = parameters();
+  p.damping = 0.5;
+  p.damping_kind = DampingKind::node;
+  ShellModel model(two_nodes(), p);
+  model.velocity[2] = 4.0;  // node 0 along y
+  model.evaluate();
+  EXPECT_NEAR(model.acceleration[2], -0.5 * 4.0 / 2.0, 1e-12);
+  EXPECT_NEAR(model.dissipation_power(), 0.5 * 16.0, 1e-12);
+}
+
+// One triangle in the plane z = 0 with legs 3 and 4 along x and y: area 6, normal +z; each
+// node gets P0 * 6 / 3 along +z.
+TEST(ShellModel, OneTrianglePressure) {
+  ShellMesh m;
+  m.radius = 1.0;
+  m.positions = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}};
+  m.triangles = {{0, 1, 2}};
+  m.springs = {{0, 1}, {0, 2}, {1, 2}};
+  m.node_area = {1.0, 1.0, 1.0};
+  m.rest_length = {3.0, 4.0, 5.0};
+  m.dual_length = {1.0, 1.0, 1.0};
+  auto p = parameters();
+  p.pressure = 100.0;
+  ShellModel model(m, p);
+  model.evaluate();
+  const double mass = 1000.0 * 1e-3;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(model.acceleration[i], 0.0, 1e-12);
+    EXPECT_NEAR(model.acceleration[3 + i], 0.0, 1e-12);
+    EXPECT_NEAR(model.acceleration[6 + i], 100.0 * 6.0 / 3.0 / mass, 1e-9);
+  }
+  // Power F . v: moving node 2 along +z at 2 m/s gives 200 N * 2 m/s.
+  model.velocity[8] = 2.0;
+  model.evaluate();
+  EXPECT_NEAR(model.pressure_power(), 200.0 * 2.0, 1e-9);
+  EXPECT_NEAR(model.volume(), 0.0, 1e-12);  // the plane passes through 0
+}
+
+// Newton's third law: the spring forces of a randomly deformed mesh sum to zero (no pressure).
+TEST(ShellModel, TotalSpringForceIsZero) {
+  const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(600, 1.0, 9), 1.0);
+  auto p = parameters();
+  p.breaking_strain = 10.0;
+  p.damping = 0.1;
+  ShellModel model(mesh, p);
+  std::mt19937_64 engine(1);
+  for (auto& x : model.position) x += 1e-3 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
+  for (auto& v : model.velocity) v = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+  model.evaluate();
+  const std::size_t n = model.node_count();
+  double scale = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      total += model.mass[i] * model.acceleration[d * n + i];
+      scale += std::abs(model.mass[i] * model.acceleration[d * n + i]);
+    }
+    EXPECT_NEAR(total, 0.0, 1e-12 * scale) << "component " << d;
+  }
+  EXPECT_GT(scale, 0.0);
+}
+
+TEST(Fragments, ComponentsOrderedByMassAndSummingToTheTotal) {
+  // Chain 0-1-2 and pair 3-4 and single 5; springs 2-3 broken.
+  const std::vector<std::int32_t> i{0, 1, 2, 3}, j{1, 2, 3, 4};
+  const std::vector<std::uint8_t> intact{1, 1, 0, 1};
+  const std::vector<double> mass{1.0, 1.0, 1.0, 5.0, 0.5, 0.25};
+  const Fragments f = find_fragments(i, j, intact, mass);
+  ASSERT_EQ(f.mass.size(), 3u);
+  EXPECT_EQ(f.mass, (std::vector<double>{5.5, 3.0, 0.25}));
+  EXPECT_EQ(f.node_count, (std::vector<std::int64_t>{2, 3, 1}));
+  EXPECT_EQ(f.node_fragment, (std::vector<std::int32_t>{1, 1, 1, 0, 0, 2}));
+}
+
+}  // namespace
+}  // namespace shellfrag::sim

@@ -1,0 +1,204 @@
+// Whole runs on small shells: conservation laws for every integrator, the paper's energetics
+// under pressure, the breathing frequency, determinism across thread counts, dt refusal.
+#include "shellfrag/sim/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <numeric>
+
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/sim/integrator.hpp"
+
+namespace shellfrag::sim {
+namespace {
+
+Scene small_scene(std::string integrator) {
+  Scene s;
+  s.nodes = 500;
+  s.seed = 17;
+  s.integrator = std::move(integrator);
+  s.loading = Loading::impact;
+  s.velocity = 5.0;
+  s.damping = 0.0;
+  s.breaking_strain = 10.0;  // no breaking
+  s.max_time = 0.01;
+  s.quiet_time = 1.0;
+  s.observe_every = 5;
+  return s;
+}
+
+// C of E_el = C e^2 for a uniform expansion by 1 + e: every spring stretches by e L0, so
+// E_el = sum k (e L0)^2 / 2 = e^2 (Y th / 2) sum w L0 (k = Y th w / L0). With the planar cell
+// rule A_i = sum_j L_ij w_ij / 4, sum w L0 = 2 * 4 pi R^2, i.e. C = 4 pi R^2 Y th.
+double mesh_c(const SimulationResult& r, const Scene& s) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < r.mesh.springs.size(); ++k) sum += r.mesh.dual_length[k] * r.mesh.rest_length[k];
+  return 0.5 * s.youngs_modulus * s.thickness * sum;
+}
+
+class EveryIntegrator : public ::testing::TestWithParam<std::string_view> {};
+
+// Undamped, unbroken impact: E_kin + E_el stays at E0 = M v0^2 / 2. Tolerance 2e-4 of E0 at
+// dt = "auto" (half the stable limit) over ~8 breathing periods.
+TEST_P(EveryIntegrator, ConservesEnergyWithoutDampingOrBreaking) {
+  const Scene scene = small_scene(std::string(GetParam()));
+  const SimulationResult r = simulate(scene);
+  const double e0 = 0.5 * r.total_mass * scene.velocity * scene.velocity;
+  double worst = 0.0;
+  for (const double res : r.observables.residual) worst = std::max(worst, std::abs(res));
+  EXPECT_LT(worst, 2e-4 * e0) << GetParam();
+  EXPECT_GT(*std::max_element(r.observables.elastic.begin(), r.observables.elastic.end()), 0.5 * e0);
+  EXPECT_EQ(r.breaks.size(), 0u);
+  EXPECT_EQ(r.stop_reason, "max_time");
+}
+
+// Undamped impact with breaking: no external force, so momentum and angular momentum (zero:
+// radial velocities) keep their initial values while springs break and fragments fly.
+TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
+  Scene scene = small_scene(std::string(GetParam()));
+  scene.breaking_strain = 0.03;
+  scene.velocity = 80.0;
+  const ShellMesh mesh = make_mesh(scene);
+  ShellModel model(mesh, model_parameters(scene));
+  const std::size_t n = model.node_count();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) model.velocity[d * n + i] = scene.velocity * model.position[d * n + i];
+  }
+  const auto p0 = model.momentum();
+  const double scale = model.total_mass() * scene.velocity;
+  auto integrator = find_integrator(scene.integrator)->make();
+  integrator->start(model, 1e-6);
+  for (int step = 1; step <= 3000; ++step) {
+    model.set_clock(step, step * 1e-6);
+    integrator->step(model, 1e-6);
+  }
+  EXPECT_GT(model.breaks().size(), model.spring_count() / 4);
+  const auto p = model.momentum();
+  const auto l = model.angular_momentum();
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(p[d], p0[d], 1e-11 * scale) << d;
+    EXPECT_NEAR(l[d], 0.0, 1e-11 * scale * mesh.radius) << d;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, EveryIntegrator, ::testing::Values("verlet", "gear"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(EveryIntegratorTable, NamesAreUniqueAndTested) {
+  ASSERT_EQ(integrator_table.size(), 2u);  // add a new one to the Values above
+  EXPECT_NE(find_integrator("verlet"), nullptr);
+  EXPECT_NE(find_integrator("gear"), nullptr);
+  EXPECT_EQ(find_integrator("euler"), nullptr);
+}
+
+// Pressure without breaking, damped until it settles: the input work W = P0 (V - V0) = P0 V0 dv
+// equals E_tot = E_kin + E_el + dissipated (within 1%), and E_el = C_eff e^2 with
+// e = (1 + dv)^(1/3) - 1. The affine C (mesh_c) is an upper bound: the equilibrium minimises
+// E_el at its volume and the uniform expansion is one field with that volume; the random
+// network relaxes non-affinely and is softer (C_eff / C = 0.913 on this mesh, N = 500).
+// Static balance: dE_el/de = P0 dV/de, i.e. 2 C_eff e = 3 P0 V0 (1 + e)^2.
+TEST(Simulation, PressureWithoutBreakingMatchesThePapersEnergetics) {
+  Scene scene = small_scene("gear");
+  scene.loading = Loading::pressure;
+  scene.pressure = 300.0;
+  scene.damping = 2.0;
+  scene.damping_kind = DampingKind::node;
+  scene.max_time = 0.02;
+  const SimulationResult r = simulate(scene);
+  const auto& o = r.observables;
+  const double dv = o.dv.back();
+  const double v0 = o.volume.front();
+  const double e = std::cbrt(1.0 + dv) - 1.0;
+  const double total = o.kinetic.back() + o.elastic.back() + o.dissipated.back();
+  EXPECT_NEAR(total / (scene.pressure * v0 * dv), 1.0, 0.01);
+  EXPECT_NEAR(o.pressure_work.back() / (scene.pressure * v0 * dv), 1.0, 1e-3);
+  EXPECT_LT(o.kinetic.back(), 1e-3 * o.elastic.back());  // settled
+  const double c = mesh_c(r, scene);
+  const double c_eff = o.elastic.back() / (e * e);
+  EXPECT_LE(c_eff, c);
+  EXPECT_GT(c_eff, 0.85 * c);
+  EXPECT_NEAR(c / (4.0 * std::numbers::pi * scene.youngs_modulus * scene.thickness), 1.0, 0.01);
+  EXPECT_NEAR(2.0 * c_eff * e / (3.0 * scene.pressure * v0 * (1 + e) * (1 + e)), 1.0, 0.05);
+}
+
+// Breathing mode: E_el = C e^2 and E_kin = M_tot R^2 (de/dt)^2 / 2 give
+// omega^2 = 2 C / (M_tot R^2). Measured from the zero crossings of dv(t).
+TEST(Simulation, BreathingFrequencyMatchesTheAnalyticValue) {
+  Scene scene = small_scene("verlet");
+  scene.velocity = 1.0;
+  scene.observe_every = 1;
+  scene.max_time = 0.03;
+  const SimulationResult r = simulate(scene);
+  const auto& t = r.observables.time;
+  const auto& dv = r.observables.dv;
+  std::vector<double> crossings;
+  for (std::size_t k = 1; k < dv.size(); ++k) {
+    if (dv[k - 1] > 0 && dv[k] <= 0)
+      crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * dv[k - 1] / (dv[k - 1] - dv[k]));
+  }
+  ASSERT_GE(crossings.size(), 3u);
+  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double omega = std::sqrt(2.0 * mesh_c(r, scene) / (r.total_mass * scene.radius * scene.radius));
+  EXPECT_NEAR(2.0 * std::numbers::pi / period / omega, 1.0, 0.02) << "period " << period;
+}
+
+TEST(Simulation, SameSeedSameResultWithOneAndTwoThreads) {
+  Scene scene = small_scene("gear");
+  scene.nodes = 600;
+  scene.breaking_strain = 0.03;
+  scene.loading = Loading::pressure;
+  scene.pressure = 40000.0;  // breaks within ~0.3 ms
+  scene.damping = 0.1;
+  scene.max_time = 0.001;
+  scene.parallel_min_nodes = 0;  // run the threaded loops even on this small mesh
+  scene.threads = 1;
+  const SimulationResult one = simulate(scene);
+  scene.threads = 2;
+  const SimulationResult two = simulate(scene);
+  ASSERT_GT(one.breaks.size(), 100u);
+  EXPECT_EQ(one.fragments.mass, two.fragments.mass);
+  EXPECT_EQ(one.fragments.node_fragment, two.fragments.node_fragment);
+  EXPECT_EQ(one.observables.kinetic, two.observables.kinetic);
+  EXPECT_EQ(one.observables.elastic, two.observables.elastic);
+  EXPECT_EQ(one.observables.residual, two.observables.residual);
+  EXPECT_EQ(one.final_position, two.final_position);
+  ASSERT_EQ(one.breaks.size(), two.breaks.size());
+  for (std::size_t k = 0; k < one.breaks.size(); ++k) {
+    EXPECT_EQ(one.breaks[k].spring, two.breaks[k].spring);
+    EXPECT_EQ(one.breaks[k].step, two.breaks[k].step);
+  }
+  // Fragments partition the shell: masses sum to M_tot.
+  const double sum = std::accumulate(one.fragments.mass.begin(), one.fragments.mass.end(), 0.0);
+  EXPECT_NEAR(sum, one.total_mass, 1e-12 * one.total_mass);
+  EXPECT_GT(one.fragments.mass.size(), 10u);
+  // Another seed, another mesh and other fragments.
+  scene.seed = 18;
+  EXPECT_NE(simulate(scene).fragments.mass, one.fragments.mass);
+}
+
+TEST(Simulation, UnstableTimeStepIsRefusedUnlessOverridden) {
+  Scene scene = small_scene("verlet");
+  scene.max_time = 1e-4;
+  const SimulationResult ok = simulate(scene);
+  EXPECT_NEAR(ok.dt, kAutoFraction * ok.stable_dt, 1e-15);
+  EXPECT_NEAR(ok.stable_dt, kSafety * 2.0 / ok.stability.power_omega, 1e-15);
+  EXPECT_LE(ok.stability.power_omega, ok.stability.gershgorin_omega);
+  scene.dt = 1.01 * ok.stable_dt;
+  try {
+    (void)simulate(scene);
+    ADD_FAILURE() << "no error";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("exceeds the stable limit"), std::string::npos) << error.what();
+  }
+  scene.allow_unstable_dt = true;
+  EXPECT_NO_THROW((void)simulate(scene));
+  scene.integrator = "gear";  // Gear's limit is about half of Verlet's
+  scene.allow_unstable_dt = false;
+  scene.dt = 0.6 * ok.stable_dt;
+  EXPECT_THROW((void)simulate(scene), NumericalError);
+}
+
+}  // namespace
+}  // namespace shellfrag::sim
