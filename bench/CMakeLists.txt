@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 # Benchmarks print figures; they are not tests and never run under ctest.
 add_executable(bench_mass_sample_io mass_sample_io_bench.cpp)
 target_link_libraries(bench_mass_sample_io PRIVATE shellfrag_compare benchmark::benchmark shellfrag_warnings)
+
+# The shell DEM step: ns per spring update, node-steps/s (plain main).
+add_executable(bench_sim_step sim_step_bench.cpp)
+target_link_libraries(bench_sim_step PRIVATE shellfrag_sim shellfrag_warnings)

@@ -58,7 +58,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
   mass.resize(n);
   inverse_mass.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) position[d * n + i] = mesh.positions[i][d];
+    for (int d = 0; d < 3; ++d) position[3 * i + d] = mesh.positions[i][d];
     mass[i] = parameters.density * parameters.thickness * mesh.node_area[i];
     inverse_mass[i] = 1.0 / mass[i];
     total_mass_ += mass[i];
@@ -74,13 +74,18 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     stiffness[s] = parameters.youngs_modulus * parameters.thickness * mesh.dual_length[s] / mesh.rest_length[s];
   }
   triangles = mesh.triangles;
-  spring_force_.assign(3 * e, 0.0);
+  plus_force_.assign(3 * n, 0.0);
+  minus_force_.assign(3 * e, 0.0);
   // Springs are sorted by i: node n's "plus" springs are one contiguous range.
   plus_begin_.assign(n + 1, 0);
   for (std::size_t s = 0; s < e; ++s) ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
   for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
+  std::vector<std::int32_t> minus_list;
   build_csr(
-      n, e, 1, [&](std::size_t s, int) { return spring_j[s]; }, minus_begin_, minus_);
+      n, e, 1, [&](std::size_t s, int) { return spring_j[s]; }, minus_begin_, minus_list);
+  minus_slot_.resize(e);
+  for (std::size_t k = 0; k < e; ++k)
+    minus_slot_[static_cast<std::size_t>(minus_list[k])] = static_cast<std::int32_t>(k);
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
     triangle_force_.assign(3 * triangles.size(), 0.0);
     build_csr(
@@ -97,59 +102,78 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     }
     block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
   }
-  const auto blocks = static_cast<std::size_t>(block_count(e));
+  const auto blocks = static_cast<std::size_t>(block_count(n));  // the spring pass runs over node blocks
   block_power_.assign(blocks, 0.0);
   block_broken_energy_.assign(blocks, 0.0);
   block_breaks_.resize(blocks);
   for (auto& b : block_breaks_) b.reserve(16);
 }
 
+// Springs are visited node by node (blocks of kBlock nodes, springs of node i = its "plus"
+// range, in spring order): node i's share is summed in registers and stored once, and each
+// spring's force on j goes to j's slot in minus_force_, which the gather reads contiguously.
 template <class Dashpot>
 void ShellModel::spring_pass(const Dashpot& dashpot) {
   const std::size_t n = nodes_;
-  const std::size_t e = spring_count();
   const double* __restrict x = position.data();
   const double* __restrict v = velocity.data();
-  double* __restrict f = spring_force_.data();
+  double* __restrict plus = plus_force_.data();
+  double* __restrict minus = minus_force_.data();
+  const std::int32_t* __restrict sj = spring_j.data();
+  const std::int32_t* __restrict slot = minus_slot_.data();
+  const double* __restrict k_s = stiffness.data();
+  const double* __restrict rest_s = rest_length.data();
+  std::uint8_t* __restrict alive_s = intact.data();
   const double eps_c = parameters_.breaking_strain;
-  const std::int64_t blocks = block_count(e);
+  const std::int64_t blocks = block_count(n);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
-    const std::size_t end = std::min(e, begin + kBlock);
+    const std::size_t node_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
     double power = 0.0;
-    for (std::size_t s = begin; s < end; ++s) {
-      const std::size_t i = static_cast<std::size_t>(spring_i[s]);
-      const std::size_t j = static_cast<std::size_t>(spring_j[s]);
-      const double dx = x[j] - x[i], dy = x[n + j] - x[n + i], dz = x[2 * n + j] - x[2 * n + i];
-      const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double rest = rest_length[s];
-      if (intact[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
-        intact[s] = 0;  // removed for good (paper: "the spring breaks")
-        const auto u = static_cast<std::size_t>(b);
-        block_breaks_[u].push_back({step_, time_, static_cast<std::int32_t>(s), (length - rest) / rest});
-        block_broken_energy_[u] += LinearSpring::energy(stiffness[s], rest, length);
+    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < node_end; ++i) {
+      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+      const auto s_end = static_cast<std::size_t>(plus_begin_[i + 1]);
+      for (auto s = static_cast<std::size_t>(plus_begin_[i]); s < s_end; ++s) {
+        const auto j = static_cast<std::size_t>(sj[s]);
+        const double dx = x[3 * j] - xi, dy = x[3 * j + 1] - yi, dz = x[3 * j + 2] - zi;
+        const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double rest = rest_s[s];
+        if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
+          alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
+          const auto u = static_cast<std::size_t>(b);
+          block_breaks_[u].push_back({step_, time_, static_cast<std::int32_t>(s), (length - rest) / rest});
+          block_broken_energy_[u] += LinearSpring::energy(k_s[s], rest, length);
+        }
+        const double alive = alive_s[s];
+        const double inv_length = 1.0 / length;
+        double tension = LinearSpring::tension(k_s[s], rest, length);
+        if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
+          const double rate =
+              ((v[3 * j] - v[3 * i]) * dx + (v[3 * j + 1] - v[3 * i + 1]) * dy + (v[3 * j + 2] - v[3 * i + 2]) * dz) *
+              inv_length;
+          tension += dashpot.tension(rate);
+          power += alive * dashpot.power(rate);
+        }
+        const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
+        const double gx = scale * dx, gy = scale * dy, gz = scale * dz;
+        fx += gx;
+        fy += gy;
+        fz += gz;
+        const auto k = 3 * static_cast<std::size_t>(slot[s]);
+        minus[k] = gx;
+        minus[k + 1] = gy;
+        minus[k + 2] = gz;
       }
-      const double alive = intact[s];
-      const double inv_length = 1.0 / length;
-      double tension = LinearSpring::tension(stiffness[s], rest, length);
-      if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
-        const double rate =
-            ((v[j] - v[i]) * dx + (v[n + j] - v[n + i]) * dy + (v[2 * n + j] - v[2 * n + i]) * dz) * inv_length;
-        tension += dashpot.tension(rate);
-        power += alive * dashpot.power(rate);
-      }
-      const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
-      f[s] = scale * dx;
-      f[e + s] = scale * dy;
-      f[2 * e + s] = scale * dz;
+      plus[3 * i] = fx;
+      plus[3 * i + 1] = fy;
+      plus[3 * i + 2] = fz;
     }
     block_power_[static_cast<std::size_t>(b)] = power;
   }
 }
 
 void ShellModel::pressure_pass() {
-  const std::size_t n = nodes_;
   const std::size_t nt = triangles.size();
   const double* __restrict x = position.data();
   const double* __restrict v = velocity.data();
@@ -167,12 +191,12 @@ void ShellModel::pressure_pass() {
       const auto& edge = triangle_springs_[t];
       const double on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
                         intact[static_cast<std::size_t>(edge[2])];
-      const std::array<double, 3> ab{x[bb] - x[a], x[n + bb] - x[n + a], x[2 * n + bb] - x[2 * n + a]};
-      const std::array<double, 3> ac{x[c] - x[a], x[n + c] - x[n + a], x[2 * n + c] - x[2 * n + a]};
+      const std::array<double, 3> ab{x[3 * bb] - x[3 * a], x[3 * bb + 1] - x[3 * a + 1], x[3 * bb + 2] - x[3 * a + 2]};
+      const std::array<double, 3> ac{x[3 * c] - x[3 * a], x[3 * c + 1] - x[3 * a + 1], x[3 * c + 2] - x[3 * a + 2]};
       const auto force = term.force_per_node(ab, ac);
       for (std::size_t d = 0; d < 3; ++d) {
-        f[d * nt + t] = on * force[d];
-        power += on * force[d] * (v[d * n + a] + v[d * n + bb] + v[d * n + c]);
+        f[3 * t + d] = on * force[d];
+        power += on * force[d] * (v[3 * a + d] + v[3 * bb + d] + v[3 * c + d]);
       }
     }
     block_pressure_power_[static_cast<std::size_t>(b)] = power;
@@ -181,9 +205,8 @@ void ShellModel::pressure_pass() {
 
 void ShellModel::gather_pass() {
   const std::size_t n = nodes_;
-  const std::size_t e = spring_count();
-  const std::size_t nt = triangles.size();
-  const double* __restrict fs = spring_force_.data();
+  const double* __restrict plus = plus_force_.data();
+  const double* __restrict minus = minus_force_.data();
   const double* __restrict ft = triangle_force_.data();
   const double* __restrict v = velocity.data();
   double* __restrict a = acceleration.data();
@@ -193,36 +216,30 @@ void ShellModel::gather_pass() {
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    double fx = 0.0, fy = 0.0, fz = 0.0;
-    for (auto s = static_cast<std::size_t>(plus_begin_[i]); s < static_cast<std::size_t>(plus_begin_[i + 1]); ++s) {
-      fx += fs[s];
-      fy += fs[e + s];
-      fz += fs[2 * e + s];
-    }
+    double fx = plus[3 * i], fy = plus[3 * i + 1], fz = plus[3 * i + 2];
     for (auto k = static_cast<std::size_t>(minus_begin_[i]); k < static_cast<std::size_t>(minus_begin_[i + 1]); ++k) {
-      const auto s = static_cast<std::size_t>(minus_[k]);
-      fx -= fs[s];
-      fy -= fs[e + s];
-      fz -= fs[2 * e + s];
+      fx -= minus[3 * k];
+      fy -= minus[3 * k + 1];
+      fz -= minus[3 * k + 2];
     }
     if (pressure) {
       for (auto k = static_cast<std::size_t>(triangle_begin_[i]); k < static_cast<std::size_t>(triangle_begin_[i + 1]);
            ++k) {
         const auto t = static_cast<std::size_t>(triangle_of_[k]);
-        fx += ft[t];
-        fy += ft[nt + t];
-        fz += ft[2 * nt + t];
+        fx += ft[3 * t];
+        fy += ft[3 * t + 1];
+        fz += ft[3 * t + 2];
       }
     }
     if (node_damping) {
-      fx += damping.force(v[i]);
-      fy += damping.force(v[n + i]);
-      fz += damping.force(v[2 * n + i]);
+      fx += damping.force(v[3 * i]);
+      fy += damping.force(v[3 * i + 1]);
+      fz += damping.force(v[3 * i + 2]);
     }
     const double inv_m = inverse_mass[i];
-    a[i] = fx * inv_m;
-    a[n + i] = fy * inv_m;
-    a[2 * n + i] = fz * inv_m;
+    a[3 * i] = fx * inv_m;
+    a[3 * i + 1] = fy * inv_m;
+    a[3 * i + 2] = fz * inv_m;
   }
 }
 
@@ -254,7 +271,7 @@ void ShellModel::evaluate() {
     const double gamma = parameters_.damping;
     const std::size_t n = nodes_;
     power += blocked_sum(n, team_, [&](std::size_t i) {
-      const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
+      const double vx = velocity[3 * i], vy = velocity[3 * i + 1], vz = velocity[3 * i + 2];
       return gamma * (vx * vx + vy * vy + vz * vz);
     });
   }
@@ -264,29 +281,27 @@ void ShellModel::evaluate() {
 double ShellModel::kinetic_energy() const {
   const std::size_t n = nodes_;
   return blocked_sum(n, team_, [&](std::size_t i) {
-    const double vx = velocity[i], vy = velocity[n + i], vz = velocity[2 * n + i];
+    const double vx = velocity[3 * i], vy = velocity[3 * i + 1], vz = velocity[3 * i + 2];
     return 0.5 * mass[i] * (vx * vx + vy * vy + vz * vz);
   });
 }
 
 double ShellModel::elastic_energy() const {
-  const std::size_t n = nodes_;
   return blocked_sum(spring_count(), team_, [&](std::size_t s) {
     if (intact[s] == 0) return 0.0;
     const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
-    const double dx = position[j] - position[i], dy = position[n + j] - position[n + i],
-                 dz = position[2 * n + j] - position[2 * n + i];
+    const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
+                 dz = position[3 * j + 2] - position[3 * i + 2];
     return LinearSpring::energy(stiffness[s], rest_length[s], std::sqrt(dx * dx + dy * dy + dz * dz));
   });
 }
 
 double ShellModel::volume() const {
-  const std::size_t n = nodes_;
   return blocked_sum(triangles.size(), team_, [&](std::size_t t) {
     const auto& [a, b, c] = triangles[t];
-    const double ax = position[a], ay = position[n + a], az = position[2 * n + a];
-    const double bx = position[b], by = position[n + b], bz = position[2 * n + b];
-    const double cx = position[c], cy = position[n + c], cz = position[2 * n + c];
+    const double ax = position[3 * a], ay = position[3 * a + 1], az = position[3 * a + 2];
+    const double bx = position[3 * b], by = position[3 * b + 1], bz = position[3 * b + 2];
+    const double cx = position[3 * c], cy = position[3 * c + 1], cz = position[3 * c + 2];
     return (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)) / 6.0;
   });
 }
@@ -295,7 +310,7 @@ std::array<double, 3> ShellModel::momentum() const {
   const std::size_t n = nodes_;
   std::array<double, 3> p{};
   for (int d = 0; d < 3; ++d) {
-    p[d] = blocked_sum(n, team_, [&](std::size_t i) { return mass[i] * velocity[d * n + i]; });
+    p[d] = blocked_sum(n, team_, [&](std::size_t i) { return mass[i] * velocity[3 * i + d]; });
   }
   return p;
 }
@@ -306,7 +321,7 @@ std::array<double, 3> ShellModel::angular_momentum() const {
   for (int d = 0; d < 3; ++d) {
     const std::size_t d1 = (d + 1) % 3, d2 = (d + 2) % 3;
     l[d] = blocked_sum(n, team_, [&](std::size_t i) {
-      return mass[i] * (position[d1 * n + i] * velocity[d2 * n + i] - position[d2 * n + i] * velocity[d1 * n + i]);
+      return mass[i] * (position[3 * i + d1] * velocity[3 * i + d2] - position[3 * i + d2] * velocity[3 * i + d1]);
     });
   }
   return l;

@@ -65,8 +65,8 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   if (scene.loading == Loading::impact) {
     result.initial_velocity = scene.energy > 0.0 ? std::sqrt(2.0 * scene.energy / result.total_mass) : scene.velocity;
     for (std::size_t i = 0; i < n; ++i) {
-      const double r = std::hypot(model.position[i], model.position[n + i], model.position[2 * n + i]);
-      for (int d = 0; d < 3; ++d) model.velocity[d * n + i] = result.initial_velocity * model.position[d * n + i] / r;
+      const double r = std::hypot(model.position[3 * i], model.position[3 * i + 1], model.position[3 * i + 2]);
+      for (int d = 0; d < 3; ++d) model.velocity[3 * i + d] = result.initial_velocity * model.position[3 * i + d] / r;
     }
   }
   const double volume0 = model.volume();
@@ -113,7 +113,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     result.snapshots.step.push_back(step);
     result.snapshots.time.push_back(time);
     for (std::size_t i = 0; i < n; ++i) {
-      for (int d = 0; d < 3; ++d) result.snapshots.position.push_back(model.position[d * n + i]);
+      for (int d = 0; d < 3; ++d) result.snapshots.position.push_back(model.position[3 * i + d]);
     }
   };
   observe(0, 0.0);
@@ -154,7 +154,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   result.intact = model.intact;
   result.final_position.resize(3 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) result.final_position[3 * i + d] = model.position[d * n + i];
+    for (int d = 0; d < 3; ++d) result.final_position[3 * i + d] = model.position[3 * i + d];
   }
   result.fragments = find_fragments(model.spring_i, model.spring_j, model.intact, model.mass);
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -19,8 +19,9 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
   std::vector<double> stiffness_sum(un, 0.0);
   for (std::size_t s = 0; s < e; ++s) {
     const auto i = static_cast<std::size_t>(model.spring_i[s]), j = static_cast<std::size_t>(model.spring_j[s]);
-    Eigen::Vector3d d(model.position[j] - model.position[i], model.position[un + j] - model.position[un + i],
-                      model.position[2 * un + j] - model.position[2 * un + i]);
+    Eigen::Vector3d d(model.position[3 * j] - model.position[3 * i],
+                      model.position[3 * j + 1] - model.position[3 * i + 1],
+                      model.position[3 * j + 2] - model.position[3 * i + 2]);
     direction.col(static_cast<Eigen::Index>(s)) = d.normalized();
     stiffness_sum[i] += model.stiffness[s];
     stiffness_sum[j] += model.stiffness[s];

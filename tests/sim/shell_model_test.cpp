@@ -39,18 +39,18 @@ TEST(ShellModel, TwoNodesSpringForceAndEnergy) {
   EXPECT_DOUBLE_EQ(model.mass[0], 1000.0 * 1e-3 * 2.0);
   EXPECT_DOUBLE_EQ(model.stiffness[0], 1e9 * 1e-3 * 0.5 / 2.0);
   // Stretch by 1% along x (below eps_c): tension k * 0.02 m pulls both nodes together.
-  model.position[1] = 1.02;
+  model.position[3] = 1.02;
   model.evaluate();
   const double tension = 2.5e5 * 0.02;
   EXPECT_NEAR(model.acceleration[0], tension / 2.0, 1e-9);   // node 0 pulled to +x
-  EXPECT_NEAR(model.acceleration[1], -tension / 3.0, 1e-9);  // node 1 pulled to -x
+  EXPECT_NEAR(model.acceleration[3], -tension / 3.0, 1e-9);  // node 1 pulled to -x
   EXPECT_NEAR(model.elastic_energy(), 0.5 * 2.5e5 * 0.02 * 0.02, 1e-9);
   EXPECT_TRUE(model.breaks().empty());
 }
 
 TEST(ShellModel, SpringBreaksAboveTheCriticalStrainForGood) {
   ShellModel model(two_nodes(), parameters());
-  model.position[1] = 1.0 + 2.0 * 0.031;  // strain 0.031 > 0.03
+  model.position[3] = 1.0 + 2.0 * 0.031;  // strain 0.031 > 0.03
   model.set_clock(7, 0.5);
   model.evaluate();
   ASSERT_EQ(model.breaks().size(), 1u);
@@ -59,7 +59,7 @@ TEST(ShellModel, SpringBreaksAboveTheCriticalStrainForGood) {
   EXPECT_NEAR(model.breaks()[0].strain, 0.031, 1e-12);
   EXPECT_NEAR(model.broken_energy(), 0.5 * 2.5e5 * 0.062 * 0.062, 1e-9);
   EXPECT_EQ(model.acceleration[0], 0.0);
-  model.position[1] = 1.0;  // back to rest: still broken
+  model.position[3] = 1.0;  // back to rest: still broken
   model.evaluate();
   EXPECT_EQ(model.intact_count(), 0u);
   EXPECT_EQ(model.breaks().size(), 1u);
@@ -69,13 +69,13 @@ TEST(ShellModel, SpringDashpotOpposesElongationRate) {
   auto p = parameters();
   p.damping = 0.5;
   ShellModel model(two_nodes(), p);
-  model.velocity[1] = 3.0;  // spring lengthening at 3 m/s, at rest length
+  model.velocity[3] = 3.0;  // spring lengthening at 3 m/s, at rest length
   model.evaluate();
   EXPECT_NEAR(model.acceleration[0], 0.5 * 3.0 / 2.0, 1e-12);
-  EXPECT_NEAR(model.acceleration[1], -0.5 * 3.0 / 3.0, 1e-12);
+  EXPECT_NEAR(model.acceleration[3], -0.5 * 3.0 / 3.0, 1e-12);
   EXPECT_NEAR(model.dissipation_power(), 0.5 * 9.0, 1e-12);
-  model.velocity[1] = 0.0;  // rigid translation along y: no damping of free flight
-  model.velocity[2] = model.velocity[3] = 4.0;
+  model.velocity[3] = 0.0;  // rigid translation along y: no damping of free flight
+  model.velocity[1] = model.velocity[4] = 4.0;
   model.evaluate();
   EXPECT_EQ(model.dissipation_power(), 0.0);
 }
@@ -85,9 +85,9 @@ TEST(ShellModel, NodeDampingOpposesVelocity) {
   p.damping = 0.5;
   p.damping_kind = DampingKind::node;
   ShellModel model(two_nodes(), p);
-  model.velocity[2] = 4.0;  // node 0 along y
+  model.velocity[1] = 4.0;  // node 0 along y
   model.evaluate();
-  EXPECT_NEAR(model.acceleration[2], -0.5 * 4.0 / 2.0, 1e-12);
+  EXPECT_NEAR(model.acceleration[1], -0.5 * 4.0 / 2.0, 1e-12);
   EXPECT_NEAR(model.dissipation_power(), 0.5 * 16.0, 1e-12);
 }
 
@@ -108,9 +108,9 @@ TEST(ShellModel, OneTrianglePressure) {
   model.evaluate();
   const double mass = 1000.0 * 1e-3;
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_NEAR(model.acceleration[i], 0.0, 1e-12);
-    EXPECT_NEAR(model.acceleration[3 + i], 0.0, 1e-12);
-    EXPECT_NEAR(model.acceleration[6 + i], 100.0 * 6.0 / 3.0 / mass, 1e-9);
+    EXPECT_NEAR(model.acceleration[3 * i], 0.0, 1e-12);
+    EXPECT_NEAR(model.acceleration[3 * i + 1], 0.0, 1e-12);
+    EXPECT_NEAR(model.acceleration[3 * i + 2], 100.0 * 6.0 / 3.0 / mass, 1e-9);
   }
   // Power F . v: moving node 2 along +z at 2 m/s gives 200 N * 2 m/s.
   model.velocity[8] = 2.0;
@@ -135,8 +135,8 @@ TEST(ShellModel, TotalSpringForceIsZero) {
   for (int d = 0; d < 3; ++d) {
     double total = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      total += model.mass[i] * model.acceleration[d * n + i];
-      scale += std::abs(model.mass[i] * model.acceleration[d * n + i]);
+      total += model.mass[i] * model.acceleration[3 * i + d];
+      scale += std::abs(model.mass[i] * model.acceleration[3 * i + d]);
     }
     EXPECT_NEAR(total, 0.0, 1e-12 * scale) << "component " << d;
   }

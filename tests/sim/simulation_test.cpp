@@ -64,7 +64,7 @@ TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
   ShellModel model(mesh, model_parameters(scene));
   const std::size_t n = model.node_count();
   for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) model.velocity[d * n + i] = scene.velocity * model.position[d * n + i];
+    for (int d = 0; d < 3; ++d) model.velocity[3 * i + d] = scene.velocity * model.position[3 * i + d];
   }
   const auto p0 = model.momentum();
   const double scale = model.total_mass() * scene.velocity;

@@ -1,7 +1,8 @@
 #pragma once
-// The engine state of the shell DEM: node positions, velocities and accelerations in
-// structure-of-arrays form, the springs (sorted by their first node) and the force terms a
-// scene uses. evaluate() computes the accelerations of the current state and breaks every
+// The engine state of the shell DEM: node positions, velocities and accelerations (x, y, z of
+// a node side by side: a spring reads both its nodes from two cache lines), per-spring and
+// per-node data in separate arrays, the springs sorted by their first node along the mesh's
+// space-filling-curve numbering, and the force terms a scene uses. evaluate() computes the accelerations of the current state and breaks every
 // spring whose strain exceeds eps_c (PRE 71, 016108, section "Simulations").
 //
 // Determinism: every loop runs over fixed blocks (kBlock items) whose partial sums are added
@@ -43,7 +44,7 @@ struct SpringBreak {
 
 class ShellModel {
  public:
-  static constexpr std::size_t kBlock = 2048;  // items per block of a deterministic reduction
+  static constexpr std::size_t kBlock = 1024;  // items per block of a deterministic reduction
 
   // Node mass m_i = rho th A_i [kg]; spring stiffness k_ij = Y th w_ij / L_ij [N/m].
   ShellModel(const ShellMesh& mesh, const ModelParameters& parameters);
@@ -53,7 +54,7 @@ class ShellModel {
   [[nodiscard]] const ModelParameters& parameters() const { return parameters_; }
   [[nodiscard]] int threads() const { return team_; }  // threads the loops use
 
-  // State: 3N values each, in three blocks (all x, then all y, then all z) [m, m/s, m/s^2].
+  // State: 3N values each, node i at [3i, 3i+2] (x, y, z) [m, m/s, m/s^2].
   std::vector<double> position, velocity, acceleration;
   // Per node [kg] and per spring (i < j; stiffness [N/m], rest length [m], intact 1 / broken 0).
   std::vector<double> mass, inverse_mass;
@@ -97,11 +98,12 @@ class ShellModel {
   double total_mass_ = 0.0;
   std::int64_t step_ = 0;
   double time_ = 0.0;
-  // Per-spring forces on node i (three blocks of E), per-triangle force on each of its nodes.
-  std::vector<double> spring_force_, triangle_force_;
-  // Node n gathers +spring_force_ over springs [plus_begin_[n], plus_begin_[n+1]) (n = i) and
-  // -spring_force_ over minus_[minus_begin_[n] ...] (n = j); triangle forces likewise.
-  std::vector<std::int32_t> plus_begin_, minus_begin_, minus_, triangle_begin_, triangle_of_;
+  // Forces, xyz per item: plus_force_ per node = sum of its springs [plus_begin_[n],
+  // plus_begin_[n+1]) (n = i); minus_force_ per slot: the force on i of each spring with
+  // n = j, at slots [minus_begin_[n], minus_begin_[n+1]) (minus_slot_[s]), subtracted by n;
+  // triangle_force_ per triangle, gathered through triangle_begin_ / triangle_of_.
+  std::vector<double> plus_force_, minus_force_, triangle_force_;
+  std::vector<std::int32_t> plus_begin_, minus_begin_, minus_slot_, triangle_begin_, triangle_of_;
   std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;

@@ -1,0 +1,80 @@
+// Speed of the shell DEM step (plain main, prints figures): ns per spring update and
+// node-steps per second, N = 21000 and 200000, 1 and 2 threads, intact and breaking shell.
+// One "spring update" = one spring's share of a full step (spring pass, gather, integrator);
+// ns per spring update = wall time / (steps * springs).
+//   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+#include "shellfrag/sim/integrator.hpp"
+#include "shellfrag/sim/shell_model.hpp"
+#include "shellfrag/sim/sphere_points.hpp"
+
+using namespace shellfrag::sim;
+
+namespace {
+
+void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrator, int steps, bool pressure) {
+  ModelParameters p;  // paper's Table I, dashpot damping on (the paper's scenes)
+  p.damping = 0.1;
+  p.threads = threads;
+  p.pressure = pressure ? 4000.0 : 0.0;
+  ShellModel model(mesh, p);
+  const std::size_t n = model.node_count();
+  // Breaking: every spring at 2.9% strain (eps_c = 3%) moving apart at 30 m/s radially, so that
+  // springs break throughout the measured steps.
+  if (breaking) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        const double x = model.position[3 * i + d];
+        model.position[3 * i + d] = 1.029 * x;
+        model.velocity[3 * i + d] = 30.0 * x * (1.0 + 0.3 * std::sin(17.0 * static_cast<double>(i)));
+      }
+    }
+  }
+  const double dt = 3e-7;
+  auto stepper = find_integrator(integrator)->make();
+  stepper->start(model, dt);
+  for (int s = 0; s < 20; ++s) stepper->step(model, dt);  // warm-up
+  const std::size_t broken_before = model.breaks().size();
+  const std::clock_t c0 = std::clock();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) {
+    model.set_clock(s, s * dt);
+    stepper->step(model, dt);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // all threads
+  const double springs = static_cast<double>(model.spring_count());
+  // cpu/thread: CPU seconds per thread, which time-sharing with other processes does not inflate.
+  std::printf(
+      "N=%-7zu %-6s %-8s %-8s threads=%d  %6.2f ns/spring-update (cpu/thread %6.2f)  %8.3g node-steps/s  %6.0f "
+      "steps/s  broken %zu\n",
+      n, integrator, breaking ? "breaking" : "intact", pressure ? "pressure" : "impact", threads,
+      1e9 * wall / (steps * springs), 1e9 * cpu / threads / (steps * springs), steps * static_cast<double>(n) / wall,
+      steps / wall, model.breaks().size() - broken_before);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int steps = argc > 1 ? std::atoi(argv[1]) : 400;
+  if (argc > 2 && std::string(argv[2]) == "21000-1") {
+    run(build_shell_mesh(uniform_sphere_points(21000, 1.0, 2005), 1.0), 1, false, "gear", steps, false);
+    return 0;
+  }
+  for (const std::size_t n : {std::size_t{21000}, std::size_t{200000}}) {
+    const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(n, 1.0, 2005), 1.0);
+    const int s = n > 100000 ? steps / 8 : steps;
+    for (const bool breaking : {false, true}) {
+      for (const int threads : {1, 2}) run(mesh, threads, breaking, "gear", s, false);
+    }
+    run(mesh, 1, false, "verlet", s, false);
+    run(mesh, 1, false, "gear", s, true);
+  }
+  return 0;
+}
