@@ -204,6 +204,8 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
       run.set_attribute("threads", static_cast<std::int64_t>(info.threads));
       run.set_attribute("total_mass", r.total_mass);
       run.set_attribute("initial_velocity", r.initial_velocity);
+      run.set_attribute("affine_elastic_constant_C", r.affine_c);
+      run.set_attribute("breathing_omega", r.breathing_omega);
     }
     {
       h5::Group fragments = file.create_group("fragments");

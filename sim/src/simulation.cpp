@@ -45,6 +45,11 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   result.node_mass = model.mass;
   result.total_mass = model.total_mass();
   result.stiffness = model.stiffness;
+  double wl = 0.0;
+  for (std::size_t s = 0; s < result.mesh.springs.size(); ++s)
+    wl += result.mesh.dual_length[s] * result.mesh.rest_length[s];
+  result.affine_c = 0.5 * scene.youngs_modulus * scene.thickness * wl;
+  result.breathing_omega = std::sqrt(2.0 * result.affine_c / (result.total_mass * scene.radius * scene.radius));
 
   const IntegratorEntry* entry = find_integrator(scene.integrator);
   if (entry == nullptr) throw InputError("unknown integrator '" + scene.integrator + "'");

@@ -80,6 +80,20 @@ TEST(SimulateCli, SmallPressureSceneEndToEndWithSetAndSeed) {
   EXPECT_TRUE(contains(*file.open_group("parameters").string_attribute("scene"), "max_time = 0.006"));
 }
 
+TEST(SimulateCli, PositionSnapshotsOnlyWhenAsked) {
+  testing::TempDir dir;
+  const auto out = dir / "s.h5";
+  const Result r = shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(out) +
+                             " --set time.max_time=0.001 --set output.snapshot_every=200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File file = h5::File::open_read(out);
+  const auto steps = file.read_int64("particles/shell/position/step");
+  ASSERT_GE(steps.size(), 2u);
+  EXPECT_EQ(steps.front(), 0);
+  EXPECT_EQ(steps[1], 200);
+  EXPECT_EQ(file.shape("particles/shell/position/value"), (std::vector<std::uint64_t>{steps.size(), 2000, 3}));
+}
+
 TEST(SimulateCli, BadInputIsRefusedAndNothingIsWritten) {
   testing::TempDir dir;
   const auto out = dir / "x.h5";

@@ -116,6 +116,7 @@ TEST(Simulation, PressureWithoutBreakingMatchesThePapersEnergetics) {
   EXPECT_NEAR(o.pressure_work.back() / (scene.pressure * v0 * dv), 1.0, 1e-3);
   EXPECT_LT(o.kinetic.back(), 1e-3 * o.elastic.back());  // settled
   const double c = mesh_c(r, scene);
+  EXPECT_NEAR(r.affine_c, c, 1e-12 * c);
   const double c_eff = o.elastic.back() / (e * e);
   EXPECT_LE(c_eff, c);
   EXPECT_GT(c_eff, 0.85 * c);
@@ -142,6 +143,7 @@ TEST(Simulation, BreathingFrequencyMatchesTheAnalyticValue) {
   const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double omega = std::sqrt(2.0 * mesh_c(r, scene) / (r.total_mass * scene.radius * scene.radius));
   EXPECT_NEAR(2.0 * std::numbers::pi / period / omega, 1.0, 0.02) << "period " << period;
+  EXPECT_NEAR(r.breathing_omega, omega, 1e-12 * omega);
 }
 
 TEST(Simulation, SameSeedSameResultWithOneAndTwoThreads) {
@@ -176,6 +178,19 @@ TEST(Simulation, SameSeedSameResultWithOneAndTwoThreads) {
   // Another seed, another mesh and other fragments.
   scene.seed = 18;
   EXPECT_NE(simulate(scene).fragments.mass, one.fragments.mass);
+}
+
+TEST(Simulation, HardCoreMeshIsAValidShell) {
+  Scene scene = small_scene("verlet");
+  scene.nodes = 400;
+  scene.points = PointProcess::hard_core;
+  scene.min_distance = 0.6;
+  const ShellMesh mesh = make_mesh(scene);
+  EXPECT_EQ(mesh.triangles.size(), 2u * 400 - 4);
+  const double spacing = std::sqrt(4.0 * std::numbers::pi / 400.0);
+  EXPECT_GE(*std::min_element(mesh.rest_length.begin(), mesh.rest_length.end()), 0.6 * spacing);
+  const ShellMesh uniform = make_mesh(small_scene("verlet"));
+  EXPECT_LT(*std::min_element(uniform.rest_length.begin(), uniform.rest_length.end()), 0.6 * spacing);
 }
 
 TEST(Simulation, UnstableTimeStepIsRefusedUnlessOverridden) {

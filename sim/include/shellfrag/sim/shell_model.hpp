@@ -2,8 +2,8 @@
 // The engine state of the shell DEM: node positions, velocities and accelerations (x, y, z of
 // a node side by side: a spring reads both its nodes from two cache lines), per-spring and
 // per-node data in separate arrays, the springs sorted by their first node along the mesh's
-// space-filling-curve numbering, and the force terms a scene uses. evaluate() computes the accelerations of the current state and breaks every
-// spring whose strain exceeds eps_c (PRE 71, 016108, section "Simulations").
+// space-filling-curve numbering, and the force terms a scene uses. evaluate() computes the accelerations of the current
+// state and breaks every spring whose strain exceeds eps_c (PRE 71, 016108, section "Simulations").
 //
 // Determinism: every loop runs over fixed blocks (kBlock items) whose partial sums are added
 // in block order, and each node gathers its forces in a fixed order, so the result is the

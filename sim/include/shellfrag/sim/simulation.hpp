@@ -43,6 +43,11 @@ struct SimulationResult {
   std::vector<double> node_mass;  // [kg]
   double total_mass = 0.0;        // M_tot [kg]
   double initial_velocity = 0.0;  // v0 [m/s] (impact)
+  // E_el = C e^2 for a uniform expansion by 1 + e: C = (Y th / 2) sum_springs w L0 [J]
+  // (= 4 pi R^2 Y th with the planar cell rule sum w L0 = 8 pi R^2), and the breathing mode
+  // of the intact shell, omega^2 = 2 C / (M_tot R^2) [rad/s].
+  double affine_c = 0.0;
+  double breathing_omega = 0.0;
   StabilityEstimate stability;
   double stable_dt = 0.0;  // the largest dt the integrator accepts: kSafety (omega dt)_max / omega
   double dt = 0.0;         // used [s]
