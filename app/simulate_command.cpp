@@ -59,6 +59,9 @@ void run_simulate(const SimulateOptions& options) {
   std::cout << "wrote " << output << " and " << sim::xdmf_path(output).string() << "\n"
             << "mesh: " << result.mesh.positions.size() << " nodes, " << result.mesh.springs.size() << " springs, "
             << result.mesh.triangles.size() << " triangles, M_tot = " << shortest_decimal(result.total_mass) << " kg\n"
+            << "elastic constant: C = " << shortest_decimal(result.affine_c)
+            << " J (E_el = C e^2 for a uniform expansion), breathing omega = "
+            << shortest_decimal(result.breathing_omega) << " rad/s\n"
             << "dt: " << shortest_decimal(result.dt) << " s (stable limit for " << scene.integrator << ": "
             << shortest_decimal(result.stable_dt)
             << " s, omega_max = " << shortest_decimal(result.stability.power_omega) << " rad/s)\n"

@@ -53,7 +53,7 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     y = -y;                            // S x = M^-1/2 K M^-1/2 x; the loop built -K
     lambda = x.cwiseProduct(y).sum();  // Rayleigh quotient (|x| = 1)
     result.iterations = it;
-    if (it % 10 == 0) {
+    if (it % 10 == 0 && it >= 200) {  // at least 200: a slow start must not look converged
       if (std::abs(lambda - lambda_before) <= tolerance * lambda) break;
       lambda_before = lambda;
     }

@@ -21,7 +21,7 @@ struct StabilityEstimate {
 };
 
 // Power iteration until the Rayleigh quotient changes by less than `tolerance` (relative)
-// over 10 iterations, at most `max_iterations`. Deterministic (fixed start vector).
+// over 10 iterations (at least 200 iterations), at most `max_iterations`. Deterministic (fixed start vector).
 StabilityEstimate estimate_stability(const ShellModel& model, double tolerance = 1e-7,
                                      std::int64_t max_iterations = 5000);
 
