@@ -75,17 +75,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
   }
   triangles = mesh.triangles;
   plus_force_.assign(3 * n, 0.0);
-  minus_force_.assign(3 * e, 0.0);
-  // Springs are sorted by i: node n's "plus" springs are one contiguous range.
-  plus_begin_.assign(n + 1, 0);
-  for (std::size_t s = 0; s < e; ++s) ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
-  for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
-  std::vector<std::int32_t> minus_list;
-  build_csr(
-      n, e, 1, [&](std::size_t s, int) { return spring_j[s]; }, minus_begin_, minus_list);
-  minus_slot_.resize(e);
-  for (std::size_t k = 0; k < e; ++k)
-    minus_slot_[static_cast<std::size_t>(minus_list[k])] = static_cast<std::int32_t>(k);
+  rebuild_active();                  // all springs: active index = spring index until the first compaction
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
     triangle_force_.assign(3 * triangles.size(), 0.0);
     build_csr(
@@ -96,7 +86,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
       for (int c = 0; c < 3; ++c) {
         const auto [a, b] = std::minmax(triangles[t][c], triangles[t][(c + 1) % 3]);
         const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a)];
-        const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a) + 1];
+        const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a) + 1];  // (all active)
         triangle_springs_[t][c] = static_cast<std::int32_t>(std::lower_bound(first, last, b) - spring_j.begin());
       }
     }
@@ -109,6 +99,39 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
   for (auto& b : block_breaks_) b.reserve(16);
 }
 
+// The intact springs in spring order, with node i's ("plus") springs one contiguous range and
+// the slots where node j finds the other share. Broken springs contribute exactly 0 to every
+// sum, so dropping them changes no bit of the result; it only saves their evaluation.
+void ShellModel::rebuild_active() {
+  const std::size_t n = nodes_;
+  active_id_.clear();
+  for (std::size_t s = 0; s < intact.size(); ++s) {
+    if (intact[s] != 0) active_id_.push_back(static_cast<std::int32_t>(s));
+  }
+  const std::size_t e = active_id_.size();
+  active_j_.resize(e);
+  active_stiffness_.resize(e);
+  active_rest_.resize(e);
+  active_intact_.assign(e, 1);
+  plus_begin_.assign(n + 1, 0);
+  for (std::size_t a = 0; a < e; ++a) {
+    const auto s = static_cast<std::size_t>(active_id_[a]);
+    active_j_[a] = spring_j[s];
+    active_stiffness_[a] = stiffness[s];
+    active_rest_[a] = rest_length[s];
+    ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
+  std::vector<std::int32_t> minus_list;
+  build_csr(
+      n, e, 1, [&](std::size_t a, int) { return active_j_[a]; }, minus_begin_, minus_list);
+  minus_slot_.resize(e);
+  for (std::size_t k = 0; k < e; ++k)
+    minus_slot_[static_cast<std::size_t>(minus_list[k])] = static_cast<std::int32_t>(k);
+  minus_force_.assign(3 * e, 0.0);
+  broken_at_rebuild_ = breaks_.size();
+}
+
 // Springs are visited node by node (blocks of kBlock nodes, springs of node i = its "plus"
 // range, in spring order): node i's share is summed in registers and stored once, and each
 // spring's force on j goes to j's slot in minus_force_, which the gather reads contiguously.
@@ -119,11 +142,11 @@ void ShellModel::spring_pass(const Dashpot& dashpot) {
   const double* __restrict v = velocity.data();
   double* __restrict plus = plus_force_.data();
   double* __restrict minus = minus_force_.data();
-  const std::int32_t* __restrict sj = spring_j.data();
+  const std::int32_t* __restrict sj = active_j_.data();
   const std::int32_t* __restrict slot = minus_slot_.data();
-  const double* __restrict k_s = stiffness.data();
-  const double* __restrict rest_s = rest_length.data();
-  std::uint8_t* __restrict alive_s = intact.data();
+  const double* __restrict k_s = active_stiffness_.data();
+  const double* __restrict rest_s = active_rest_.data();
+  std::uint8_t* __restrict alive_s = active_intact_.data();
   const double eps_c = parameters_.breaking_strain;
   const std::int64_t blocks = block_count(n);
 #pragma omp parallel for num_threads(team_) schedule(static)
@@ -141,8 +164,10 @@ void ShellModel::spring_pass(const Dashpot& dashpot) {
         const double rest = rest_s[s];
         if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
           alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
+          const std::int32_t id = active_id_[s];
+          intact[static_cast<std::size_t>(id)] = 0;
           const auto u = static_cast<std::size_t>(b);
-          block_breaks_[u].push_back({step_, time_, static_cast<std::int32_t>(s), (length - rest) / rest});
+          block_breaks_[u].push_back({step_, time_, id, (length - rest) / rest});
           block_broken_energy_[u] += LinearSpring::energy(k_s[s], rest, length);
         }
         const double alive = alive_s[s];
@@ -276,6 +301,12 @@ void ShellModel::evaluate() {
     });
   }
   dissipation_power_ = power;
+  // Drop broken springs from the loop once an eighth of the active ones has broken (a
+  // decision on break counts only: the same for any number of threads).
+  if (parameters_.compact_broken_springs &&
+      breaks_.size() - broken_at_rebuild_ >= std::max<std::size_t>(1, active_id_.size() / 8)) {
+    rebuild_active();
+  }
 }
 
 double ShellModel::kinetic_energy() const {

@@ -83,6 +83,29 @@ TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
   }
 }
 
+// Dropping broken springs from the loop must not change a bit: they contribute exact zeros.
+TEST(Simulation, CompactingBrokenSpringsChangesNoBit) {
+  Scene scene = small_scene("gear");
+  scene.breaking_strain = 0.03;
+  scene.damping = 0.1;
+  const ShellMesh mesh = make_mesh(scene);
+  auto run = [&](bool compact) {
+    ModelParameters p = model_parameters(scene);
+    p.compact_broken_springs = compact;
+    ShellModel model(mesh, p);
+    for (std::size_t k = 0; k < model.position.size(); ++k) model.velocity[k] = 80.0 * model.position[k];
+    auto integrator = find_integrator("gear")->make();
+    integrator->start(model, 1e-6);
+    for (int step = 1; step <= 1500; ++step) {
+      model.set_clock(step, step * 1e-6);
+      integrator->step(model, 1e-6);
+    }
+    EXPECT_GT(model.breaks().size(), model.spring_count() / 4);
+    return std::make_pair(model.position, model.kinetic_energy() + model.dissipation_power());
+  };
+  EXPECT_EQ(run(true), run(false));
+}
+
 INSTANTIATE_TEST_SUITE_P(Table, EveryIntegrator, ::testing::Values("verlet", "gear"),
                          [](const auto& info) { return std::string(info.param); });
 

@@ -32,6 +32,9 @@ struct ModelParameters {
   // Below this many nodes everything runs on one thread: a step is then too short for the
   // fork/join of a thread team to pay (results are the same either way).
   std::int64_t parallel_min_nodes = 5000;
+  // Drop broken springs from the spring loop from time to time (no effect on the results;
+  // off only to test exactly that).
+  bool compact_broken_springs = true;
 };
 
 // One broken spring: when, which, and its strain at that moment.
@@ -91,6 +94,7 @@ class ShellModel {
   void spring_pass(const Dashpot& dashpot);
   void pressure_pass();
   void gather_pass();
+  void rebuild_active();
 
   ModelParameters parameters_;
   std::size_t nodes_ = 0;
@@ -98,12 +102,17 @@ class ShellModel {
   double total_mass_ = 0.0;
   std::int64_t step_ = 0;
   double time_ = 0.0;
-  // Forces, xyz per item: plus_force_ per node = sum of its springs [plus_begin_[n],
-  // plus_begin_[n+1]) (n = i); minus_force_ per slot: the force on i of each spring with
-  // n = j, at slots [minus_begin_[n], minus_begin_[n+1]) (minus_slot_[s]), subtracted by n;
+  // Forces, xyz per item: plus_force_ per node = sum of its active springs [plus_begin_[n],
+  // plus_begin_[n+1]) (n = i); minus_force_ per slot: the force on i of each active spring
+  // with n = j, at slots [minus_begin_[n], minus_begin_[n+1]) (minus_slot_[a]), subtracted by n;
   // triangle_force_ per triangle, gathered through triangle_begin_ / triangle_of_.
   std::vector<double> plus_force_, minus_force_, triangle_force_;
   std::vector<std::int32_t> plus_begin_, minus_begin_, minus_slot_, triangle_begin_, triangle_of_;
+  // The springs the spring pass visits: intact at the last rebuild_active(), in spring order.
+  std::vector<std::int32_t> active_id_, active_j_;
+  std::vector<double> active_stiffness_, active_rest_;
+  std::vector<std::uint8_t> active_intact_;
+  std::size_t broken_at_rebuild_ = 0;
   std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
