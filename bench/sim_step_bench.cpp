@@ -1,7 +1,8 @@
 // Speed of the shell DEM step (plain main, prints figures): ns per spring update and
 // node-steps per second, N = 21000 and 200000, 1 and 2 threads, intact and breaking shell.
 // One "spring update" = one spring's share of a full step (spring pass, gather, integrator);
-// ns per spring update = wall time / (steps * springs).
+// ns per spring update = wall time / (steps * springs of the mesh), broken ones included (so
+// that dropping them from the loop shows as a gain).
 //   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact]
 #include <chrono>
 #include <cmath>
