@@ -53,13 +53,13 @@ Scene read_scene(Config& config) {
   std::vector<std::string> names;
   for (const auto& entry : integrator_table) names.emplace_back(entry.name);
   s.integrator = config.choice("time.integrator", s.integrator, names);
-  if (config.is_text("time.dt")) {
-    const std::array<std::string, 1> automatic{"auto"};
+  // time.dt: seconds, or "auto" (also when absent): 0 here, chosen from the stability limit.
+  const std::array<std::string, 1> automatic{"auto"};
+  if (config.contains("time.dt") && !config.is_text("time.dt")) {
+    s.dt = config.required_number("time.dt", positive);
+  } else {
     config.choice("time.dt", "auto", automatic);
     s.dt = 0.0;
-  } else {
-    s.dt = config.contains("time.dt") ? config.required_number("time.dt", positive) : 0.0;
-    if (!config.contains("time.dt")) config.choice("time.dt", "auto", std::array<std::string, 1>{"auto"});
   }
   s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
   s.max_time = config.number("time.max_time", s.max_time, positive);
