@@ -10,6 +10,7 @@ namespace shellfrag::app {
 void add_info_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -20,6 +21,7 @@ inline constexpr std::array commands{
     Command{"info", add_info_command},
     Command{"convert", add_convert_command},
     Command{"scan", add_scan_command},
+    Command{"simulate", add_simulate_command},
 };
 
 }  // namespace shellfrag::app

@@ -7,3 +7,7 @@ target_link_libraries(bench_mass_sample_io PRIVATE shellfrag_compare benchmark::
 # Labelling a 600-dpi A4 scan with ~2000 fragments (plain main; prints stage times and memory).
 add_executable(bench_scan scan_bench.cpp)
 target_link_libraries(bench_scan PRIVATE shellfrag_imaging shellfrag_warnings)
+
+# The shell DEM step: ns per spring update, node-steps/s (plain main).
+add_executable(bench_sim_step sim_step_bench.cpp)
+target_link_libraries(bench_sim_step PRIVATE shellfrag_sim shellfrag_warnings)

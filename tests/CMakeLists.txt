@@ -22,7 +22,12 @@ shellfrag_test(compare_tests
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
 target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
-shellfrag_test(sim_tests SOURCES sim/sphere_points_test.cpp LIBS shellfrag_sim)
+shellfrag_test(sim_tests
+  SOURCES sim/sphere_points_test.cpp sim/shell_mesh_test.cpp sim/shell_model_test.cpp sim/simulation_test.cpp
+          sim/scene_test.cpp sim/stability_test.cpp
+  LIBS shellfrag_sim)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test
 shellfrag_test(imaging_tests
   SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/scan_image_test.cpp
           imaging/experiment_test.cpp imaging/square_filter_test.cpp
@@ -36,6 +41,7 @@ shellfrag_test(cli_tests
   SOURCES
     cli/cli_test.cpp
     cli/scan_cli_test.cpp
+    cli/simulate_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,361 @@
+#include "shellfrag/sim/shell_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shellfrag::sim {
+namespace {
+
+constexpr std::size_t kBlock = ShellModel::kBlock;
+
+std::int64_t block_count(std::size_t count) { return static_cast<std::int64_t>((count + kBlock - 1) / kBlock); }
+
+// Sum of term(n), n in [0, count), over fixed blocks added in block order: the same bits
+// with any number of threads.
+template <class Term>
+double blocked_sum(std::size_t count, int threads, Term term) {
+  const std::int64_t blocks = block_count(count);
+  std::vector<double> partial(static_cast<std::size_t>(blocks), 0.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t end = std::min(count, static_cast<std::size_t>(b + 1) * kBlock);
+    double sum = 0.0;
+    for (std::size_t n = static_cast<std::size_t>(b) * kBlock; n < end; ++n) sum += term(n);
+    partial[static_cast<std::size_t>(b)] = sum;
+  }
+  double total = 0.0;
+  for (const double p : partial) total += p;
+  return total;
+}
+
+// CSR lists: for each node the items (in ascending order) whose `node_of(item, c)` is it.
+void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of, std::vector<std::int32_t>& begin,
+               std::vector<std::int32_t>& list) {
+  begin.assign(nodes + 1, 0);
+  for (std::size_t t = 0; t < items; ++t) {
+    for (int c = 0; c < per_item; ++c) ++begin[static_cast<std::size_t>(node_of(t, c)) + 1];
+  }
+  for (std::size_t n = 0; n < nodes; ++n) begin[n + 1] += begin[n];
+  list.assign(static_cast<std::size_t>(begin[nodes]), 0);
+  std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t t = 0; t < items; ++t) {
+    for (int c = 0; c < per_item; ++c)
+      list[static_cast<std::size_t>(fill[node_of(t, c)]++)] = static_cast<std::int32_t>(t);
+  }
+}
+
+}  // namespace
+
+ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
+    : parameters_(parameters),
+      nodes_(mesh.positions.size()),
+      team_(static_cast<std::int64_t>(nodes_) >= parameters.parallel_min_nodes ? std::max(1, parameters.threads) : 1) {
+  const std::size_t n = nodes_;
+  const std::size_t e = mesh.springs.size();
+  position.resize(3 * n);
+  velocity.assign(3 * n, 0.0);
+  acceleration.assign(3 * n, 0.0);
+  mass.resize(n);
+  inverse_mass.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) position[3 * i + d] = mesh.positions[i][d];
+    mass[i] = parameters.density * parameters.thickness * mesh.node_area[i];
+    inverse_mass[i] = 1.0 / mass[i];
+    total_mass_ += mass[i];
+  }
+  spring_i.resize(e);
+  spring_j.resize(e);
+  stiffness.resize(e);
+  rest_length = mesh.rest_length;
+  intact.assign(e, 1);
+  for (std::size_t s = 0; s < e; ++s) {
+    spring_i[s] = mesh.springs[s][0];
+    spring_j[s] = mesh.springs[s][1];
+    stiffness[s] = parameters.youngs_modulus * parameters.thickness * mesh.dual_length[s] / mesh.rest_length[s];
+  }
+  triangles = mesh.triangles;
+  plus_force_.assign(3 * n, 0.0);
+  rebuild_active();                  // all springs: active index = spring index until the first compaction
+  if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
+    triangle_force_.assign(3 * triangles.size(), 0.0);
+    build_csr(
+        n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
+    // The three springs along each triangle's edges (springs of node a: one sorted range).
+    triangle_springs_.resize(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      for (int c = 0; c < 3; ++c) {
+        const auto [a, b] = std::minmax(triangles[t][c], triangles[t][(c + 1) % 3]);
+        const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a)];
+        const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a) + 1];  // (all active)
+        triangle_springs_[t][c] = static_cast<std::int32_t>(std::lower_bound(first, last, b) - spring_j.begin());
+      }
+    }
+    block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
+  }
+  const auto blocks = static_cast<std::size_t>(block_count(n));  // the spring pass runs over node blocks
+  block_power_.assign(blocks, 0.0);
+  block_broken_energy_.assign(blocks, 0.0);
+  block_breaks_.resize(blocks);
+  for (auto& b : block_breaks_) b.reserve(16);
+}
+
+// The intact springs in spring order, with node i's ("plus") springs one contiguous range and
+// the slots where node j finds the other share. Broken springs contribute exactly 0 to every
+// sum, so dropping them changes no bit of the result; it only saves their evaluation.
+void ShellModel::rebuild_active() {
+  const std::size_t n = nodes_;
+  active_id_.clear();
+  for (std::size_t s = 0; s < intact.size(); ++s) {
+    if (intact[s] != 0) active_id_.push_back(static_cast<std::int32_t>(s));
+  }
+  const std::size_t e = active_id_.size();
+  active_j_.resize(e);
+  active_stiffness_.resize(e);
+  active_rest_.resize(e);
+  active_intact_.assign(e, 1);
+  plus_begin_.assign(n + 1, 0);
+  for (std::size_t a = 0; a < e; ++a) {
+    const auto s = static_cast<std::size_t>(active_id_[a]);
+    active_j_[a] = spring_j[s];
+    active_stiffness_[a] = stiffness[s];
+    active_rest_[a] = rest_length[s];
+    ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
+  std::vector<std::int32_t> minus_list;
+  build_csr(
+      n, e, 1, [&](std::size_t a, int) { return active_j_[a]; }, minus_begin_, minus_list);
+  minus_slot_.resize(e);
+  for (std::size_t k = 0; k < e; ++k)
+    minus_slot_[static_cast<std::size_t>(minus_list[k])] = static_cast<std::int32_t>(k);
+  minus_force_.assign(3 * e, 0.0);
+  broken_at_rebuild_ = breaks_.size();
+}
+
+// Springs are visited node by node (blocks of kBlock nodes, springs of node i = its "plus"
+// range, in spring order): node i's share is summed in registers and stored once, and each
+// spring's force on j goes to j's slot in minus_force_, which the gather reads contiguously.
+template <class Dashpot>
+void ShellModel::spring_pass(const Dashpot& dashpot) {
+  const std::size_t n = nodes_;
+  const double* __restrict x = position.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict plus = plus_force_.data();
+  double* __restrict minus = minus_force_.data();
+  const std::int32_t* __restrict sj = active_j_.data();
+  const std::int32_t* __restrict slot = minus_slot_.data();
+  const double* __restrict k_s = active_stiffness_.data();
+  const double* __restrict rest_s = active_rest_.data();
+  std::uint8_t* __restrict alive_s = active_intact_.data();
+  const double eps_c = parameters_.breaking_strain;
+  const std::int64_t blocks = block_count(n);
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t node_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+    double power = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < node_end; ++i) {
+      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+      double fx = 0.0, fy = 0.0, fz = 0.0;
+      const auto s_end = static_cast<std::size_t>(plus_begin_[i + 1]);
+      for (auto s = static_cast<std::size_t>(plus_begin_[i]); s < s_end; ++s) {
+        const auto j = static_cast<std::size_t>(sj[s]);
+        const double dx = x[3 * j] - xi, dy = x[3 * j + 1] - yi, dz = x[3 * j + 2] - zi;
+        const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double rest = rest_s[s];
+        if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
+          alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
+          const std::int32_t id = active_id_[s];
+          intact[static_cast<std::size_t>(id)] = 0;
+          const auto u = static_cast<std::size_t>(b);
+          block_breaks_[u].push_back({step_, time_, id, (length - rest) / rest});
+          block_broken_energy_[u] += LinearSpring::energy(k_s[s], rest, length);
+        }
+        const double alive = alive_s[s];
+        const double inv_length = 1.0 / length;
+        double tension = LinearSpring::tension(k_s[s], rest, length);
+        if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
+          const double rate =
+              ((v[3 * j] - v[3 * i]) * dx + (v[3 * j + 1] - v[3 * i + 1]) * dy + (v[3 * j + 2] - v[3 * i + 2]) * dz) *
+              inv_length;
+          tension += dashpot.tension(rate);
+          power += alive * dashpot.power(rate);
+        }
+        const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
+        const double gx = scale * dx, gy = scale * dy, gz = scale * dz;
+        fx += gx;
+        fy += gy;
+        fz += gz;
+        const auto k = 3 * static_cast<std::size_t>(slot[s]);
+        minus[k] = gx;
+        minus[k + 1] = gy;
+        minus[k + 2] = gz;
+      }
+      plus[3 * i] = fx;
+      plus[3 * i + 1] = fy;
+      plus[3 * i + 2] = fz;
+    }
+    block_power_[static_cast<std::size_t>(b)] = power;
+  }
+}
+
+void ShellModel::pressure_pass() {
+  const std::size_t nt = triangles.size();
+  const double* __restrict x = position.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict f = triangle_force_.data();
+  const TrianglePressure term{parameters_.pressure};
+  const std::int64_t blocks = block_count(nt);
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    double power = 0.0;
+    const std::size_t end = std::min(nt, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t t = static_cast<std::size_t>(b) * kBlock; t < end; ++t) {
+      const auto [ia, ib, ic] = triangles[t];
+      const auto a = static_cast<std::size_t>(ia), bb = static_cast<std::size_t>(ib), c = static_cast<std::size_t>(ic);
+      // Gas pushes on the intact surface only: a triangle with a broken edge lies over a crack.
+      const auto& edge = triangle_springs_[t];
+      const double on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
+                        intact[static_cast<std::size_t>(edge[2])];
+      const std::array<double, 3> ab{x[3 * bb] - x[3 * a], x[3 * bb + 1] - x[3 * a + 1], x[3 * bb + 2] - x[3 * a + 2]};
+      const std::array<double, 3> ac{x[3 * c] - x[3 * a], x[3 * c + 1] - x[3 * a + 1], x[3 * c + 2] - x[3 * a + 2]};
+      const auto force = term.force_per_node(ab, ac);
+      for (std::size_t d = 0; d < 3; ++d) {
+        f[3 * t + d] = on * force[d];
+        power += on * force[d] * (v[3 * a + d] + v[3 * bb + d] + v[3 * c + d]);
+      }
+    }
+    block_pressure_power_[static_cast<std::size_t>(b)] = power;
+  }
+}
+
+void ShellModel::gather_pass() {
+  const std::size_t n = nodes_;
+  const double* __restrict plus = plus_force_.data();
+  const double* __restrict minus = minus_force_.data();
+  const double* __restrict ft = triangle_force_.data();
+  const double* __restrict v = velocity.data();
+  double* __restrict a = acceleration.data();
+  const bool pressure = !triangle_force_.empty();
+  const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
+  const NodeDamping damping{parameters_.damping};
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double fx = plus[3 * i], fy = plus[3 * i + 1], fz = plus[3 * i + 2];
+    for (auto k = static_cast<std::size_t>(minus_begin_[i]); k < static_cast<std::size_t>(minus_begin_[i + 1]); ++k) {
+      fx -= minus[3 * k];
+      fy -= minus[3 * k + 1];
+      fz -= minus[3 * k + 2];
+    }
+    if (pressure) {
+      for (auto k = static_cast<std::size_t>(triangle_begin_[i]); k < static_cast<std::size_t>(triangle_begin_[i + 1]);
+           ++k) {
+        const auto t = static_cast<std::size_t>(triangle_of_[k]);
+        fx += ft[3 * t];
+        fy += ft[3 * t + 1];
+        fz += ft[3 * t + 2];
+      }
+    }
+    if (node_damping) {
+      fx += damping.force(v[3 * i]);
+      fy += damping.force(v[3 * i + 1]);
+      fz += damping.force(v[3 * i + 2]);
+    }
+    const double inv_m = inverse_mass[i];
+    a[3 * i] = fx * inv_m;
+    a[3 * i + 1] = fy * inv_m;
+    a[3 * i + 2] = fz * inv_m;
+  }
+}
+
+void ShellModel::evaluate() {
+  const bool dashpot = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::spring;
+  if (dashpot) {
+    spring_pass(SpringDashpot{parameters_.damping});
+  } else {
+    spring_pass(NoDashpot{});
+  }
+  pressure_power_ = 0.0;
+  if (!triangle_force_.empty()) {
+    pressure_pass();
+    for (const double p : block_pressure_power_) pressure_power_ += p;
+  }
+  gather_pass();
+  // Merge in block order: breaks sorted by spring within a step, independent of threads.
+  double power = 0.0;
+  for (std::size_t b = 0; b < block_power_.size(); ++b) {
+    power += block_power_[b];
+    if (!block_breaks_[b].empty()) {
+      breaks_.insert(breaks_.end(), block_breaks_[b].begin(), block_breaks_[b].end());
+      block_breaks_[b].clear();
+      broken_energy_ += block_broken_energy_[b];
+      block_broken_energy_[b] = 0.0;
+    }
+  }
+  if (parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node) {
+    const double gamma = parameters_.damping;
+    const std::size_t n = nodes_;
+    power += blocked_sum(n, team_, [&](std::size_t i) {
+      const double vx = velocity[3 * i], vy = velocity[3 * i + 1], vz = velocity[3 * i + 2];
+      return gamma * (vx * vx + vy * vy + vz * vz);
+    });
+  }
+  dissipation_power_ = power;
+  // Drop broken springs from the loop once an eighth of the active ones has broken (a
+  // decision on break counts only: the same for any number of threads).
+  if (parameters_.compact_broken_springs &&
+      breaks_.size() - broken_at_rebuild_ >= std::max<std::size_t>(1, active_id_.size() / 8)) {
+    rebuild_active();
+  }
+}
+
+double ShellModel::kinetic_energy() const {
+  const std::size_t n = nodes_;
+  return blocked_sum(n, team_, [&](std::size_t i) {
+    const double vx = velocity[3 * i], vy = velocity[3 * i + 1], vz = velocity[3 * i + 2];
+    return 0.5 * mass[i] * (vx * vx + vy * vy + vz * vz);
+  });
+}
+
+double ShellModel::elastic_energy() const {
+  return blocked_sum(spring_count(), team_, [&](std::size_t s) {
+    if (intact[s] == 0) return 0.0;
+    const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
+    const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
+                 dz = position[3 * j + 2] - position[3 * i + 2];
+    return LinearSpring::energy(stiffness[s], rest_length[s], std::sqrt(dx * dx + dy * dy + dz * dz));
+  });
+}
+
+double ShellModel::volume() const {
+  return blocked_sum(triangles.size(), team_, [&](std::size_t t) {
+    const auto& [a, b, c] = triangles[t];
+    const double ax = position[3 * a], ay = position[3 * a + 1], az = position[3 * a + 2];
+    const double bx = position[3 * b], by = position[3 * b + 1], bz = position[3 * b + 2];
+    const double cx = position[3 * c], cy = position[3 * c + 1], cz = position[3 * c + 2];
+    return (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)) / 6.0;
+  });
+}
+
+std::array<double, 3> ShellModel::momentum() const {
+  const std::size_t n = nodes_;
+  std::array<double, 3> p{};
+  for (int d = 0; d < 3; ++d) {
+    p[d] = blocked_sum(n, team_, [&](std::size_t i) { return mass[i] * velocity[3 * i + d]; });
+  }
+  return p;
+}
+
+std::array<double, 3> ShellModel::angular_momentum() const {
+  const std::size_t n = nodes_;
+  std::array<double, 3> l{};
+  for (int d = 0; d < 3; ++d) {
+    const std::size_t d1 = (d + 1) % 3, d2 = (d + 2) % 3;
+    l[d] = blocked_sum(n, team_, [&](std::size_t i) {
+      return mass[i] * (position[3 * i + d1] * velocity[3 * i + d2] - position[3 * i + d2] * velocity[3 * i + d1]);
+    });
+  }
+  return l;
+}
+
+}  // namespace shellfrag::sim
