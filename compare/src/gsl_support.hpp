@@ -1,0 +1,43 @@
+#pragma once
+// Private helpers around GSL for compare/src: GSL's default error handler aborts the process,
+// so every call goes through the *_e variants after switching it off once.
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_zeta.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <mutex>
+
+namespace shellfrag::detail {
+
+inline void gsl_quiet() {
+  static std::once_flag once;
+  std::call_once(once, [] { gsl_set_error_handler_off(); });
+}
+
+// Hurwitz zeta sum_{k>=0} (k+q)^-s for s > 1, q > 0; NaN when GSL fails (overflow, domain).
+inline double hurwitz_zeta(double s, double q) {
+  gsl_quiet();
+  gsl_sf_result r;
+  if (gsl_sf_hzeta_e(s, q, &r) != GSL_SUCCESS) return std::numeric_limits<double>::quiet_NaN();
+  return r.val;
+}
+
+// Minimum of a function that is convex (or at least unimodal) on (lo_limit, hi_limit), from a
+// starting guess: expands a bracket from `guess` by `step`, then Brent's method (GSL) to an
+// absolute tolerance `tol` in x. Returns NaN if no interior minimum was bracketed (the
+// minimum lies on a limit).
+double minimize_unimodal(const std::function<double(double)>& f, double guess, double step, double lo_limit,
+                         double hi_limit, double tol = 1e-10);
+
+// Nelder-Mead (GSL nmsimplex2) minimum of f over R^2 from `start` with initial steps `step`;
+// returns the arg-min and writes the minimum to *fmin. Converges to a simplex size `tol`.
+struct Point2 {
+  double x = 0.0;
+  double y = 0.0;
+};
+Point2 minimize_2d(const std::function<double(double, double)>& f, Point2 start, Point2 step, double* fmin,
+                   double tol = 1e-9);
+
+}  // namespace shellfrag::detail
