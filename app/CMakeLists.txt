@@ -4,6 +4,7 @@ add_executable(shellfrag
   main.cpp
   command_line.cpp
   convert_command.cpp
+  fit_command.cpp
   info_command.cpp)
 target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)

@@ -9,6 +9,7 @@ namespace shellfrag::app {
 
 void add_info_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
+void add_fit_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -18,6 +19,7 @@ struct Command {
 inline constexpr std::array commands{
     Command{"info", add_info_command},
     Command{"convert", add_convert_command},
+    Command{"fit", add_fit_command},
 };
 
 }  // namespace shellfrag::app

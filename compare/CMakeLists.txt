@@ -1,18 +1,28 @@
 # shellfrag_compare: the fragment-mass sample and its formats (HDF5 via the C API, text, CSV);
-# later the statistics (GSL). The only module that sees hdf5.h and GSL.
+# the statistics (GSL): log binning, power-law fits, bootstrap, likelihood-ratio and two-sample
+# tests, moments. The only module that sees hdf5.h and GSL.
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(GSL REQUIRED)
 
 add_library(shellfrag_compare
+  src/bounded_power_law.cpp
+  src/cutoff_power_law.cpp
+  src/fragment_moments.cpp
   src/gsl_support.cpp
   src/h5.cpp
   src/mass_sample.cpp
   src/mass_sample_hdf5.cpp
   src/mass_sample_io.cpp
+  src/log_binned_line.cpp
+  src/log_binning.cpp
   src/mass_sample_text.cpp
+  src/power_law_bootstrap.cpp
   src/power_law_fit.cpp
-  src/random_masses.cpp)
+  src/random_masses.cpp
+  src/two_sample_test.cpp
+  src/vuong_test.cpp)
 target_include_directories(shellfrag_compare PUBLIC include)
 target_include_directories(shellfrag_compare SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS} ${GSL_INCLUDE_DIRS})
 target_compile_definitions(shellfrag_compare PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(shellfrag_compare PUBLIC shellfrag_core PRIVATE ${HDF5_C_LIBRARIES} GSL::gsl shellfrag_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(shellfrag_compare PUBLIC shellfrag_core Threads::Threads PRIVATE ${HDF5_C_LIBRARIES} GSL::gsl shellfrag_warnings)

@@ -1,0 +1,447 @@
+// shellfrag fit SAMPLE...: tau of each fragment-mass sample by every estimator side by side
+// (maximum likelihood with xmin by KS, bounded, with exponential cut-off, and the least-squares
+// line through the log-binned F(m)), bootstrap interval and goodness-of-fit p-value,
+// likelihood-ratio tests, the paper's moments, and pairwise sample comparisons.
+// A human-readable table by default; --json prints one JSON object.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "shellfrag/compare/bounded_power_law.hpp"
+#include "shellfrag/compare/cutoff_power_law.hpp"
+#include "shellfrag/compare/fragment_moments.hpp"
+#include "shellfrag/compare/log_binned_line.hpp"
+#include "shellfrag/compare/log_binning.hpp"
+#include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/compare/power_law_bootstrap.hpp"
+#include "shellfrag/compare/power_law_fit.hpp"
+#include "shellfrag/compare/two_sample_test.hpp"
+#include "shellfrag/compare/vuong_test.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/version.hpp"
+
+namespace shellfrag::app {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+struct FitOptions {
+  std::vector<std::string> samples;
+  SampleReadOptions read;
+  bool json = false;
+  bool discrete = false;
+  bool continuous = false;
+  double xmin = nan;
+  double xmax = nan;
+  std::size_t min_tail = 10;
+  bool exhaustive = false;
+  double bins_per_decade = 5.0;
+  std::string ls_range;  // "LO:HI"
+  std::size_t bootstrap = 200;
+  std::size_t gof = 200;
+  double confidence = 0.95;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+  Normalisation normalise = Normalisation::total_mass;
+  std::size_t permutations = 999;
+  double significance = 0.1;
+};
+
+// --normalise names -> normalisation (one table).
+const std::map<std::string, Normalisation> normalisations{{"total", Normalisation::total_mass},
+                                                          {"mean", Normalisation::mean}};
+const char* normalisation_name(Normalisation n) { return n == Normalisation::mean ? "mean" : "total"; }
+
+// One row of the fit table, whatever the method; NaN where a method has no such number.
+struct FitRow {
+  std::string method;
+  std::size_t n = 0;
+  std::size_t n_tail = 0;
+  double tau = nan;
+  double tau_err = nan;
+  double tau_low = nan;  // bootstrap interval (mle only)
+  double tau_high = nan;
+  double xmin = nan;
+  double xmax = nan;  // NaN: unbounded
+  double ks = nan;
+  double p_value = nan;
+  double m0 = nan;
+  double m0_err = nan;
+  double log_likelihood = nan;
+};
+
+struct SampleResult {
+  std::string name;
+  MassSample sample;
+  MassKind kind = MassKind::continuous;
+  PowerLawFit mle;
+  BootstrapInterval interval;
+  GoodnessOfFit gof;
+  std::vector<FitRow> rows;
+  std::vector<VuongResult> vuong;
+  std::vector<LogBin> bins;
+  EventMoments moments;
+};
+
+std::pair<double, double> parse_range(const std::string& text) {
+  const auto colon = text.find(':');
+  auto number = [&](const std::string& part) {
+    if (part.empty()) return nan;
+    std::size_t used = 0;
+    double v = nan;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != part.size() || !std::isfinite(v) || v < 0) {
+      throw UsageError("--ls-range '" + text + "': expected LO:HI with numbers >= 0 (either may be empty)");
+    }
+    return v;
+  };
+  if (colon == std::string::npos) throw UsageError("--ls-range '" + text + "': expected LO:HI");
+  return {number(text.substr(0, colon)), number(text.substr(colon + 1))};
+}
+
+SampleResult fit_sample(const std::string& path, const FitOptions& o) {
+  SampleResult r;
+  r.name = path;
+  r.sample = read_mass_sample(path, o.read).sample;
+  const auto& m = r.sample.masses;
+  if (m.empty()) throw InputError(path + ": empty sample (no masses to fit)");
+  r.kind = o.discrete ? MassKind::discrete
+                      : (o.continuous ? MassKind::continuous
+                                      : (is_integer_valued(m) ? MassKind::discrete : MassKind::continuous));
+  PowerLawOptions plo;
+  plo.kind = r.kind;
+  plo.xmin = o.xmin;
+  plo.min_tail = o.min_tail;
+  if (o.exhaustive) plo.exhaustive_work = std::numeric_limits<double>::infinity();
+  r.mle = fit_power_law(m, plo, path);
+  const BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
+  if (o.bootstrap > 0) r.interval = bootstrap_tau(m, plo, bo);
+  if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, BootstrapOptions{o.gof, o.confidence, o.seed, o.threads});
+
+  FitRow mle{"mle", r.mle.n, r.mle.n_tail, r.mle.tau, r.mle.tau_err};
+  mle.tau_low = o.bootstrap > 0 ? r.interval.tau_low : nan;
+  mle.tau_high = o.bootstrap > 0 ? r.interval.tau_high : nan;
+  mle.xmin = r.mle.xmin;
+  mle.ks = r.mle.ks;
+  mle.p_value = o.gof > 0 ? r.gof.p_value : nan;
+  mle.log_likelihood = r.mle.log_likelihood;
+  r.rows.push_back(mle);
+
+  const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, path);
+  FitRow bounded{"mle_bounded", b.n, b.n_tail, b.tau, b.tau_err};
+  bounded.xmin = b.xmin;
+  bounded.xmax = b.xmax;
+  bounded.ks = b.ks;
+  bounded.log_likelihood = b.log_likelihood;
+  r.rows.push_back(bounded);
+
+  const CutoffPowerLawFit c = fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path);
+  FitRow cutoff{"mle_cutoff", c.n, c.n_tail, c.tau, c.tau_err};
+  cutoff.xmin = c.xmin;
+  cutoff.ks = c.ks;
+  cutoff.m0 = c.m0;
+  cutoff.m0_err = c.m0_err;
+  cutoff.log_likelihood = c.log_likelihood;
+  r.rows.push_back(cutoff);
+
+  LogBinOptions lb;
+  lb.bins_per_decade = o.bins_per_decade;
+  lb.integer_edges = r.kind == MassKind::discrete;
+  r.bins = log_binned_density(m, lb);
+  double lo = r.mle.xmin;
+  double hi = std::numeric_limits<double>::infinity();
+  if (!o.ls_range.empty()) {
+    const auto [a, z] = parse_range(o.ls_range);
+    if (!std::isnan(a)) lo = a;
+    if (!std::isnan(z)) hi = z;
+  }
+  const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
+  FitRow line{"ls_logbin", m.size(), ls.count, ls.tau, ls.tau_err};
+  line.xmin = ls.lower;
+  line.xmax = ls.upper;
+  r.rows.push_back(line);
+
+  r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance}, path);
+  r.moments = event_moments(m, r.sample.total_mass > 0 ? r.sample.total_mass : sum_of_masses(m));
+  return r;
+}
+
+struct PairResult {
+  std::size_t a = 0;
+  std::size_t b = 0;
+  TwoSampleComparison c;
+};
+
+void write_json(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
+                const MomentAverages& avg) {
+  JsonWriter j(std::cout);
+  j.begin_object();
+  j.key("written_by").value(written_by());
+  j.key("command").value(command_line());
+  j.key("seed").value(static_cast<std::int64_t>(o.seed));
+  j.key("bootstrap_replicates").value(o.bootstrap);
+  j.key("gof_replicates").value(o.gof);
+  j.key("confidence").value(o.confidence);
+  j.key("fits").begin_array();
+  for (const auto& r : results) {
+    for (const auto& row : r.rows) {
+      j.begin_object();
+      j.key("sample").value(r.name);
+      j.key("method").value(row.method);
+      j.key("kind").value(kind_name(r.kind));
+      j.key("unit").value(r.sample.unit);
+      j.key("n").value(row.n);
+      j.key("n_tail").value(row.n_tail);
+      j.key("tau").value(row.tau);
+      j.key("tau_err").value(row.tau_err);
+      j.key("tau_low").value(row.tau_low);
+      j.key("tau_high").value(row.tau_high);
+      j.key("xmin").value(row.xmin);
+      j.key("xmax").value(row.xmax);
+      j.key("ks").value(row.ks);
+      j.key("p_value").value(row.p_value);
+      j.key("m0").value(row.m0);
+      j.key("m0_err").value(row.m0_err);
+      j.key("log_likelihood").value(row.log_likelihood);
+      if (row.method == "mle") {
+        j.key("xmin_scan").value(r.mle.scan.exhaustive ? "exhaustive" : "hierarchical");
+        j.key("bootstrap_failed").value(r.interval.failed);
+        j.key("gof_failed").value(r.gof.failed);
+      }
+      j.end_object();
+    }
+  }
+  j.end_array();
+  j.key("vuong").begin_array();
+  for (const auto& r : results) {
+    for (const auto& v : r.vuong) {
+      j.begin_object();
+      j.key("sample").value(r.name);
+      j.key("alternative").value(v.alternative);
+      j.key("nested").value(v.nested);
+      j.key("xmin").value(r.mle.xmin);
+      j.key("log_likelihood_ratio").value(v.log_likelihood_ratio);
+      j.key("normalised_ratio").value(v.normalised_ratio);
+      j.key("p_value").value(v.p_value);
+      j.key("favoured").value(v.favoured);
+      j.end_object();
+    }
+  }
+  j.end_array();
+  j.key("moments").begin_object();
+  j.key("events").begin_array();
+  for (const auto& r : results) {
+    const EventMoments& e = r.moments;
+    j.begin_object();
+    j.key("sample").value(r.name);
+    j.key("fragments").value(e.fragments);
+    j.key("total_mass").value(e.total_mass);
+    j.key("M1").value(e.m1);
+    j.key("M2").value(e.m2);
+    j.key("average_mass").value(e.average_mass);
+    j.key("mmax_over_total").value(e.largest_fraction);
+    j.key("m2nd_over_total").value(e.second_fraction);
+    j.end_object();
+  }
+  j.end_array();
+  const auto mean_err = [&](const char* name, const MeanWithError& v) {
+    j.key(name).begin_object().key("mean").value(v.mean).key("error").value(v.error).end_object();
+  };
+  j.key("average").begin_object();
+  j.key("events").value(avg.events);
+  mean_err("average_mass", avg.average_mass);
+  mean_err("mmax_over_total", avg.largest_fraction);
+  mean_err("m2nd_over_total", avg.second_fraction);
+  j.end_object();
+  j.end_object();
+  j.key("comparisons").begin_array();
+  for (const auto& p : pairs) {
+    const auto& c = p.c;
+    j.begin_object();
+    j.key("a").value(results[p.a].name);
+    j.key("b").value(results[p.b].name);
+    j.key("normalisation").value(normalisation_name(o.normalise));
+    j.key("cut").value(c.cut);
+    j.key("n_a").value(c.n_a);
+    j.key("n_b").value(c.n_b);
+    j.key("ks").value(c.ks);
+    j.key("ks_p").value(c.ks_p);
+    j.key("ks_p_asymptotic").value(c.ks_p_asymptotic);
+    j.key("ad").value(c.ad);
+    j.key("ad_p").value(c.ad_p);
+    j.key("permutations").value(c.permutations);
+    j.key("tau_a").value(c.fit_a.tau);
+    j.key("tau_b").value(c.fit_b.tau);
+    j.key("tau_difference").value(c.tau_difference);
+    j.key("tau_difference_err").value(c.tau_difference_err);
+    j.key("tau_difference_low").value(c.tau_difference_low);
+    j.key("tau_difference_high").value(c.tau_difference_high);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("log_bins").begin_array();
+  for (const auto& r : results) {
+    j.begin_object();
+    j.key("sample").value(r.name);
+    j.key("bins_per_decade").value(o.bins_per_decade);
+    j.key("bins").begin_array();
+    for (const auto& b : r.bins) {
+      j.begin_object();
+      j.key("lower").value(b.lower).key("upper").value(b.upper).key("centre").value(b.centre);
+      j.key("count").value(b.count).key("F").value(b.density).key("error").value(b.error);
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+std::string num(double x, int digits = 5) {
+  if (std::isnan(x)) return "-";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+  return buffer;
+}
+
+void write_table(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
+                 const MomentAverages& avg) {
+  std::printf("%s; seed %llu, %zu bootstrap and %zu goodness-of-fit replicates, %g%% intervals\n", written_by().c_str(),
+              static_cast<unsigned long long>(o.seed), o.bootstrap, o.gof, 100.0 * o.confidence);
+  for (const auto& r : results) {
+    std::printf("\nsample: %s (%zu masses, %s%s%s)\n", r.name.c_str(), r.sample.masses.size(),
+                std::string(kind_name(r.kind)).c_str(), r.sample.unit.empty() ? "" : ", unit ", r.sample.unit.c_str());
+    std::printf("  %-12s %8s %8s %8s %19s %10s %10s %8s %6s %10s\n", "method", "n_tail", "tau", "tau_err", "interval",
+                "xmin", "xmax", "ks", "p", "m0");
+    for (const auto& row : r.rows) {
+      const std::string interval =
+          std::isnan(row.tau_low) ? "-" : "[" + num(row.tau_low) + ", " + num(row.tau_high) + "]";
+      std::printf("  %-12s %8zu %8s %8s %19s %10s %10s %8s %6s %10s\n", row.method.c_str(), row.n_tail,
+                  num(row.tau).c_str(), num(row.tau_err, 2).c_str(), interval.c_str(), num(row.xmin).c_str(),
+                  num(row.xmax).c_str(), num(row.ks, 3).c_str(), num(row.p_value, 2).c_str(), num(row.m0).c_str());
+    }
+    std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");
+    for (const auto& v : r.vuong) {
+      std::printf("    %-17s R = %-10s p = %-9s %s%s\n", v.alternative.c_str(), num(v.log_likelihood_ratio).c_str(),
+                  num(v.p_value, 3).c_str(), v.favoured.c_str(), v.nested ? " (nested)" : "");
+    }
+    const EventMoments& e = r.moments;
+    std::printf("  moments: M2/M1 = %s, Mmax/Mtot = %s, M2nd/Mtot = %s (Mtot = %s)\n", num(e.average_mass).c_str(),
+                num(e.largest_fraction).c_str(), num(e.second_fraction).c_str(), num(e.total_mass).c_str());
+  }
+  if (results.size() > 1) {
+    std::printf("\naverages over %zu samples (events), +- standard error:\n", avg.events);
+    std::printf("  M2/M1 = %s +- %s, Mmax/Mtot = %s +- %s, M2nd/Mtot = %s +- %s\n", num(avg.average_mass.mean).c_str(),
+                num(avg.average_mass.error, 2).c_str(), num(avg.largest_fraction.mean).c_str(),
+                num(avg.largest_fraction.error, 2).c_str(), num(avg.second_fraction.mean).c_str(),
+                num(avg.second_fraction.error, 2).c_str());
+  }
+  for (const auto& p : pairs) {
+    const auto& c = p.c;
+    std::printf("\ncompare %s with %s (masses / %s mass, above %s: %zu and %zu masses):\n", results[p.a].name.c_str(),
+                results[p.b].name.c_str(), normalisation_name(o.normalise), num(c.cut).c_str(), c.n_a, c.n_b);
+    std::printf("  KS D = %s (p = %s, asymptotic %s), AD A2 = %s (p = %s), %zu permutations\n", num(c.ks, 4).c_str(),
+                num(c.ks_p, 3).c_str(), num(c.ks_p_asymptotic, 3).c_str(), num(c.ad, 4).c_str(), num(c.ad_p, 3).c_str(),
+                c.permutations);
+    std::printf("  tau_a - tau_b = %s +- %s, %g%% interval [%s, %s]\n", num(c.tau_difference, 4).c_str(),
+                num(c.tau_difference_err, 2).c_str(), 100.0 * o.confidence, num(c.tau_difference_low, 4).c_str(),
+                num(c.tau_difference_high, 4).c_str());
+  }
+}
+
+void run_fit(const FitOptions& o) {
+  if (o.discrete && o.continuous) throw UsageError("--discrete and --continuous exclude each other");
+  if (!(o.confidence > 0 && o.confidence < 1)) {
+    throw UsageError("--confidence " + shortest_decimal(o.confidence) + " must lie in (0, 1)");
+  }
+  if (!(o.bins_per_decade > 0) || !std::isfinite(o.bins_per_decade)) {
+    throw UsageError("--bins-per-decade " + shortest_decimal(o.bins_per_decade) + " must be > 0");
+  }
+  if (!o.ls_range.empty()) parse_range(o.ls_range);
+  std::vector<SampleResult> results;
+  for (const auto& path : o.samples) results.push_back(fit_sample(path, o));
+  std::vector<PairResult> pairs;
+  for (std::size_t a = 0; a < results.size(); ++a) {
+    for (std::size_t b = a + 1; b < results.size(); ++b) {
+      TwoSampleOptions t;
+      t.by = o.normalise;
+      t.permutations = o.permutations;
+      t.seed = o.seed;
+      t.confidence = o.confidence;
+      t.bins_per_decade = o.bins_per_decade;
+      t.fit.min_tail = o.min_tail;
+      try {
+        pairs.push_back({a, b, compare_samples(results[a].sample, results[b].sample, t)});
+      } catch (const Error& e) {
+        throw InputError(results[a].name + " vs " + results[b].name + ": " + e.what());
+      }
+    }
+  }
+  std::vector<EventMoments> events;
+  for (const auto& r : results) events.push_back(r.moments);
+  const MomentAverages avg = average_moments(events);
+  if (o.json) {
+    write_json(o, results, pairs, avg);
+  } else {
+    write_table(o, results, pairs, avg);
+  }
+}
+
+}  // namespace
+
+void add_fit_command(CLI::App& app) {
+  auto o = std::make_shared<FitOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "fit", "Fit tau to mass samples (MLE with xmin by KS, bounded, cut-off, log-binned line) and compare them");
+  sub->add_option("samples", o->samples, "Mass samples (HDF5, CSV with a mass column, or text)")->required();
+  sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
+  sub->add_flag("--discrete", o->discrete, "Treat masses as integers (default when every mass is one)");
+  sub->add_flag("--continuous", o->continuous, "Treat masses as real numbers");
+  sub->add_option("--xmin", o->xmin, "Fix xmin instead of scanning it by the KS distance")->check(CLI::PositiveNumber);
+  sub->add_option("--xmax", o->xmax, "Upper bound of the bounded power law (default: the largest mass)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--min-tail", o->min_tail, "Fewest masses at or above a candidate xmin")
+      ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 40))
+      ->capture_default_str();
+  sub->add_flag("--exhaustive-scan", o->exhaustive, "Compute the KS distance at every candidate xmin (O(n^2))");
+  sub->add_option("--bins-per-decade", o->bins_per_decade, "Log bins per decade of mass")->capture_default_str();
+  sub->add_option("--ls-range", o->ls_range, "Bin centres LO:HI for the least-squares line (default: xmin:)");
+  sub->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates for the tau interval (0: none)")
+      ->capture_default_str();
+  sub->add_option("--gof", o->gof, "Replicates for the goodness-of-fit p-value (0: none)")->capture_default_str();
+  sub->add_option("--confidence", o->confidence, "Confidence level of the intervals")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the bootstrap and permutations (stored in the output)")
+      ->capture_default_str();
+  sub->add_option("--threads", o->threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
+      ->capture_default_str();
+  sub->add_option("--normalise", o->normalise, "Comparisons: divide masses by the total or the mean mass")
+      ->transform(CLI::CheckedTransformer(normalisations, CLI::ignore_case))
+      ->default_str("total");
+  sub->add_option("--permutations", o->permutations, "Permutations for the two-sample p-values")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
+      ->capture_default_str();
+  sub->add_option("--significance", o->significance, "Level below which a likelihood-ratio test decides")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_option("--group", o->read.hdf5_group, "HDF5 group holding the samples")->capture_default_str();
+  sub->add_option("--column", o->read.csv_column, "CSV column holding the masses")->capture_default_str();
+  sub->callback([o] { run_fit(*o); });
+}
+
+}  // namespace shellfrag::app

@@ -1,0 +1,94 @@
+#include "shellfrag/compare/log_binning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+
+namespace shellfrag {
+namespace {
+
+void check_masses(std::span<const double> masses) {
+  if (masses.empty()) throw InputError("log binning: empty sample");
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    if (!std::isfinite(masses[i]) || masses[i] <= 0.0) {
+      throw InputError("log binning: mass[" + std::to_string(i) + "] = " + shortest_decimal(masses[i]) +
+                       " is not a mass (masses must be finite and > 0)");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<double> log_bin_edges(double smallest, double largest, const LogBinOptions& options) {
+  if (!(options.bins_per_decade > 0.0) || !std::isfinite(options.bins_per_decade)) {
+    throw InputError("log binning: bins_per_decade = " + shortest_decimal(options.bins_per_decade) +
+                     " must be finite and > 0");
+  }
+  if (!(options.lower >= 0.0) || !(options.upper >= 0.0) || !std::isfinite(options.lower) ||
+      !std::isfinite(options.upper)) {
+    throw InputError("log binning: lower and upper must be finite and >= 0");
+  }
+  double lo = options.lower > 0 ? options.lower : (options.integer_edges ? smallest - 0.5 : smallest);
+  const double hi = options.upper > 0 ? options.upper : largest;
+  if (options.integer_edges) lo = std::max(std::floor(lo) + 0.5, 0.5);
+  if (!(hi >= lo)) {
+    throw InputError("log binning: upper = " + shortest_decimal(hi) + " is below lower = " + shortest_decimal(lo));
+  }
+  const double step = 1.0 / options.bins_per_decade;
+  std::vector<double> edges{lo};
+  for (std::size_t k = 1;; ++k) {
+    double e = lo * std::pow(10.0, static_cast<double>(k) * step);
+    if (options.integer_edges) e = std::floor(e) + 0.5;
+    if (e <= edges.back()) continue;  // merged with the previous edge
+    edges.push_back(e);
+    if (e > hi) break;
+    if (edges.size() > 100000) throw InputError("log binning: more than 100000 bins (bins_per_decade too large?)");
+  }
+  return edges;
+}
+
+std::vector<LogBin> log_binned_density(std::span<const double> masses, const LogBinOptions& options) {
+  check_masses(masses);
+  const auto [mn, mx] = std::minmax_element(masses.begin(), masses.end());
+  const std::vector<double> edges = log_bin_edges(*mn, *mx, options);
+  std::vector<std::size_t> counts(edges.size() - 1, 0);
+  for (const double m : masses) {
+    if (m < edges.front() || m >= edges.back()) continue;
+    if (options.upper > 0 && m > options.upper) continue;
+    const auto k = static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), m) - edges.begin()) - 1;
+    ++counts[k];
+  }
+  const double n = static_cast<double>(masses.size());
+  std::vector<LogBin> bins;
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] == 0) continue;
+    LogBin b;
+    b.lower = edges[k];
+    b.upper = edges[k + 1];
+    b.centre = std::sqrt(b.lower * b.upper);
+    b.count = counts[k];
+    const double width = b.upper - b.lower;
+    b.density = static_cast<double>(b.count) / (n * width);
+    b.error = std::sqrt(static_cast<double>(b.count)) / (n * width);
+    bins.push_back(b);
+  }
+  return bins;
+}
+
+std::vector<CcdfPoint> complementary_cdf(std::span<const double> masses) {
+  check_masses(masses);
+  std::vector<double> sorted(masses.begin(), masses.end());
+  std::sort(sorted.begin(), sorted.end());
+  const double n = static_cast<double>(sorted.size());
+  std::vector<CcdfPoint> out;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    if (i > 0 && sorted[i] == sorted[i - 1]) continue;
+    out.push_back({sorted[i], static_cast<double>(sorted.size() - i) / n});
+  }
+  return out;
+}
+
+}  // namespace shellfrag
