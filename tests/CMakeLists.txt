@@ -14,11 +14,20 @@ endfunction()
 
 shellfrag_test(core_tests
   SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
+          core/json_writer_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
           compare/interrupted_write_test.cpp
   LIBS shellfrag_compare)
+# The statistics of compare/ (GSL behind the library): a separate program so that ctest -R
+# compare_stats runs them alone; they read tests/data/clauset-examples/.
+shellfrag_test(compare_stats_tests
+  SOURCES compare/log_binning_test.cpp compare/power_law_fit_test.cpp compare/power_law_bootstrap_test.cpp
+          compare/bounded_cutoff_test.cpp compare/vuong_test.cpp compare/fragment_moments_test.cpp
+          compare/two_sample_test.cpp
+  LIBS shellfrag_compare)
+target_compile_definitions(compare_stats_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
 target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
@@ -28,6 +37,7 @@ shellfrag_test(imaging_tests SOURCES imaging/grey_image_test.cpp LIBS shellfrag_
 shellfrag_test(cli_tests
   SOURCES
     cli/cli_test.cpp
+    cli/fit_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,7 +1,5 @@
 #include "shellfrag/compare/cutoff_power_law.hpp"
 
-#include <gsl/gsl_sf_gamma.h>
-
 #include <cmath>
 #include <string>
 
@@ -16,12 +14,7 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-double gamma_inc(double s, double x) {
-  detail::gsl_quiet();
-  gsl_sf_result r;
-  if (gsl_sf_gamma_inc_e(s, x, &r) != GSL_SUCCESS) return nan;
-  return r.val;
-}
+double gamma_inc(double s, double x) { return detail::upper_gamma(s, x); }
 
 }  // namespace
 

@@ -2,6 +2,8 @@
 
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_multimin.h>
+#include <gsl/gsl_sf_expint.h>
+#include <gsl/gsl_sf_gamma.h>
 
 #include <memory>
 
@@ -17,6 +19,26 @@ double call_2d(const gsl_vector* v, void* params) {
 }
 
 }  // namespace
+
+double upper_gamma(double s, double x) {
+  gsl_quiet();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  gsl_sf_result r;
+  if (s > 0.0) return gsl_sf_gamma_inc_e(s, x, &r) == GSL_SUCCESS ? r.val : nan;
+  const double n = std::ceil(-s);
+  double t = s + n;  // in [0, 1)
+  double g = 0.0;
+  if (t == 0.0) {
+    if (gsl_sf_expint_E1_e(x, &r) != GSL_SUCCESS) return nan;
+    g = r.val;
+  } else {
+    if (gsl_sf_gamma_inc_e(t, x, &r) != GSL_SUCCESS) return nan;
+    g = r.val;
+  }
+  const double e = std::exp(-x);
+  for (double a = t - 1.0; a >= s - 0.5; a -= 1.0) g = (g - std::pow(x, a) * e) / a;
+  return g;
+}
 
 double minimize_unimodal(const std::function<double(double)>& f, double guess, double step, double lo_limit,
                          double hi_limit, double tol) {

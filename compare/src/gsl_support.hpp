@@ -24,6 +24,15 @@ inline double hurwitz_zeta(double s, double q) {
   return r.val;
 }
 
+// Upper incomplete gamma Gamma(s, x) = int_x^inf t^(s-1) e^-t dt for any real s, x > 0.
+// GSL's gsl_sf_gamma_inc is used only for s > 0: for s < 0 away from half-integers and small
+// x it is wrong (GSL 2.7: Gamma(-0.45, 2e-9) = 14589 instead of 18249), exactly the range of
+// fragment exponents 1 < tau < 2 with a far cut-off. For s <= 0 we recur downwards,
+// Gamma(a, x) = (Gamma(a + 1, x) - x^a e^-x) / a, from Gamma(s + n, x) with s + n in (0, 1]
+// (or E1(x) = Gamma(0, x) when s is an integer); the subtraction loses about log10(x) digits,
+// harmless for the x <= 50 the fits use. NaN on failure.
+double upper_gamma(double s, double x);
+
 // Minimum of a function that is convex (or at least unimodal) on (lo_limit, hi_limit), from a
 // starting guess: expands a bracket from `guess` by `step`, then Brent's method (GSL) to an
 // absolute tolerance `tol` in x. Returns NaN if no interior minimum was bracketed (the

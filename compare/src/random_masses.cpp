@@ -72,16 +72,23 @@ std::size_t Rng::below(std::size_t n) {
 double draw_power_law(Rng& rng, double tau, double xmin) { return xmin * std::pow(rng.uniform(), -1.0 / (tau - 1.0)); }
 
 double draw_discrete_power_law(Rng& rng, double tau, double xmin) {
-  const double u = rng.uniform();  // P(X >= x) >= u picks x
-  double x = std::floor((xmin - 0.5) * std::pow(u, -1.0 / (tau - 1.0)) + 0.5);
-  if (x < xmin) x = xmin;
+  const double u = rng.uniform();                     // the answer is the largest x with S(x) >= u,
+  const double z0 = detail::hurwitz_zeta(tau, xmin);  // S(x) = zeta(tau, x) / zeta(tau, xmin)
+  // Start from zeta(tau, x) ~ (x - 1/2)^(1-tau) / (tau - 1), relative error O(x^-2).
+  double x = std::floor(0.5 + std::pow((tau - 1.0) * z0 * u, -1.0 / (tau - 1.0)));
+  if (!(x >= xmin)) x = xmin;
   if (x > 1e7) return x;
-  const double z0 = detail::hurwitz_zeta(tau, xmin);
-  // The answer is the largest x with S(x) = zeta(tau, x) / zeta(tau, xmin) >= u.
   auto survival = [&](double k) { return k <= xmin ? 1.0 : detail::hurwitz_zeta(tau, k) / z0; };
-  while (x > xmin && survival(x) < u) x -= 1.0;
-  while (survival(x + 1.0) >= u) x += 1.0;
-  return x;
+  // Bracket lo (S(lo) >= u) and hi (S(hi) < u) by doubling steps, then bisect over integers.
+  double lo = x;
+  double hi = x + 1.0;
+  for (double step = 1.0; survival(lo) < u; step *= 2.0) hi = lo, lo = std::fmax(xmin, lo - step);
+  for (double step = 1.0; survival(hi) >= u; step *= 2.0) lo = hi, hi += step;
+  while (hi - lo > 1.0) {
+    const double mid = std::floor(0.5 * (lo + hi));
+    (survival(mid) >= u ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 double draw_bounded_power_law(Rng& rng, double tau, double xmin, double xmax) {

@@ -2,8 +2,9 @@
 // Power law with exponential cut-off, the scaling form F(m) ~ m^-tau f(m/m0) of Wittel et al.
 // (PRE 71, 016108, 2005) with f = exp: p(m) = m^-tau exp(-m/m0) / Z for m >= xmin, where
 // Z = int_xmin^inf m^-tau e^{-m/m0} dm = m0^(1-tau) Gamma(1-tau, xmin/m0) (upper incomplete
-// gamma, GSL gsl_sf_gamma_inc, defined for every real 1 - tau: tau >= 1 and tau < 1 alike,
-// with Gamma(0, x) = E1(x) at tau = 1).
+// gamma for every real 1 - tau: tau >= 1 and tau < 1 alike, Gamma(0, x) = E1(x) at tau = 1;
+// for 1 - tau <= 0 by downward recurrence from GSL's values at positive arguments, since
+// gsl_sf_gamma_inc itself is wrong there for small xmin/m0, see gsl_support.hpp).
 //
 // Maximum likelihood in (tau, lambda = 1/m0). This is an exponential family in (tau, lambda)
 // with sufficient statistics sum ln m and sum m, so the negative log-likelihood is jointly

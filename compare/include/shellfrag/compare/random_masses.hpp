@@ -32,8 +32,9 @@ double draw_power_law(Rng& rng, double tau, double xmin);
 
 // Discrete power law P(m) = m^-tau / zeta(tau, xmin), m = xmin, xmin+1, ...; tau > 1, xmin a
 // positive integer. Exact inversion of the CDF with the Hurwitz zeta (Clauset et al. 2009,
-// appendix D), starting from the continuous approximation; above 1e7 the approximation
-// floor((xmin - 1/2)(1-u)^(-1/(tau-1)) + 1/2) is used as it is (relative error < 1e-14).
+// appendix D) by bracketing and bisection, from the start
+// x0 = floor(1/2 + ((tau - 1) zeta(tau, xmin) u)^(-1/(tau-1))) (zeta(tau, x) ~ (x - 1/2)^(1-tau)
+// / (tau - 1) with relative error O(x^-2)); above 1e7, x0 itself is returned.
 double draw_discrete_power_law(Rng& rng, double tau, double xmin);
 
 // Bounded power law p(m) ~ m^-tau on [xmin, xmax]; any real tau (tau <= 1 included).
