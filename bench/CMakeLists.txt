@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 # Benchmarks print figures; they are not tests and never run under ctest.
 add_executable(bench_mass_sample_io mass_sample_io_bench.cpp)
 target_link_libraries(bench_mass_sample_io PRIVATE shellfrag_compare benchmark::benchmark shellfrag_warnings)
+
+# Speed targets of the statistics (xmin scan, bootstrap); plain main printing figures.
+add_executable(bench_power_law_fit power_law_fit_bench.cpp)
+target_link_libraries(bench_power_law_fit PRIVATE shellfrag_compare shellfrag_warnings)

@@ -17,7 +17,37 @@ inline void gsl_quiet() {
 }
 
 // Hurwitz zeta sum_{k>=0} (k+q)^-s for s > 1, q > 0; NaN when GSL fails (overflow, domain).
+// For q >= 50 the Euler-Maclaurin expansion
+//   zeta(s, q) = q^(1-s)/(s-1) + q^-s/2 + sum_{j=1..4} B_2j/(2j)! s(s+1)...(s+2j-2) q^(-s-2j+1)
+// (next term below 1e-16 of the sum for s <= 10; checked against GSL in the tests) replaces
+// the library call: the discrete KS distance needs one zeta per distinct large mass.
 inline double hurwitz_zeta(double s, double q) {
+  if (q >= 50.0 && s > 1.0 && s <= 10.0) {
+    const double lq = std::log(q);
+    const double base = std::exp((1.0 - s) * lq);  // q^(1-s)
+    const double inv = 1.0 / q;
+    const double inv2 = inv * inv;
+    // Rising products s(s+1)...(s+2j-2) times B_2j/(2j)!: 1/12, -1/720, 1/30240, -1/1209600.
+    double rising = s;
+    double power = inv;  // q^(1-2j)
+    double corr = 0.0;
+    const double coeff[4] = {1.0 / 12.0, -1.0 / 720.0, 1.0 / 30240.0, -1.0 / 1209600.0};
+    for (int j = 0; j < 4; ++j) {
+      corr += coeff[j] * rising * power;
+      rising *= (s + 2.0 * j + 1.0) * (s + 2.0 * j + 2.0);
+      power *= inv2;
+    }
+    // base * inv = q^-s multiplies the terms after the first.
+    return base * (1.0 / (s - 1.0) + 0.5 * inv + corr * inv);
+  }
+  gsl_quiet();
+  gsl_sf_result r;
+  if (gsl_sf_hzeta_e(s, q, &r) != GSL_SUCCESS) return std::numeric_limits<double>::quiet_NaN();
+  return r.val;
+}
+
+// GSL's Hurwitz zeta, always (for tests of the expansion above).
+inline double hurwitz_zeta_gsl(double s, double q) {
   gsl_quiet();
   gsl_sf_result r;
   if (gsl_sf_hzeta_e(s, q, &r) != GSL_SUCCESS) return std::numeric_limits<double>::quiet_NaN();

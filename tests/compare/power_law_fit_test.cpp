@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -85,26 +86,29 @@ TEST(PowerLawFit, ContinuousMleMatchesTheClosedFormOnATinySample) {
   EXPECT_NEAR(f.ks, d, 1e-14);
 }
 
+// Brute force over every integer up to the largest mass; tau = 1.35 reaches masses ~ 10^5,
+// where the zeta values come from the Euler-Maclaurin expansion (gsl_support.hpp).
 TEST(PowerLawFit, DiscreteKsIsTheSupremumOverEveryInteger) {
-  Rng rng(3);
-  auto x = draw_sample(400, [&] { return draw_discrete_power_law(rng, 2.2, 3.0); });
-  PowerLawOptions o;
-  o.kind = MassKind::discrete;
-  o.xmin = 3.0;
-  const PowerLawFit f = fit_power_law(x, o);
-  double max = 0;
-  for (const double m : x) max = std::max(max, m);
-  // Brute force: model CDF sum_{k=3}^{m} k^-tau / zeta(tau, 3) against the empirical CDF.
-  const double z = std::exp(log_hurwitz_zeta(f.tau, 3.0));
-  double model = 0.0;
-  double d = 0.0;
-  for (double m = 3.0; m <= max; m += 1.0) {
-    model += std::pow(m, -f.tau) / z;
-    double below = 0;
-    for (const double v : x) below += v <= m ? 1.0 : 0.0;
-    d = std::max(d, std::fabs(model - below / static_cast<double>(x.size())));
+  for (const auto& [tau, n] : {std::pair{2.2, 400}, std::pair{1.35, 60}}) {
+    Rng rng(3);
+    auto x = draw_sample(static_cast<std::size_t>(n), [&] { return draw_discrete_power_law(rng, tau, 3.0); });
+    PowerLawOptions o;
+    o.kind = MassKind::discrete;
+    o.xmin = 3.0;
+    const PowerLawFit f = fit_power_law(x, o);
+    std::sort(x.begin(), x.end());
+    const double z = std::exp(log_hurwitz_zeta(f.tau, 3.0));
+    double model = 0.0;
+    double d = 0.0;
+    std::size_t below = 0;
+    for (double m = 3.0; m <= x.back(); m += 1.0) {
+      model += std::pow(m, -f.tau) / z;
+      while (below < x.size() && x[below] <= m) ++below;
+      d = std::max(d, std::fabs(model - static_cast<double>(below) / static_cast<double>(x.size())));
+    }
+    EXPECT_GT(x.back(), 200.0);  // beyond q = 50 and with gaps > 64
+    EXPECT_NEAR(f.ks, d, 1e-9) << tau;
   }
-  EXPECT_NEAR(f.ks, d, 1e-9);
 }
 
 TEST(PowerLawFit, ExhaustiveScanEqualsARefitAtEveryCandidate) {
@@ -126,6 +130,9 @@ TEST(PowerLawFit, ExhaustiveScanEqualsARefitAtEveryCandidate) {
   }
   EXPECT_EQ(f.xmin, best_xmin);
   EXPECT_DOUBLE_EQ(f.ks, best);
+  const TailFit t = fit_tail(s, s.index_at_or_above(f.xmin), MassKind::continuous);
+  EXPECT_EQ(t.tau, f.tau);
+  EXPECT_EQ(t.ks, f.ks);
   EXPECT_NEAR(f.xmin, 5.0, 0.5);
   // The hierarchical scan never beats the exhaustive minimum and here finds it.
   PowerLawOptions h;

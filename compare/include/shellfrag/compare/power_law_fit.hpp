@@ -96,7 +96,7 @@ PowerLawFit fit_power_law(const SortedMasses& sorted, const PowerLawOptions& opt
                           std::string_view where = "sample");
 
 // The MLE of tau for the tail at or above distinct value index i, its log-likelihood and KS
-// distance: one candidate of the scan (exposed for tests and the bootstrap).
+// distance: one candidate of the scan.
 struct TailFit {
   double tau = 0.0;
   double log_likelihood = 0.0;
@@ -104,23 +104,8 @@ struct TailFit {
 };
 TailFit fit_tail(const SortedMasses& sorted, std::size_t i, MassKind kind);
 
-// Model CDF pieces shared with the other fits.
-// Discrete: ln zeta(tau, xmin), NaN outside tau > 1.
+// ln zeta(tau, xmin) (Hurwitz zeta), the log-normalisation of the discrete power law; NaN
+// unless tau > 1.
 double log_hurwitz_zeta(double tau, double xmin);
-// KS distance of the tail at index i against a continuous model CDF `cdf` (m -> P(M <= m)).
-template <class Cdf>
-double ks_distance_continuous(const SortedMasses& sorted, std::size_t i, Cdf&& cdf) {
-  const double nt = static_cast<double>(sorted.at_or_above[i]);
-  double below = 0.0;
-  double d = 0.0;
-  for (std::size_t k = i; k < sorted.distinct(); ++k) {
-    const double f = cdf(sorted.value[k]);
-    const double before = below / nt;
-    below += static_cast<double>(sorted.count(k));
-    const double after = below / nt;
-    d = std::max(d, std::max(f - before, after - f));
-  }
-  return d;
-}
 
 }  // namespace shellfrag
