@@ -426,7 +426,9 @@ void add_fit_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--gof", o->gof, "Replicates for the goodness-of-fit p-value (0: none)")->capture_default_str();
   sub->add_option("--confidence", o->confidence, "Confidence level of the intervals")->capture_default_str();
+  // Up to 2^53, so that the seed stored in JSON reads back exactly in any JSON reader.
   sub->add_option("--seed", o->seed, "Seed of the bootstrap and permutations (stored in the output)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53))
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
       ->capture_default_str();

@@ -41,7 +41,7 @@ BoundedPowerLawFit fit_bounded_power_law(std::span<const double> masses, const B
   const auto log_z = [&](double tau) { return log_power_integral(tau, A, B); };
   const auto nll = [&](double tau) { return (tau * sum_ln + n * log_z(tau)) / n; };
   const double guess = 1.0 + n / std::fmax(sum_ln - n * std::log(A), 1e-300);
-  const double tau = detail::minimize_unimodal(nll, std::fmin(std::fmax(guess, -5.0), 10.0), 0.1, -50.0, 50.0, 1e-11);
+  const double tau = detail::minimize_unimodal(nll, std::fmin(std::fmax(guess, -5.0), 10.0), 0.1, -50.0, 50.0, 1e-7);
   if (!std::isfinite(tau)) {
     throw NumericalError(at + ": bounded power-law fit on [" + shortest_decimal(xmin) + ", " + shortest_decimal(xmax) +
                          "] did not converge (tau outside [-50, 50])");

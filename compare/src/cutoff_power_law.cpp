@@ -53,7 +53,7 @@ CutoffPowerLawFit fit_cutoff_power_law(std::span<const double> masses, const Cut
   const auto best_tau = [&](double lambda) {
     const double lo = lambda == 0.0 ? 1.0 + 1e-9 : -50.0;
     const double guess = std::fmin(std::fmax(pl_guess, lo + 0.1), 10.0);
-    return detail::minimize_unimodal([&](double t) { return nll(t, lambda); }, guess, 0.1, lo, 50.0, 1e-11);
+    return detail::minimize_unimodal([&](double t) { return nll(t, lambda); }, guess, 0.1, lo, 50.0, 1e-7);
   };
   const auto profile = [&](double v) {
     const double lambda = std::exp(v) / A;
@@ -65,7 +65,7 @@ CutoffPowerLawFit fit_cutoff_power_law(std::span<const double> masses, const Cut
   const double v_lo = std::log(1e-14);
   const double v_hi = std::log(50.0);
   double v =
-      detail::minimize_unimodal(profile, std::fmin(std::fmax(v0, v_lo + 1.0), v_hi - 0.5), 1.0, v_lo, v_hi, 1e-10);
+      detail::minimize_unimodal(profile, std::fmin(std::fmax(v0, v_lo + 1.0), v_hi - 0.5), 1.0, v_lo, v_hi, 1e-7);
   double lambda = 0.0;
   double tau = nan;
   if (std::isfinite(v)) {

@@ -82,7 +82,7 @@ double minimize_unimodal(const std::function<double(double)>& f, double guess, d
   std::unique_ptr<gsl_min_fminimizer, decltype(&gsl_min_fminimizer_free)> s(
       gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent), &gsl_min_fminimizer_free);
   if (gsl_min_fminimizer_set_with_values(s.get(), &F, m, fm, lo, g(lo), hi, g(hi)) != GSL_SUCCESS) return nan;
-  for (int i = 0; i < 200; ++i) {
+  for (int i = 0; i < 100; ++i) {
     if (gsl_min_fminimizer_iterate(s.get()) != GSL_SUCCESS) break;
     const double a = gsl_min_fminimizer_x_lower(s.get());
     const double b = gsl_min_fminimizer_x_upper(s.get());

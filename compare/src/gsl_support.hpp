@@ -65,10 +65,12 @@ double upper_gamma(double s, double x);
 
 // Minimum of a function that is convex (or at least unimodal) on (lo_limit, hi_limit), from a
 // starting guess: expands a bracket from `guess` by `step`, then Brent's method (GSL) to an
-// absolute tolerance `tol` in x. Returns NaN if no interior minimum was bracketed (the
+// absolute tolerance `tol` in x. A smooth minimum is flat below about sqrt(machine epsilon)
+// |x| ~ 1.5e-8 |x| and GSL's Brent steps no finer, so `tol` must stay above that (1e-7 for
+// exponents ~ 1-10: far below any standard error). Returns NaN if no interior minimum was bracketed (the
 // minimum lies on a limit).
 double minimize_unimodal(const std::function<double(double)>& f, double guess, double step, double lo_limit,
-                         double hi_limit, double tol = 1e-10);
+                         double hi_limit, double tol = 1e-7);
 
 // Nelder-Mead (GSL nmsimplex2) minimum of f over R^2 from `start` with initial steps `step`;
 // returns the arg-min and writes the minimum to *fmin. Converges to a simplex size `tol`.

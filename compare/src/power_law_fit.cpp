@@ -18,7 +18,7 @@ double discrete_tau(double mean_ln, double xmin) {
   double guess = 1.0 + 1.0 / (mean_ln - std::log(xmin - 0.5));
   if (!std::isfinite(guess) || guess <= 1.0 || guess > 50.0) guess = 2.0;
   const auto f = [&](double a) { return a * mean_ln + log_hurwitz_zeta(a, xmin); };
-  return detail::minimize_unimodal(f, guess, 0.05 * (guess - 1.0) + 1e-3, 1.0 + 1e-9, 200.0, 1e-11);
+  return detail::minimize_unimodal(f, guess, 0.05 * (guess - 1.0) + 1e-3, 1.0 + 1e-9, 200.0, 1e-7);
 }
 
 // KS distance of a discrete tail (distinct values from index i, integers >= xmin) against
@@ -36,11 +36,12 @@ double ks_discrete(const SortedMasses& s, std::size_t i, double xmin, double tau
     z += std::exp(-tau * s.log_value[k]);
     z_at[k] = z;
     if (k == i) break;
-    const double gap = s.value[k] - s.value[k - 1] - 1.0;  // integers strictly between
-    if (gap <= 64.0) {
-      for (double j = s.value[k] - 1.0; j > s.value[k - 1]; j -= 1.0) z += std::pow(j, -tau);
-    } else {
+    // zeta(tau, value[k-1] + 1): from q = 50 on, the expansion costs one exp; below, add the
+    // (fewer than 50) terms of the gap.
+    if (s.value[k - 1] + 1.0 >= 50.0) {
       z = detail::hurwitz_zeta(tau, s.value[k - 1] + 1.0);
+    } else {
+      for (double j = s.value[k] - 1.0; j > s.value[k - 1]; j -= 1.0) z += std::pow(j, -tau);
     }
   }
   const double z0 = xmin == s.value[i] ? z_at[i] : detail::hurwitz_zeta(tau, xmin);
@@ -234,6 +235,7 @@ PowerLawFit fit_power_law(const SortedMasses& s, const PowerLawOptions& options,
 
   double work = 0.0;
   for (std::size_t i = 0; i < candidates; ++i) work += static_cast<double>(U - i);
+  if (options.kind == MassKind::discrete) work *= 3.0;
   const bool exhaustive = work <= options.exhaustive_work;
   std::size_t best = 0;
   if (exhaustive) {

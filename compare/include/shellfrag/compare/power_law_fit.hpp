@@ -22,7 +22,9 @@
 // sums of ln m over the sorted distinct values (continuous; discrete adds ~20 zeta calls), but
 // the KS distance is O(distinct values in the tail). Scanning every candidate is therefore
 // O(U^2) for U distinct values (10^12 for 10^6 continuous masses), so:
-//   - exhaustive when sum over candidates of their tail's distinct values <= exhaustive_work;
+//   - exhaustive when the work, the sum over candidates of their tail's distinct values (x3
+//     for discrete data, whose KS needs three exp/log per value instead of one), is at most
+//     exhaustive_work (2e6: about 10 ms; samples up to ~2000 distinct masses);
 //   - otherwise a hierarchical grid: a coarse level of `grid_points` candidates evenly spaced
 //     in rank plus `grid_points` with tail sizes evenly spaced in log; then repeatedly
 //     `grid_points` candidates evenly spaced in rank between the neighbours of the best one,
@@ -65,7 +67,7 @@ struct PowerLawOptions {
   MassKind kind = MassKind::continuous;
   double xmin = std::numeric_limits<double>::quiet_NaN();  // fixed xmin; NaN: scan by KS
   std::size_t min_tail = 10;                               // fewest masses >= xmin a candidate may leave
-  double exhaustive_work = 4e6;                            // see the scan above; infinity: always exhaustive
+  double exhaustive_work = 2e6;                            // see the scan above; infinity: always exhaustive
   std::size_t grid_points = 24;                            // per level of the hierarchical scan, >= 4
 };
 
