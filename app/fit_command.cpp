@@ -78,6 +78,7 @@ struct FitRow {
   double m0 = nan;
   double m0_err = nan;
   double log_likelihood = nan;
+  std::string error = {};  // why a secondary method gave no result (the others still run)
 };
 
 struct SampleResult {
@@ -89,6 +90,7 @@ struct SampleResult {
   GoodnessOfFit gof;
   std::vector<FitRow> rows;
   std::vector<VuongResult> vuong;
+  std::string vuong_error;  // empty unless the tests could not be run
   std::vector<LogBin> bins;
   EventMoments moments;
 };
@@ -141,41 +143,64 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
   mle.log_likelihood = r.mle.log_likelihood;
   r.rows.push_back(mle);
 
-  const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, path);
-  FitRow bounded{"mle_bounded", b.n, b.n_tail, b.tau, b.tau_err};
-  bounded.xmin = b.xmin;
-  bounded.xmax = b.xmax;
-  bounded.ks = b.ks;
-  bounded.log_likelihood = b.log_likelihood;
-  r.rows.push_back(bounded);
-
-  const CutoffPowerLawFit c = fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path);
-  FitRow cutoff{"mle_cutoff", c.n, c.n_tail, c.tau, c.tau_err};
-  cutoff.xmin = c.xmin;
-  cutoff.ks = c.ks;
-  cutoff.m0 = c.m0;
-  cutoff.m0_err = c.m0_err;
-  cutoff.log_likelihood = c.log_likelihood;
-  r.rows.push_back(cutoff);
-
+  // The secondary methods may fail where the main fit succeeds (e.g. fewer than 3 log bins):
+  // their row then says why, and the rest of the output stands.
+  const auto attempt = [&](const std::string& method, auto&& fill) {
+    FitRow row{method, m.size()};
+    try {
+      fill(row);
+    } catch (const Error& e) {
+      row = FitRow{method, m.size()};
+      row.error = e.what();
+    }
+    r.rows.push_back(row);
+  };
+  attempt("mle_bounded", [&](FitRow& row) {
+    const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, path);
+    row.n_tail = b.n_tail;
+    row.tau = b.tau;
+    row.tau_err = b.tau_err;
+    row.xmin = b.xmin;
+    row.xmax = b.xmax;
+    row.ks = b.ks;
+    row.log_likelihood = b.log_likelihood;
+  });
+  attempt("mle_cutoff", [&](FitRow& row) {
+    const CutoffPowerLawFit c = fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path);
+    row.n_tail = c.n_tail;
+    row.tau = c.tau;
+    row.tau_err = c.tau_err;
+    row.xmin = c.xmin;
+    row.ks = c.ks;
+    row.m0 = c.m0;
+    row.m0_err = c.m0_err;
+    row.log_likelihood = c.log_likelihood;
+  });
   LogBinOptions lb;
   lb.bins_per_decade = o.bins_per_decade;
   lb.integer_edges = r.kind == MassKind::discrete;
   r.bins = log_binned_density(m, lb);
-  double lo = r.mle.xmin;
-  double hi = std::numeric_limits<double>::infinity();
-  if (!o.ls_range.empty()) {
-    const auto [a, z] = parse_range(o.ls_range);
-    if (!std::isnan(a)) lo = a;
-    if (!std::isnan(z)) hi = z;
-  }
-  const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
-  FitRow line{"ls_logbin", m.size(), ls.count, ls.tau, ls.tau_err};
-  line.xmin = ls.lower;
-  line.xmax = ls.upper;
-  r.rows.push_back(line);
+  attempt("ls_logbin", [&](FitRow& row) {
+    double lo = r.mle.xmin;
+    double hi = std::numeric_limits<double>::infinity();
+    if (!o.ls_range.empty()) {
+      const auto [a, z] = parse_range(o.ls_range);
+      if (!std::isnan(a)) lo = a;
+      if (!std::isnan(z)) hi = z;
+    }
+    const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
+    row.n_tail = ls.count;
+    row.tau = ls.tau;
+    row.tau_err = ls.tau_err;
+    row.xmin = ls.lower;
+    row.xmax = ls.upper;
+  });
 
-  r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance}, path);
+  try {
+    r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance}, path);
+  } catch (const Error& e) {
+    r.vuong_error = e.what();
+  }
   r.moments = event_moments(m, r.sample.total_mass > 0 ? r.sample.total_mass : sum_of_masses(m));
   return r;
 }
@@ -217,6 +242,11 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
       j.key("m0").value(row.m0);
       j.key("m0_err").value(row.m0_err);
       j.key("log_likelihood").value(row.log_likelihood);
+      if (row.error.empty()) {
+        j.key("error").null();
+      } else {
+        j.key("error").value(row.error);
+      }
       if (row.method == "mle") {
         j.key("xmin_scan").value(r.mle.scan.exhaustive ? "exhaustive" : "hierarchical");
         j.key("bootstrap_failed").value(r.interval.failed);
@@ -228,6 +258,9 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.end_array();
   j.key("vuong").begin_array();
   for (const auto& r : results) {
+    if (!r.vuong_error.empty()) {
+      j.begin_object().key("sample").value(r.name).key("error").value(r.vuong_error).end_object();
+    }
     for (const auto& v : r.vuong) {
       j.begin_object();
       j.key("sample").value(r.name);
@@ -332,11 +365,16 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
     for (const auto& row : r.rows) {
       const std::string interval =
           std::isnan(row.tau_low) ? "-" : "[" + num(row.tau_low) + ", " + num(row.tau_high) + "]";
+      if (!row.error.empty()) {
+        std::printf("  %-12s no fit: %s\n", row.method.c_str(), row.error.c_str());
+        continue;
+      }
       std::printf("  %-12s %8zu %8s %8s %19s %10s %10s %8s %6s %10s\n", row.method.c_str(), row.n_tail,
                   num(row.tau).c_str(), num(row.tau_err, 2).c_str(), interval.c_str(), num(row.xmin).c_str(),
                   num(row.xmax).c_str(), num(row.ks, 3).c_str(), num(row.p_value, 2).c_str(), num(row.m0).c_str());
     }
-    std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");
+    if (!r.vuong_error.empty()) std::printf("  likelihood-ratio tests not run: %s\n", r.vuong_error.c_str());
+    if (!r.vuong.empty()) std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");
     for (const auto& v : r.vuong) {
       std::printf("    %-17s R = %-10s p = %-9s %s%s\n", v.alternative.c_str(), num(v.log_likelihood_ratio).c_str(),
                   num(v.p_value, 3).c_str(), v.favoured.c_str(), v.nested ? " (nested)" : "");

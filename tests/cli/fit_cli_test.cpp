@@ -114,6 +114,23 @@ TEST(FitCli, TwoSamplesAreCompared) {
   EXPECT_EQ(doc["moments"]["average"]["events"].number(), 2.0);
 }
 
+// A secondary method that cannot run (here: fewer than 3 log bins above xmin for the line)
+// says why in its row; the other fits stand.
+TEST(FitCli, ASecondaryMethodThatCannotRunSaysWhy) {
+  testing::TempDir dir;
+  std::string narrow;
+  for (int k = 0; k < 60; ++k) narrow += std::to_string(100 + k % 7) + "\n";
+  testing::write_file(dir / "narrow.txt", narrow);
+  const Result r = shellfrag("fit " + q(dir / "narrow.txt") + " --json --bootstrap 0 --gof 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json doc = JsonParser::parse(r.out);
+  EXPECT_TRUE(fit_of(doc, "mle")["error"].is_null());
+  EXPECT_TRUE(contains(fit_of(doc, "ls_logbin")["error"].string(), "at least 3 needed"));
+  EXPECT_TRUE(fit_of(doc, "ls_logbin")["tau"].is_null());
+  const Result t = shellfrag("fit " + q(dir / "narrow.txt") + " --bootstrap 0 --gof 0");
+  EXPECT_TRUE(contains(t.out, "ls_logbin    no fit: least-squares line:")) << t.out;
+}
+
 TEST(FitCli, BadInputFailsInOneLineWithExitOne) {
   testing::TempDir dir;
   testing::write_file(dir / "empty.txt", "# nothing\n");
