@@ -86,10 +86,10 @@ void bootstrap_timing() {
 }
 
 void scan_accuracy() {
-  std::printf("3. hierarchical vs exhaustive xmin scan (continuous, 10 samples each)\n");
-  std::printf("   %7s %5s  %9s %9s  %8s  %12s %12s\n", "n", "tau", "t_hier/s", "t_exh/s", "same", "max|dxmin|",
+  std::printf("3. default (hierarchical + polish) vs exhaustive xmin scan (continuous, 10 samples each)\n");
+  std::printf("   %7s %5s  %9s %9s  %8s  %12s %12s\n", "n", "tau", "t_dflt/s", "t_exh/s", "same", "max|dxmin|",
               "max|dtau|/err");
-  for (const std::size_t n : {2000, 10000, 30000}) {
+  for (const std::size_t n : {5000, 10000, 30000}) {
     for (const double tau : {1.35, 2.5}) {
       double th = 0;
       double te = 0;
@@ -98,8 +98,7 @@ void scan_accuracy() {
       double dt = 0;
       for (int s = 0; s < 10; ++s) {
         const auto x = body_and_tail(n, tau, 10.0, false, 100 + s);
-        PowerLawOptions h;
-        h.exhaustive_work = 0;
+        const PowerLawOptions h;  // the default: hierarchical beyond ~2000 distinct masses
         PowerLawOptions e;
         e.exhaustive_work = std::numeric_limits<double>::infinity();
         PowerLawFit fh;

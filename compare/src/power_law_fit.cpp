@@ -287,6 +287,19 @@ PowerLawFit fit_power_law(const SortedMasses& s, const PowerLawOptions& options,
       for (std::size_t j = 0; j < K; ++j) level.push_back(lo + (span * j + (K - 1) / 2) / (K - 1));
     }
   }
+  if (!exhaustive) {
+    // Polish: every candidate within +-w of the best, w spending about exhaustive_work more
+    // (the KS curve is flat and noisy near its minimum, where the grid alone may settle on a
+    // neighbouring dip).
+    const double per_candidate = static_cast<double>(U - best) * (options.kind == MassKind::discrete ? 3.0 : 1.0);
+    const auto w = static_cast<std::size_t>(std::fmax(2.0, 0.2 * options.exhaustive_work / per_candidate));
+    const std::size_t lo = best > w ? best - w : 0;
+    const std::size_t hi = std::min(imax, best + w);
+    std::vector<std::size_t> near;
+    for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
+    near.push_back(best);
+    best = best_of(near);
+  }
   out.scan = {exhaustive, candidates, evaluations};
   return finish(best, s.value[best], fits[best]);
 }

@@ -37,10 +37,10 @@ TEST(PowerLawFit, ReproducesClausetsContinuousExample) {
   EXPECT_NEAR(f.log_likelihood, -9276.42, 5e-3);
   EXPECT_TRUE(f.scan.exhaustive);
   EXPECT_EQ(f.scan.ks_evaluations, f.scan.candidates);
-  // The default hierarchical scan finds the same minimum with ~100 KS evaluations.
+  // The default hierarchical scan finds the same minimum with a few hundred KS evaluations.
   const PowerLawFit h = fit_power_law(x, PowerLawOptions{});
   EXPECT_FALSE(h.scan.exhaustive);
-  EXPECT_LT(h.scan.ks_evaluations, 200u);
+  EXPECT_LT(h.scan.ks_evaluations, 400u);  // of 9995: grid levels plus the polish window
   EXPECT_EQ(h.xmin, f.xmin);
   EXPECT_EQ(h.tau, f.tau);
 }

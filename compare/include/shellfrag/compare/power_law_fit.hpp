@@ -28,8 +28,11 @@
 //   - otherwise a hierarchical grid: a coarse level of `grid_points` candidates evenly spaced
 //     in rank plus `grid_points` with tail sizes evenly spaced in log; then repeatedly
 //     `grid_points` candidates evenly spaced in rank between the neighbours of the best one,
-//     until neighbours are adjacent. About 6 levels for 10^6 masses. This finds the global
-//     minimum of the KS curve when that minimum is not a narrow dip between coarse candidates;
+//     until neighbours are adjacent (about 6 levels, ~140 KS distances for 10^6 masses); then
+//     a polish: every candidate within +-w of the best, w spending about 0.2 exhaustive_work
+//     (+-68 candidates for 10^4 masses, +-2 for 10^6). The KS curve is flat and noisy near
+//     its minimum: the default finds the exhaustive xmin in 7-9 of 10 samples of 10^4
+//     masses, tau within 0.6 of its standard error otherwise (bench/power_law_fit_bench.cpp).
 //     ScanStats says which way was taken and how many KS distances were computed.
 #include <algorithm>
 #include <cstddef>
