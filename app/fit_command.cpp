@@ -52,7 +52,7 @@ struct FitOptions {
   double confidence = 0.95;
   std::uint64_t seed = 1;
   unsigned threads = 0;
-  Normalisation normalise = Normalisation::total_mass;
+  std::string normalise = "total";  // a key of `normalisations`
   std::size_t permutations = 999;
   double significance = 0.1;
 };
@@ -60,7 +60,6 @@ struct FitOptions {
 // --normalise names -> normalisation (one table).
 const std::map<std::string, Normalisation> normalisations{{"total", Normalisation::total_mass},
                                                           {"mean", Normalisation::mean}};
-const char* normalisation_name(Normalisation n) { return n == Normalisation::mean ? "mean" : "total"; }
 
 // One row of the fit table, whatever the method; NaN where a method has no such number.
 struct FitRow {
@@ -307,7 +306,7 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     j.begin_object();
     j.key("a").value(results[p.a].name);
     j.key("b").value(results[p.b].name);
-    j.key("normalisation").value(normalisation_name(o.normalise));
+    j.key("normalisation").value(o.normalise);
     j.key("cut").value(c.cut);
     j.key("n_a").value(c.n_a);
     j.key("n_b").value(c.n_b);
@@ -393,7 +392,7 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
   for (const auto& p : pairs) {
     const auto& c = p.c;
     std::printf("\ncompare %s with %s (masses / %s mass, above %s: %zu and %zu masses):\n", results[p.a].name.c_str(),
-                results[p.b].name.c_str(), normalisation_name(o.normalise), num(c.cut).c_str(), c.n_a, c.n_b);
+                results[p.b].name.c_str(), o.normalise.c_str(), num(c.cut).c_str(), c.n_a, c.n_b);
     std::printf("  KS D = %s (p = %s, asymptotic %s), AD A2 = %s (p = %s), %zu permutations\n", num(c.ks, 4).c_str(),
                 num(c.ks_p, 3).c_str(), num(c.ks_p_asymptotic, 3).c_str(), num(c.ad, 4).c_str(), num(c.ad_p, 3).c_str(),
                 c.permutations);
@@ -418,7 +417,7 @@ void run_fit(const FitOptions& o) {
   for (std::size_t a = 0; a < results.size(); ++a) {
     for (std::size_t b = a + 1; b < results.size(); ++b) {
       TwoSampleOptions t;
-      t.by = o.normalise;
+      t.by = normalisations.at(o.normalise);
       t.permutations = o.permutations;
       t.seed = o.seed;
       t.confidence = o.confidence;
@@ -471,8 +470,8 @@ void add_fit_command(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
       ->capture_default_str();
   sub->add_option("--normalise", o->normalise, "Comparisons: divide masses by the total or the mean mass")
-      ->transform(CLI::CheckedTransformer(normalisations, CLI::ignore_case))
-      ->default_str("total");
+      ->check(CLI::IsMember(normalisations))
+      ->capture_default_str();
   sub->add_option("--permutations", o->permutations, "Permutations for the two-sample p-values")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
       ->capture_default_str();

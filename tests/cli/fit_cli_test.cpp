@@ -112,6 +112,14 @@ TEST(FitCli, TwoSamplesAreCompared) {
   EXPECT_LE(c["ad_p"].number(), 1.0);
   EXPECT_LE(c["tau_difference_low"].number(), c["tau_difference"].number());
   EXPECT_EQ(doc["moments"]["average"]["events"].number(), 2.0);
+  // By the mean mass instead: another scale, so another common cut.
+  const Result m = shellfrag("fit " + q(dir / "a.txt") + " " + q(dir / "b.txt") +
+                             " --json --bootstrap 0 --gof 0 --permutations 9 --min-tail 5 --normalise mean");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  const Json mean_doc = JsonParser::parse(m.out);
+  const Json& cm = mean_doc["comparisons"].array()[0];
+  EXPECT_EQ(cm["normalisation"].string(), "mean");
+  EXPECT_NE(cm["cut"].number(), c["cut"].number());
 }
 
 // A secondary method that cannot run (here: fewer than 3 log bins above xmin for the line)
@@ -163,6 +171,7 @@ TEST(FitCli, BadInputFailsInOneLineWithExitOne) {
   EXPECT_TRUE(contains(r.err, "--ls-range")) << r.err;
   r = shellfrag("fit " + q(dir / "real.txt") + " --normalise median");
   EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "median not in {mean,total}")) << r.err;
 }
 
 }  // namespace
