@@ -4,6 +4,7 @@ add_executable(shellfrag
   main.cpp
   command_line.cpp
   convert_command.cpp
+  fit_command.cpp
   info_command.cpp
   scan_command.cpp
   simulate_command.cpp)

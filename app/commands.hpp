@@ -11,6 +11,7 @@ void add_info_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_fit_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -22,6 +23,7 @@ inline constexpr std::array commands{
     Command{"convert", add_convert_command},
     Command{"scan", add_scan_command},
     Command{"simulate", add_simulate_command},
+    Command{"fit", add_fit_command},
 };
 
 }  // namespace shellfrag::app

@@ -11,3 +11,7 @@ target_link_libraries(bench_scan PRIVATE shellfrag_imaging shellfrag_warnings)
 # The shell DEM step: ns per spring update, node-steps/s (plain main).
 add_executable(bench_sim_step sim_step_bench.cpp)
 target_link_libraries(bench_sim_step PRIVATE shellfrag_sim shellfrag_warnings)
+
+# Speed targets of the statistics (xmin scan, bootstrap); plain main printing figures.
+add_executable(bench_power_law_fit power_law_fit_bench.cpp)
+target_link_libraries(bench_power_law_fit PRIVATE shellfrag_compare shellfrag_warnings)
