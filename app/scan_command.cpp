@@ -128,6 +128,15 @@ std::string overlay_name(const std::string& image_name) {
          ".overlay.png";
 }
 
+// The AtomicFile for an output file named by the user (none for ""): InputError now, not
+// after the scan, when its folder is missing or the name is a folder.
+std::unique_ptr<AtomicFile> destination(const std::string& path) {
+  if (path.empty()) return nullptr;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file name");
+  return std::make_unique<AtomicFile>(path);
+}
+
 void run_scan(const ScanOptions& o) {
   if (!o.output.empty()) {
     std::string ext = std::filesystem::path(o.output).extension().string();
@@ -146,7 +155,11 @@ void run_scan(const ScanOptions& o) {
   std::optional<GreyImage> flat;
   if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file);
 
-  std::vector<std::unique_ptr<AtomicFile>> overlays;  // committed only when everything succeeded
+  // The destinations are checked before any image is read (AtomicFile fails on a missing
+  // folder), so a mistyped -o or --csv does not cost a whole scan; all are committed only
+  // when everything succeeded.
+  std::unique_ptr<AtomicFile> h5_file = destination(o.output), csv_file = destination(o.csv);
+  std::vector<std::unique_ptr<AtomicFile>> overlays;
   const bool made_overlay_dir = !o.overlay.empty() && !std::filesystem::exists(o.overlay);
   if (!o.overlay.empty()) {
     std::error_code ec;
@@ -166,13 +179,8 @@ void run_scan(const ScanOptions& o) {
       added.scan.labels = {};  // the label image is no longer needed
       std::cout << describe(file.string(), added.scan) << '\n';
     }
-    std::unique_ptr<AtomicFile> h5_file, csv_file;
-    if (!o.output.empty()) {
-      h5_file = std::make_unique<AtomicFile>(o.output);
-      write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
-    }
-    if (!o.csv.empty()) {
-      csv_file = std::make_unique<AtomicFile>(o.csv);
+    if (h5_file) write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
+    if (csv_file) {
       std::ofstream out(csv_file->temp_path(), std::ios::binary);
       write_fragment_csv(experiment, out);
       out.flush();

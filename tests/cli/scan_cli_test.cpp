@@ -195,6 +195,30 @@ TEST(ScanCli, BadInputWritesNothing) {
 namespace shellfrag {
 namespace {
 
+// A mistyped destination is reported before any image is read (the truncated image second
+// in the list would otherwise be the error), and leaves nothing behind.
+TEST(ScanCli, UnusableDestinationFailsBeforeTheScan) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(40, 40, {{5, 5, 10, 10}}), dir / "good.png");
+  const std::string bytes = testing::read_file(dir / "good.png");
+  testing::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  std::filesystem::create_directory(dir / "folder");
+  const std::string images = q(dir / "good.png") + " " + q(dir / "cut.png") + " --overlay " + q(dir / "qc");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {" -o " + q(dir / "absent" / "e.h5"), "does not exist"},
+      {" --csv " + q(dir / "absent" / "f.csv"), "does not exist"},
+      {" --csv " + q(dir / "folder"), "folder: is a folder, not a file name"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = shellfrag("scan " + images + args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_TRUE(contains(r.err, message)) << args << ": " << r.err;
+    EXPECT_FALSE(contains(r.out, "good.png")) << "scanned before failing: " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "qc")) << args;
+  }
+  EXPECT_EQ(dir.entry_count(), 3u);
+}
+
 // Every option reaches the settings stored in the file.
 TEST(ScanCli, OptionsAreResolvedIntoTheStoredSettings) {
   testing::TempDir dir;
