@@ -1,5 +1,7 @@
 #include "shellfrag/imaging/overlay.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -46,6 +48,16 @@ void write_overlay(const GreyImage& image, const ImageScan& scan, const std::fil
   }
   const double scale = std::clamp(std::min(image.width, image.height) / 1500.0, 0.35, 1.5);
   const int thick = std::max(1, static_cast<int>(scale * 2));
+  // Dust specks are a few pixels: a red ring around each (a gap of `ring_gap` px outside the
+  // speck's disc of equal area) makes them visible on a full page.
+  const int ring_gap = std::max(3, static_cast<int>(4 * scale));
+  const cv::Scalar dust_bgr(dust_colour.b, dust_colour.g, dust_colour.r);
+  for (const ImageObject& o : scan.objects) {
+    if (o.kind != ObjectKind::dust) continue;
+    const int radius = static_cast<int>(std::ceil(o.eq_diameter_px / 2)) + ring_gap;
+    cv::circle(out, {static_cast<int>(std::lround(o.cx)), static_cast<int>(std::lround(o.cy))}, radius, dust_bgr, thick,
+               cv::LINE_8);
+  }
   for (const ImageObject& o : scan.objects) {
     if (o.kind != ObjectKind::fragment) continue;
     const std::string text = std::to_string(o.label);

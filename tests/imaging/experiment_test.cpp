@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -146,7 +147,18 @@ TEST(Overlay, KindsAreColouredApartAndFragmentsNumbered) {
   const cv::Mat o = cv::imread((dir / "o.png").string(), cv::IMREAD_COLOR);  // BGR
   ASSERT_EQ(o.cols, 120);
   const auto at = [&](int x, int y) { return o.at<cv::Vec3b>(y, x); };
-  EXPECT_GT(at(90, 10)[2], 2 * at(90, 10)[0]);               // dust: red
+  EXPECT_GT(at(90, 10)[2], 2 * at(90, 10)[0]);  // dust: red
+  // and ringed: red pixels on the paper a few pixels away from the 2 x 2 speck, none far off.
+  int ring = 0;
+  for (int y = 0; y < 30; ++y) {
+    for (int x = 75; x < 110; ++x) {
+      const bool red = at(x, y)[2] > 200 && at(x, y)[0] < 60;
+      const double d = std::hypot(x - 90.5, y - 10.5);
+      if (red && d > 2.5) ++ring;
+      EXPECT_FALSE(red && d > 12) << x << "," << y;
+    }
+  }
+  EXPECT_GT(ring, 12);
   EXPECT_GT(at(10, 75)[0], 2 * at(10, 75)[2]);               // border: blue
   ASSERT_EQ(scan.objects.at(1).kind, ObjectKind::fragment);  // raster order: dust, fragment, border
   const Rgb c = fragment_colour(scan.objects[1].label);

@@ -1,8 +1,9 @@
 #pragma once
 // The quality-control picture of one scanned image: the scan in grey, every fragment of the
-// sample tinted in its own colour and numbered with its label at its centroid, dust in red,
-// fragments excluded for touching the border in blue (both unnumbered), so that a person
-// sees at a glance whether the segmentation is right.
+// sample tinted in its own colour and numbered with its label at its centroid, dust in red
+// and ringed in red (a speck of one pixel is otherwise invisible on a page), fragments
+// excluded for touching the border in blue (both unnumbered), so that a person sees at a
+// glance whether the segmentation is right.
 #include <filesystem>
 
 #include "shellfrag/imaging/grey_image.hpp"
