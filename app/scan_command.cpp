@@ -153,7 +153,7 @@ void run_scan(const ScanOptions& o) {
   const ImageInputs inputs = collect_image_inputs(o.inputs);
 
   std::optional<GreyImage> flat;
-  if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file);
+  if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file, FileResolution::ignore);
 
   // The destinations are checked before any image is read (AtomicFile fails on a missing
   // folder), so a mistyped -o or --csv does not cost a whole scan; all are committed only
@@ -168,7 +168,8 @@ void run_scan(const ScanOptions& o) {
   }
   try {
     for (const auto& file : inputs.files) {
-      const GreyImage image = read_grey_image(file);
+      // A stated --dpi replaces the file's resolution, even an absurd one (the error says so).
+      const GreyImage image = read_grey_image(file, settings.dpi ? FileResolution::ignore : FileResolution::read);
       ImageScan scan = scan_image(image, settings, flat ? &*flat : nullptr, file.string());
       experiment.add(file.string(), std::move(scan));
       ScannedImage& added = experiment.images.back();

@@ -131,7 +131,7 @@ bool looks_like_image(const std::filesystem::path& path) {
   }
 }
 
-GreyImage read_grey_image(const std::filesystem::path& path) {
+GreyImage read_grey_image(const std::filesystem::path& path, FileResolution resolution) {
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(name + ": no such image file");
@@ -158,7 +158,7 @@ GreyImage read_grey_image(const std::filesystem::path& path) {
     throw InputError(name + ": unsupported sample type (only 8- and 16-bit unsigned images)");
   }
   GreyImage image;
-  image.resolution = parse_resolution(bytes, name);
+  if (resolution == FileResolution::read) image.resolution = parse_resolution(bytes, name);
   bytes = {};
   image.width = raw.cols;
   image.height = raw.rows;

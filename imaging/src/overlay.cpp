@@ -67,7 +67,7 @@ void write_overlay(const GreyImage& image, const ImageScan& scan, const std::fil
     cv::putText(out, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {255, 255, 255}, thick + 2, cv::LINE_AA);
     cv::putText(out, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, thick, cv::LINE_AA);
   }
-  write_png(out, path, image.resolution);
+  write_png(out, path, scan.resolution);  // --dpi when given, else the file's
 }
 
 }  // namespace shellfrag::imaging

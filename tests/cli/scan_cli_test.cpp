@@ -219,6 +219,30 @@ TEST(ScanCli, UnusableDestinationFailsBeforeTheScan) {
   EXPECT_EQ(dir.entry_count(), 3u);
 }
 
+// A file claiming an absurd resolution is an error that points to --dpi; with --dpi the
+// image scans, and its overlay carries the stated resolution.
+TEST(ScanCli, DpiOverridesAnAbsurdFileResolution) {
+  testing::TempDir dir;
+  GreyImage image = page(40, 40, {{5, 5, 10, 10}});
+  image.resolution = imaging::Resolution{0.0254, 0.0254, ""};  // 1 pixel per metre
+  imaging::write_grey_image(image, dir / "silly.png");
+  Result r = shellfrag("scan " + q(dir / "silly.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "silly.png: PNG pHYs states dpi 0.0254")) << r.err;
+  EXPECT_TRUE(contains(r.err, "give --dpi to override")) << r.err;
+  r = shellfrag("scan " + q(dir / "silly.png") + " --dpi 254 --csv " + q(dir / "f.csv") + " --overlay " +
+                q(dir / "qc"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "254 dpi (--dpi)")) << r.out;
+  const std::string csv = testing::read_file(dir / "f.csv");
+  const std::size_t row = csv.find("silly.png,1,100,");
+  ASSERT_NE(row, std::string::npos) << csv;
+  EXPECT_NEAR(std::stod(csv.substr(row + 16)), 1.0, 1e-12) << "100 px of 0.1 mm x 0.1 mm: " << csv;
+  const GreyImage overlay = imaging::read_grey_image(dir / "qc" / "silly.png.overlay.png");
+  ASSERT_TRUE(overlay.resolution.has_value());
+  EXPECT_NEAR(overlay.resolution->dpi_x, 254, 0.01);
+}
+
 // Every option reaches the settings stored in the file.
 TEST(ScanCli, OptionsAreResolvedIntoTheStoredSettings) {
   testing::TempDir dir;

@@ -18,12 +18,18 @@ struct GreyImage {
   std::optional<Resolution> resolution = std::nullopt;  // from the file's metadata (image_resolution.hpp)
 };
 
+// Whether read_grey_image takes the resolution from the file's metadata. `ignore` when the
+// user states it (--dpi), so that a file claiming an absurd one can still be used, and for a
+// flat, whose resolution plays no part.
+enum class FileResolution { read, ignore };
+
 // Reads PNG, TIFF (8 and 16 bit), JPEG or BMP. Colour is converted to grey by the luma rule
 // of ITU-R BT.601, Y = 0.299 R + 0.587 G + 0.114 B (OpenCV's cvtColor); alpha is dropped.
-// The resolution comes from the file's metadata (see image_resolution.hpp), nullopt if none.
-// Throws InputError naming the file when it is missing, not a readable image, or empty, or
-// when its metadata states an absurd resolution.
-GreyImage read_grey_image(const std::filesystem::path& path);
+// With FileResolution::read the resolution comes from the file's metadata (see
+// image_resolution.hpp), nullopt if none; with `ignore` it is nullopt. Throws InputError
+// naming the file when it is missing, not a readable image, or empty, or (with `read`) when
+// its metadata states an absurd resolution.
+GreyImage read_grey_image(const std::filesystem::path& path, FileResolution resolution = FileResolution::read);
 
 // Writes `image` as PNG, TIFF or BMP (chosen by the extension; 16-bit needs PNG or TIFF),
 // through a temporary name and rename. A resolution is written into PNG (pHYs, whole pixels

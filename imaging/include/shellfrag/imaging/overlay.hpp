@@ -24,7 +24,7 @@ inline constexpr Rgb border_colour{0, 70, 255};
 
 // Writes the overlay of `scan` (whose labels must be present) over `image` as PNG to `path`
 // directly (callers wanting atomic output pass an AtomicFile's temp_path()). The overlay
-// carries the image's resolution. InputError naming the file on failure.
+// carries the scan's resolution (--dpi or the file's). InputError naming the file on failure.
 void write_overlay(const GreyImage& image, const ImageScan& scan, const std::filesystem::path& path);
 
 }  // namespace shellfrag::imaging
