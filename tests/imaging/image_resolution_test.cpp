@@ -141,15 +141,17 @@ TEST(ImageResolution, SixteenBitTiffCarriesItsDpiAndScans) {
   cv::Mat m(60, 80, CV_16U, cv::Scalar(50000));
   cv::rectangle(m, cv::Rect(10, 10, 20, 15), cv::Scalar(8000), cv::FILLED);
   ASSERT_TRUE(cv::imwrite((dir / "s.tif").string(), m,
-                          {cv::IMWRITE_TIFF_RESUNIT, 2, cv::IMWRITE_TIFF_XDPI, 1200, cv::IMWRITE_TIFF_YDPI, 1200}));
+                          {cv::IMWRITE_TIFF_RESUNIT, 2, cv::IMWRITE_TIFF_XDPI, 1200, cv::IMWRITE_TIFF_YDPI, 600}));
   const GreyImage image = read_grey_image(dir / "s.tif");
   EXPECT_EQ(image.bit_depth, 16);
   ASSERT_TRUE(image.resolution.has_value());
   EXPECT_DOUBLE_EQ(image.resolution->dpi_x, 1200);
+  EXPECT_DOUBLE_EQ(image.resolution->dpi_y, 600);
   const ImageScan scan = scan_image(image, ScanSettings{});
   ASSERT_EQ(scan.objects.size(), 1u);
   EXPECT_EQ(scan.objects[0].area_px, 300);
-  EXPECT_NEAR(300 * scan.resolution->pixel_area_mm2(), 300 * (25.4 / 1200) * (25.4 / 1200), 1e-15);
+  // Non-square pixels: (25.4 / 1200) mm wide, (25.4 / 600) mm high.
+  EXPECT_NEAR(300 * scan.resolution->pixel_area_mm2(), 300 * (25.4 / 1200) * (25.4 / 600), 1e-15);
   // write_grey_image stores it too.
   GreyImage copy = image;
   copy.resolution = Resolution{400, 400, ""};
@@ -170,8 +172,10 @@ TEST(ImageResolution, AbsurdMetadataIsAnErrorNamingTheFile) {
   }
 }
 
-// JPEG's block noise and sensor noise blur the edges: areas within 3% of the drawn ones.
-TEST(ScanImageJpeg, NoisyJpegAreasWithinTolerance) {
+// JPEG's block artefacts and sensor noise (sigma 12) stay far below the half contrast
+// between shell and paper (95 grey levels, about 8 sigma from the Otsu level), so every
+// fragment comes back with its exact drawn area and no noise speck becomes an object.
+TEST(ScanImageJpeg, NoisyJpegAreasAreExact) {
   ::shellfrag::testing::TempDir dir;
   cv::Mat m = testing::page(300, 200);
   const std::vector<cv::Rect> boxes{{20, 20, 40, 30}, {100, 30, 60, 60}, {200, 100, 70, 50}, {30, 120, 25, 25}};
@@ -181,18 +185,17 @@ TEST(ScanImageJpeg, NoisyJpegAreasWithinTolerance) {
   cv::randn(noise, 0, 12);
   cv::Mat noisy;
   cv::add(m, noise, noisy, cv::noArray(), CV_8U);
+  cv::Mat colour;  // the same scan slightly tinted (B - 20, R + 15), in colour JPEG
+  cv::cvtColor(noisy, colour, cv::COLOR_GRAY2BGR);
+  cv::add(colour, cv::Scalar(-20, 0, 15), colour);
   ASSERT_TRUE(cv::imwrite((dir / "n.jpg").string(), noisy, {cv::IMWRITE_JPEG_QUALITY, 70}));
-  const GreyImage image = read_grey_image(dir / "n.jpg");
-  ScanSettings settings;
-  settings.dust_px = 20;  // noise specks
-  const ImageScan scan = scan_image(image, settings);
-  ASSERT_EQ(scan.count(ObjectKind::fragment), 4);
-  std::size_t k = 0;
-  for (const auto& o : scan.objects) {
-    if (o.kind != ObjectKind::fragment) continue;
-    const double truth = boxes[k].area();
-    EXPECT_NEAR(static_cast<double>(o.area_px), truth, 0.03 * truth) << k;
-    ++k;
+  ASSERT_TRUE(cv::imwrite((dir / "c.jpg").string(), colour, {cv::IMWRITE_JPEG_QUALITY, 70}));
+  for (const char* file : {"n.jpg", "c.jpg"}) {
+    const GreyImage image = read_grey_image(dir / file);
+    EXPECT_EQ(image.source_channels, file[0] == 'c' ? 3 : 1);
+    const ImageScan scan = scan_image(image, ScanSettings{});
+    ASSERT_EQ(scan.objects.size(), 4u) << file;
+    for (std::size_t k = 0; k < boxes.size(); ++k) EXPECT_EQ(scan.objects[k].area_px, boxes[k].area()) << file << k;
   }
 }
 
