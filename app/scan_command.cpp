@@ -123,10 +123,8 @@ std::string describe(const std::string& name, const ImageScan& s) {
   return line.str();
 }
 
-std::string overlay_name(const std::string& image_name) {
-  return std::filesystem::path(image_name).stem().string() + std::filesystem::path(image_name).extension().string() +
-         ".overlay.png";
-}
+// "egg1.png" -> "egg1.png.overlay.png" (the image's unique name, so overlays never collide).
+std::string overlay_name(const std::string& image_name) { return image_name + ".overlay.png"; }
 
 // The AtomicFile for an output file named by the user (none for ""): InputError now, not
 // after the scan, when its folder is missing or the name is a folder.

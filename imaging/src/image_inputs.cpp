@@ -1,16 +1,31 @@
 #include "shellfrag/imaging/image_inputs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <set>
+#include <string_view>
 
 #include "shellfrag/core/errors.hpp"
 
 namespace shellfrag::imaging {
 
+namespace {
+
+// The extensions a folder's image files have (compared in lower case).
+constexpr std::array<std::string_view, 6> image_extensions{".png", ".tif", ".tiff", ".jpg", ".jpeg", ".bmp"};
+
+std::string image_extension_list() {
+  std::string list;
+  for (const auto ext : image_extensions) list += (list.empty() ? "" : " ") + std::string(ext);
+  return list;
+}
+
+}  // namespace
+
 bool has_image_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp";
+  return std::find(image_extensions.begin(), image_extensions.end(), ext) != image_extensions.end();
 }
 
 ImageInputs collect_image_inputs(const std::vector<std::string>& arguments) {
@@ -30,7 +45,7 @@ ImageInputs collect_image_inputs(const std::vector<std::string>& arguments) {
         }
       }
       if (ec) throw InputError(argument + ": cannot list folder (" + ec.message() + ")");
-      if (found.empty()) throw InputError(argument + ": folder holds no image (.png .tif .tiff .jpg .jpeg .bmp)");
+      if (found.empty()) throw InputError(argument + ": folder holds no image (" + image_extension_list() + ")");
       std::sort(found.begin(), found.end(),
                 [](const auto& a, const auto& b) { return a.filename().string() < b.filename().string(); });
       inputs.files.insert(inputs.files.end(), found.begin(), found.end());
