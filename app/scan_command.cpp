@@ -80,6 +80,9 @@ Config build_config(const ScanOptions& o) {
   }
   if (o.adaptive_block) config.set("threshold.block=" + std::to_string(*o.adaptive_block));
   if (o.adaptive_offset) config.set("threshold.offset=" + shortest_decimal(*o.adaptive_offset));
+  if (o.flat && o.background) {
+    throw UsageError("--flat and --background-correction exclude each other (one illumination correction)");
+  }
   if (o.flat) {
     config.set("illumination.method=\"flat\"");
     config.set("illumination.flat=" + toml_string(*o.flat));

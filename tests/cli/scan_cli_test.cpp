@@ -169,6 +169,8 @@ TEST(ScanCli, BadInputWritesNothing) {
       {q(dir / "good.png") + " --threshold 300", 1, "threshold 300 lies outside the 8-bit grey range"},
       {q(dir / "good.png") + " --connectivity 6", 1, "must be 4 or 8"},
       {q(dir / "good.png") + " --flat " + q(dir / "absent.png"), 1, "absent.png: no such image file"},
+      {q(dir / "good.png") + " --flat " + q(dir / "good.png") + " --background-correction", 2,
+       "--flat and --background-correction exclude each other"},
       // A good image first: its outputs must not appear either.
       {q(dir / "good.png") + " " + q(dir / "cut.png"), 1, "cut.png"},
   };
