@@ -51,7 +51,8 @@ struct ImageScan {
   std::optional<Resolution> resolution;  // used for mm^2 (settings.dpi, else the file's)
   ThresholdMethod threshold_method = ThresholdMethod::otsu;
   // The value used, with the meaning of threshold.value (dark: grey < T is foreground;
-  // bright: grey > T); Otsu gives t + 0.5 for its level t. nullopt for adaptive (local) and for
+  // bright: grey > T), on the corrected grey values when an illumination correction is on;
+  // Otsu gives t + 0.5 for its level t. nullopt for adaptive (local) and for
   // Otsu on an image of one grey level (a blank page: no foreground).
   std::optional<double> threshold;
   Illumination illumination = Illumination::none;

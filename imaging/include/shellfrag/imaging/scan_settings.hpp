@@ -15,7 +15,8 @@
 //                           background estimate; must exceed half the largest fragment. [1, 10000]
 //   threshold.method        "otsu" | "fixed" | "adaptive"
 //   threshold.value         for "fixed": dark foreground = grey < value, bright = grey > value;
-//                           [0, 65535]
+//                           [0, 65535]. With an illumination correction, "grey" is the
+//                           corrected value (background near mean(S), see illumination.cpp)
 //   threshold.block         for "adaptive": side in px of the square window of the local
 //                           mean (odd). [3, 100001]
 //   threshold.offset        for "adaptive": dark = grey < local mean - offset, bright =
