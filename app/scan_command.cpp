@@ -217,6 +217,7 @@ void run_scan(const ScanOptions& o) {
 
 void add_scan_command(CLI::App& app) {
   auto o = std::make_shared<ScanOptions>();
+  const ScanSettings defaults;  // for the help text
   CLI::App* sub =
       app.add_subcommand("scan", "Label scanned fragment images into per-fragment pixel masses (one experiment file)");
   sub->add_option("images", o->inputs, "Image files (PNG, TIFF, JPEG, BMP) or folders of them")->required();
@@ -228,21 +229,30 @@ void add_scan_command(CLI::App& app) {
       ->allow_extra_args(false);  // one value per --set: `--set k=v IMAGE` leaves IMAGE an image
   sub->add_option("--dpi", o->dpi, "Resolution of every image in dots per inch, overriding the files' own");
   sub->add_option("--foreground", o->foreground, "dark (default: fragments darker than the background) or bright");
-  sub->add_option("--threshold", o->threshold, "otsu (default), adaptive, or a fixed grey value T");
-  sub->add_option("--adaptive-block", o->adaptive_block, "Window side in px of the adaptive threshold (odd)");
-  sub->add_option("--adaptive-offset", o->adaptive_offset, "Offset in grey levels of the adaptive threshold");
+  sub->add_option("--threshold", o->threshold,
+                  "otsu (default), adaptive, or a fixed grey value T (dark fragments: grey < T; bright: grey > T)");
+  sub->add_option(
+      "--adaptive-block", o->adaptive_block,
+      "Window side in px of the adaptive threshold (odd; default " + std::to_string(defaults.adaptive_block) + ")");
+  sub->add_option(
+      "--adaptive-offset", o->adaptive_offset,
+      "Offset in grey levels of the adaptive threshold (default " + shortest_decimal(defaults.adaptive_offset) + ")");
   sub->add_option("--flat", o->flat, "Correct illumination by dividing by this blank scan");
   sub->add_flag("--background-correction", o->background,
                 "Correct illumination by dividing by a background estimated from the image");
   sub->add_option("--background-radius", o->background_radius,
-                  "Half-size in px of the background estimate's window (> half the largest fragment)");
+                  "Half-size in px of the background estimate's window (> half the largest fragment; default " +
+                      std::to_string(defaults.background_radius) + ")");
   sub->add_option("--connectivity", o->connectivity, "8 (default) or 4");
   sub->add_flag("--no-fill-holes", o->no_fill_holes, "Leave holes inside fragments out of their mass");
   sub->add_flag("--exclude-border", o->exclude_border, "Leave fragments touching the image edge out of the sample");
-  sub->add_option("--dust", o->dust, "Fragments with fewer pixels are dust (counted, not in the sample)");
+  sub->add_option("--dust", o->dust,
+                  "Fragments with fewer pixels are dust (counted, not in the sample; default " +
+                      std::to_string(defaults.dust_px) + ": none)");
   sub->add_flag("--split", o->split, "Separate touching fragments (distance transform + watershed)");
   sub->add_option("--split-fraction", o->split_fraction,
-                  "Marker level of --split as a fraction of the largest distance");
+                  "Marker level of --split as a fraction of the largest distance (default " +
+                      shortest_decimal(defaults.split_peak_fraction) + ")");
   sub->callback([o] { run_scan(*o); });
 }
 
