@@ -80,6 +80,9 @@ Config build_config(const ScanOptions& o) {
   }
   if (o.adaptive_block) config.set("threshold.block=" + std::to_string(*o.adaptive_block));
   if (o.adaptive_offset) config.set("threshold.offset=" + shortest_decimal(*o.adaptive_offset));
+  if (o.flat && o.background) {
+    throw UsageError("--flat and --background-correction exclude each other (one illumination correction)");
+  }
   if (o.flat) {
     config.set("illumination.method=\"flat\"");
     config.set("illumination.flat=" + toml_string(*o.flat));
@@ -123,9 +126,16 @@ std::string describe(const std::string& name, const ImageScan& s) {
   return line.str();
 }
 
-std::string overlay_name(const std::string& image_name) {
-  return std::filesystem::path(image_name).stem().string() + std::filesystem::path(image_name).extension().string() +
-         ".overlay.png";
+// "egg1.png" -> "egg1.png.overlay.png" (the image's unique name, so overlays never collide).
+std::string overlay_name(const std::string& image_name) { return image_name + ".overlay.png"; }
+
+// The AtomicFile for an output file named by the user (none for ""): InputError now, not
+// after the scan, when its folder is missing or the name is a folder.
+std::unique_ptr<AtomicFile> destination(const std::string& path) {
+  if (path.empty()) return nullptr;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file name");
+  return std::make_unique<AtomicFile>(path);
 }
 
 void run_scan(const ScanOptions& o) {
@@ -144,9 +154,13 @@ void run_scan(const ScanOptions& o) {
   const ImageInputs inputs = collect_image_inputs(o.inputs);
 
   std::optional<GreyImage> flat;
-  if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file);
+  if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file, FileResolution::ignore);
 
-  std::vector<std::unique_ptr<AtomicFile>> overlays;  // committed only when everything succeeded
+  // The destinations are checked before any image is read (AtomicFile fails on a missing
+  // folder), so a mistyped -o or --csv does not cost a whole scan; all are committed only
+  // when everything succeeded.
+  std::unique_ptr<AtomicFile> h5_file = destination(o.output), csv_file = destination(o.csv);
+  std::vector<std::unique_ptr<AtomicFile>> overlays;
   const bool made_overlay_dir = !o.overlay.empty() && !std::filesystem::exists(o.overlay);
   if (!o.overlay.empty()) {
     std::error_code ec;
@@ -155,7 +169,8 @@ void run_scan(const ScanOptions& o) {
   }
   try {
     for (const auto& file : inputs.files) {
-      const GreyImage image = read_grey_image(file);
+      // A stated --dpi replaces the file's resolution, even an absurd one (the error says so).
+      const GreyImage image = read_grey_image(file, settings.dpi ? FileResolution::ignore : FileResolution::read);
       ImageScan scan = scan_image(image, settings, flat ? &*flat : nullptr, file.string());
       experiment.add(file.string(), std::move(scan));
       ScannedImage& added = experiment.images.back();
@@ -166,13 +181,8 @@ void run_scan(const ScanOptions& o) {
       added.scan.labels = {};  // the label image is no longer needed
       std::cout << describe(file.string(), added.scan) << '\n';
     }
-    std::unique_ptr<AtomicFile> h5_file, csv_file;
-    if (!o.output.empty()) {
-      h5_file = std::make_unique<AtomicFile>(o.output);
-      write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
-    }
-    if (!o.csv.empty()) {
-      csv_file = std::make_unique<AtomicFile>(o.csv);
+    if (h5_file) write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
+    if (csv_file) {
       std::ofstream out(csv_file->temp_path(), std::ios::binary);
       write_fragment_csv(experiment, out);
       out.flush();
@@ -207,6 +217,7 @@ void run_scan(const ScanOptions& o) {
 
 void add_scan_command(CLI::App& app) {
   auto o = std::make_shared<ScanOptions>();
+  const ScanSettings defaults;  // for the help text
   CLI::App* sub =
       app.add_subcommand("scan", "Label scanned fragment images into per-fragment pixel masses (one experiment file)");
   sub->add_option("images", o->inputs, "Image files (PNG, TIFF, JPEG, BMP) or folders of them")->required();
@@ -218,21 +229,30 @@ void add_scan_command(CLI::App& app) {
       ->allow_extra_args(false);  // one value per --set: `--set k=v IMAGE` leaves IMAGE an image
   sub->add_option("--dpi", o->dpi, "Resolution of every image in dots per inch, overriding the files' own");
   sub->add_option("--foreground", o->foreground, "dark (default: fragments darker than the background) or bright");
-  sub->add_option("--threshold", o->threshold, "otsu (default), adaptive, or a fixed grey value T");
-  sub->add_option("--adaptive-block", o->adaptive_block, "Window side in px of the adaptive threshold (odd)");
-  sub->add_option("--adaptive-offset", o->adaptive_offset, "Offset in grey levels of the adaptive threshold");
+  sub->add_option("--threshold", o->threshold,
+                  "otsu (default), adaptive, or a fixed grey value T (dark fragments: grey < T; bright: grey > T)");
+  sub->add_option(
+      "--adaptive-block", o->adaptive_block,
+      "Window side in px of the adaptive threshold (odd; default " + std::to_string(defaults.adaptive_block) + ")");
+  sub->add_option(
+      "--adaptive-offset", o->adaptive_offset,
+      "Offset in grey levels of the adaptive threshold (default " + shortest_decimal(defaults.adaptive_offset) + ")");
   sub->add_option("--flat", o->flat, "Correct illumination by dividing by this blank scan");
   sub->add_flag("--background-correction", o->background,
                 "Correct illumination by dividing by a background estimated from the image");
   sub->add_option("--background-radius", o->background_radius,
-                  "Half-size in px of the background estimate's window (> half the largest fragment)");
+                  "Half-size in px of the background estimate's window (> half the largest fragment; default " +
+                      std::to_string(defaults.background_radius) + ")");
   sub->add_option("--connectivity", o->connectivity, "8 (default) or 4");
   sub->add_flag("--no-fill-holes", o->no_fill_holes, "Leave holes inside fragments out of their mass");
   sub->add_flag("--exclude-border", o->exclude_border, "Leave fragments touching the image edge out of the sample");
-  sub->add_option("--dust", o->dust, "Fragments with fewer pixels are dust (counted, not in the sample)");
+  sub->add_option("--dust", o->dust,
+                  "Fragments with fewer pixels are dust (counted, not in the sample; default " +
+                      std::to_string(defaults.dust_px) + ": none)");
   sub->add_flag("--split", o->split, "Separate touching fragments (distance transform + watershed)");
   sub->add_option("--split-fraction", o->split_fraction,
-                  "Marker level of --split as a fraction of the largest distance");
+                  "Marker level of --split as a fraction of the largest distance (default " +
+                      shortest_decimal(defaults.split_peak_fraction) + ")");
   sub->callback([o] { run_scan(*o); });
 }
 

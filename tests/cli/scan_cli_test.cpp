@@ -169,6 +169,8 @@ TEST(ScanCli, BadInputWritesNothing) {
       {q(dir / "good.png") + " --threshold 300", 1, "threshold 300 lies outside the 8-bit grey range"},
       {q(dir / "good.png") + " --connectivity 6", 1, "must be 4 or 8"},
       {q(dir / "good.png") + " --flat " + q(dir / "absent.png"), 1, "absent.png: no such image file"},
+      {q(dir / "good.png") + " --flat " + q(dir / "good.png") + " --background-correction", 2,
+       "--flat and --background-correction exclude each other"},
       // A good image first: its outputs must not appear either.
       {q(dir / "good.png") + " " + q(dir / "cut.png"), 1, "cut.png"},
   };
@@ -194,6 +196,54 @@ TEST(ScanCli, BadInputWritesNothing) {
 
 namespace shellfrag {
 namespace {
+
+// A mistyped destination is reported before any image is read (the truncated image second
+// in the list would otherwise be the error), and leaves nothing behind.
+TEST(ScanCli, UnusableDestinationFailsBeforeTheScan) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(40, 40, {{5, 5, 10, 10}}), dir / "good.png");
+  const std::string bytes = testing::read_file(dir / "good.png");
+  testing::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 2));
+  std::filesystem::create_directory(dir / "folder");
+  const std::string images = q(dir / "good.png") + " " + q(dir / "cut.png") + " --overlay " + q(dir / "qc");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {" -o " + q(dir / "absent" / "e.h5"), "does not exist"},
+      {" --csv " + q(dir / "absent" / "f.csv"), "does not exist"},
+      {" --csv " + q(dir / "folder"), "folder: is a folder, not a file name"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = shellfrag("scan " + images + args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_TRUE(contains(r.err, message)) << args << ": " << r.err;
+    EXPECT_FALSE(contains(r.out, "good.png")) << "scanned before failing: " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(dir / "qc")) << args;
+  }
+  EXPECT_EQ(dir.entry_count(), 3u);
+}
+
+// A file claiming an absurd resolution is an error that points to --dpi; with --dpi the
+// image scans, and its overlay carries the stated resolution.
+TEST(ScanCli, DpiOverridesAnAbsurdFileResolution) {
+  testing::TempDir dir;
+  GreyImage image = page(40, 40, {{5, 5, 10, 10}});
+  image.resolution = imaging::Resolution{0.0254, 0.0254, ""};  // 1 pixel per metre
+  imaging::write_grey_image(image, dir / "silly.png");
+  Result r = shellfrag("scan " + q(dir / "silly.png"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "silly.png: PNG pHYs states dpi 0.0254")) << r.err;
+  EXPECT_TRUE(contains(r.err, "give --dpi to override")) << r.err;
+  r = shellfrag("scan " + q(dir / "silly.png") + " --dpi 254 --csv " + q(dir / "f.csv") + " --overlay " +
+                q(dir / "qc"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "254 dpi (--dpi)")) << r.out;
+  const std::string csv = testing::read_file(dir / "f.csv");
+  const std::size_t row = csv.find("silly.png,1,100,");
+  ASSERT_NE(row, std::string::npos) << csv;
+  EXPECT_NEAR(std::stod(csv.substr(row + 16)), 1.0, 1e-12) << "100 px of 0.1 mm x 0.1 mm: " << csv;
+  const GreyImage overlay = imaging::read_grey_image(dir / "qc" / "silly.png.overlay.png");
+  ASSERT_TRUE(overlay.resolution.has_value());
+  EXPECT_NEAR(overlay.resolution->dpi_x, 254, 0.01);
+}
 
 // Every option reaches the settings stored in the file.
 TEST(ScanCli, OptionsAreResolvedIntoTheStoredSettings) {

@@ -1,8 +1,9 @@
 #pragma once
 // The quality-control picture of one scanned image: the scan in grey, every fragment of the
-// sample tinted in its own colour and numbered with its label at its centroid, dust in red,
-// fragments excluded for touching the border in blue (both unnumbered), so that a person
-// sees at a glance whether the segmentation is right.
+// sample tinted in its own colour and numbered with its label at its centroid, dust in red
+// and ringed in red (a speck of one pixel is otherwise invisible on a page), fragments
+// excluded for touching the border in blue (both unnumbered), so that a person sees at a
+// glance whether the segmentation is right.
 #include <filesystem>
 
 #include "shellfrag/imaging/grey_image.hpp"
@@ -23,7 +24,7 @@ inline constexpr Rgb border_colour{0, 70, 255};
 
 // Writes the overlay of `scan` (whose labels must be present) over `image` as PNG to `path`
 // directly (callers wanting atomic output pass an AtomicFile's temp_path()). The overlay
-// carries the image's resolution. InputError naming the file on failure.
+// carries the scan's resolution (--dpi or the file's). InputError naming the file on failure.
 void write_overlay(const GreyImage& image, const ImageScan& scan, const std::filesystem::path& path);
 
 }  // namespace shellfrag::imaging
