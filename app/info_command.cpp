@@ -9,6 +9,7 @@
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
 
 namespace shellfrag::app {
@@ -19,17 +20,9 @@ struct InfoOptions {
   SampleReadOptions read;
 };
 
-std::string number(double x) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
+std::string number(double x) { return significant(x, 10); }
 
-std::string percent(double fraction) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.4g%%", 100.0 * fraction);
-  return buffer;
-}
+std::string percent(double fraction) { return significant(100.0 * fraction, 4) + "%"; }
 
 std::string with_unit(double x, const std::string& unit) { return unit.empty() ? number(x) : number(x) + " " + unit; }
 

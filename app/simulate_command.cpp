@@ -56,24 +56,23 @@ void run_simulate(const SimulateOptions& options) {
   sim::RunInfo info{config.resolved(), options.scene, command_line(), scene.seed, options.threads};
   sim::write_run_file(output, result, info);
   const auto& obs = result.observables;
+  const auto g = [](double x) { return significant(x, 4); };
+  const double largest = result.fragments.mass.front();
   std::cout << "wrote " << output << " and " << sim::xdmf_path(output).string() << "\n"
             << "mesh: " << result.mesh.positions.size() << " nodes, " << result.mesh.springs.size() << " springs, "
-            << result.mesh.triangles.size() << " triangles, M_tot = " << shortest_decimal(result.total_mass) << " kg\n"
-            << "elastic constant: C = " << shortest_decimal(result.affine_c)
-            << " J (E_el = C e^2 for a uniform expansion), breathing omega = "
-            << shortest_decimal(result.breathing_omega) << " rad/s\n"
-            << "dt: " << shortest_decimal(result.dt) << " s (stable limit for " << scene.integrator << ": "
-            << shortest_decimal(result.stable_dt)
-            << " s, omega_max = " << shortest_decimal(result.stability.power_omega) << " rad/s)\n"
-            << "steps: " << result.steps << " to t = " << shortest_decimal(result.end_time)
-            << " s, stop: " << result.stop_reason << ", wall " << shortest_decimal(result.wall_seconds) << " s\n"
+            << result.mesh.triangles.size() << " triangles, M_tot = " << g(result.total_mass) << " kg\n"
+            << "elastic constant: C = " << g(result.affine_c)
+            << " J (E_el = C e^2 for a uniform expansion), breathing omega = " << g(result.breathing_omega)
+            << " rad/s\n"
+            << "dt: " << g(result.dt) << " s (stable limit for " << scene.integrator << ": " << g(result.stable_dt)
+            << " s, omega_max = " << g(result.stability.power_omega) << " rad/s)\n"
+            << "steps: " << result.steps << " to t = " << g(result.end_time) << " s, stop: " << result.stop_reason
+            << ", wall " << significant(result.wall_seconds, 3) << " s\n"
             << "broken springs: " << result.breaks.size() << " of " << result.mesh.springs.size() << "\n"
-            << "fragments: " << result.fragments.mass.size() << ", largest "
-            << shortest_decimal(result.fragments.mass.front()) << " kg ("
-            << shortest_decimal(result.fragments.mass.front() / result.total_mass) << " of M_tot)\n"
-            << "final: E_kin = " << shortest_decimal(obs.kinetic.back())
-            << " J, E_el = " << shortest_decimal(obs.elastic.back()) << " J, dv = " << shortest_decimal(obs.dv.back())
-            << ", energy residual = " << shortest_decimal(obs.residual.back()) << " J\n";
+            << "fragments: " << result.fragments.mass.size() << ", largest " << g(largest) << " kg ("
+            << significant(100.0 * largest / result.total_mass, 3) << "% of M_tot)\n"
+            << "final: E_kin = " << g(obs.kinetic.back()) << " J, E_el = " << g(obs.elastic.back())
+            << " J, dv = " << g(obs.dv.back()) << ", energy residual = " << g(obs.residual.back()) << " J\n";
 }
 
 }  // namespace

@@ -39,5 +39,12 @@ TEST(ErrnoReason, NamesTheSystemErrorOrNothing) {
   EXPECT_EQ(errno_reason(), "");
 }
 
+TEST(NumberText, SignificantRoundsForPeople) {
+  EXPECT_EQ(significant(0.8154779487674482), "0.8155");
+  EXPECT_EQ(significant(1566600.0), "1.567e+06");
+  EXPECT_EQ(significant(0.0058296963, 2), "0.0058");
+  EXPECT_EQ(significant(2500.0), "2500");
+}
+
 }  // namespace
 }  // namespace shellfrag
