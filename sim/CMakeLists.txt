@@ -5,13 +5,20 @@ find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# The mesh file alone sees CGAL: CGAL::CGAL carries -frounding-math as a usage requirement,
+# which linked to the whole library would also compile the step loop with it (no constant
+# folding of floating-point expressions).
+add_library(shellfrag_sim_mesh OBJECT src/shell_mesh.cpp)
+target_include_directories(shellfrag_sim_mesh PUBLIC include)
+target_link_libraries(shellfrag_sim_mesh PRIVATE CGAL::CGAL shellfrag_core shellfrag_warnings)
+
 add_library(shellfrag_sim
+  $<TARGET_OBJECTS:shellfrag_sim_mesh>
   src/fragments.cpp
   src/gear_integrator.cpp
   src/integrator.cpp
   src/run_file.cpp
   src/scene.cpp
-  src/shell_mesh.cpp
   src/shell_model.cpp
   src/simulation.cpp
   src/sphere_points.cpp
@@ -20,6 +27,9 @@ add_library(shellfrag_sim
 target_include_directories(shellfrag_sim PUBLIC include)
 target_link_libraries(shellfrag_sim PUBLIC shellfrag_compare shellfrag_core
                       PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX shellfrag_warnings)
-# CGAL for the mesh file only.
-set_source_files_properties(src/shell_mesh.cpp PROPERTIES COMPILE_OPTIONS "-frounding-math")
-target_link_libraries(shellfrag_sim PRIVATE CGAL::CGAL)
+# CGAL's libraries (gmp, mpfr) without its compile options.
+target_link_libraries(shellfrag_sim PRIVATE $<LINK_ONLY:CGAL::CGAL>)
+# sqrt without errno: with errno, g++ guards every sqrt with a compare and a libm call, which
+# keeps the spring loop scalar. We never read errno after math calls; results stay IEEE
+# (no -ffast-math: no reassociation, so runs are reproducible bit for bit).
+target_compile_options(shellfrag_sim PRIVATE -fno-math-errno)

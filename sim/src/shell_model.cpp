@@ -74,7 +74,6 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     stiffness[s] = parameters.youngs_modulus * parameters.thickness * mesh.dual_length[s] / mesh.rest_length[s];
   }
   triangles = mesh.triangles;
-  plus_force_.assign(3 * n, 0.0);
   rebuild_active();                  // all springs: active index = spring index until the first compaction
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
     triangle_force_.assign(3 * triangles.size(), 0.0);
@@ -109,6 +108,7 @@ void ShellModel::rebuild_active() {
     if (intact[s] != 0) active_id_.push_back(static_cast<std::int32_t>(s));
   }
   const std::size_t e = active_id_.size();
+  active_i_.resize(e);
   active_j_.resize(e);
   active_stiffness_.resize(e);
   active_rest_.resize(e);
@@ -116,34 +116,48 @@ void ShellModel::rebuild_active() {
   plus_begin_.assign(n + 1, 0);
   for (std::size_t a = 0; a < e; ++a) {
     const auto s = static_cast<std::size_t>(active_id_[a]);
+    active_i_[a] = spring_i[s];
     active_j_[a] = spring_j[s];
     active_stiffness_[a] = stiffness[s];
     active_rest_[a] = rest_length[s];
     ++plus_begin_[static_cast<std::size_t>(spring_i[s]) + 1];
   }
   for (std::size_t i = 0; i < n; ++i) plus_begin_[i + 1] += plus_begin_[i];
-  std::vector<std::int32_t> minus_list;
+  std::vector<std::int32_t> minus_begin, minus_list;
   build_csr(
-      n, e, 1, [&](std::size_t a, int) { return active_j_[a]; }, minus_begin_, minus_list);
+      n, e, 1, [&](std::size_t a, int) { return active_j_[a]; }, minus_begin, minus_list);
+  // Node n's slots: its own springs, then those of minus_list in ascending order.
+  slot_begin_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) slot_begin_[i + 1] = plus_begin_[i + 1] + minus_begin[i + 1];
+  plus_slot_.resize(e);
   minus_slot_.resize(e);
-  for (std::size_t k = 0; k < e; ++k)
-    minus_slot_[static_cast<std::size_t>(minus_list[k])] = static_cast<std::int32_t>(k);
-  minus_force_.assign(3 * e, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (auto a = plus_begin_[i]; a < plus_begin_[i + 1]; ++a)
+      plus_slot_[static_cast<std::size_t>(a)] = slot_begin_[i] + (a - plus_begin_[i]);
+    const std::int32_t own = plus_begin_[i + 1] - plus_begin_[i];
+    for (auto k = minus_begin[i]; k < minus_begin[i + 1]; ++k)
+      minus_slot_[static_cast<std::size_t>(minus_list[static_cast<std::size_t>(k)])] =
+          slot_begin_[i] + own + (k - minus_begin[i]);
+  }
+  node_force_.assign(6 * e, 0.0);
   broken_at_rebuild_ = breaks_.size();
 }
 
-// Springs are visited node by node (blocks of kBlock nodes, springs of node i = its "plus"
-// range, in spring order): node i's share is summed in registers and stored once, and each
-// spring's force on j goes to j's slot in minus_force_, which the gather reads contiguously.
+// One flat loop over the active springs of a block of kBlock nodes (node i's springs are one
+// contiguous range, so the block's springs are too): no inner loop whose trip count (the
+// springs a node owns, 0 to 7) changes from node to node and defeats branch prediction. Each
+// spring's force g on i and -g on j go to the two nodes' slots (node_force_), so the gather
+// sums one contiguous range per node.
 template <class Dashpot>
 void ShellModel::spring_pass(const Dashpot& dashpot) {
   const std::size_t n = nodes_;
   const double* __restrict x = position.data();
   const double* __restrict v = velocity.data();
-  double* __restrict plus = plus_force_.data();
-  double* __restrict minus = minus_force_.data();
+  double* __restrict force = node_force_.data();
+  const std::int32_t* __restrict plus_slot = plus_slot_.data();
+  const std::int32_t* __restrict minus_slot = minus_slot_.data();
+  const std::int32_t* __restrict si = active_i_.data();
   const std::int32_t* __restrict sj = active_j_.data();
-  const std::int32_t* __restrict slot = minus_slot_.data();
   const double* __restrict k_s = active_stiffness_.data();
   const double* __restrict rest_s = active_rest_.data();
   std::uint8_t* __restrict alive_s = active_intact_.data();
@@ -152,47 +166,41 @@ void ShellModel::spring_pass(const Dashpot& dashpot) {
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
     const std::size_t node_end = std::min(n, static_cast<std::size_t>(b + 1) * kBlock);
+    const auto s_begin = static_cast<std::size_t>(plus_begin_[static_cast<std::size_t>(b) * kBlock]);
+    const auto s_end = static_cast<std::size_t>(plus_begin_[node_end]);
     double power = 0.0;
-    for (std::size_t i = static_cast<std::size_t>(b) * kBlock; i < node_end; ++i) {
-      const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-      double fx = 0.0, fy = 0.0, fz = 0.0;
-      const auto s_end = static_cast<std::size_t>(plus_begin_[i + 1]);
-      for (auto s = static_cast<std::size_t>(plus_begin_[i]); s < s_end; ++s) {
-        const auto j = static_cast<std::size_t>(sj[s]);
-        const double dx = x[3 * j] - xi, dy = x[3 * j + 1] - yi, dz = x[3 * j + 2] - zi;
-        const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double rest = rest_s[s];
-        if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
-          alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
-          const std::int32_t id = active_id_[s];
-          intact[static_cast<std::size_t>(id)] = 0;
-          const auto u = static_cast<std::size_t>(b);
-          block_breaks_[u].push_back({step_, time_, id, (length - rest) / rest});
-          block_broken_energy_[u] += LinearSpring::energy(k_s[s], rest, length);
-        }
-        const double alive = alive_s[s];
-        const double inv_length = 1.0 / length;
-        double tension = LinearSpring::tension(k_s[s], rest, length);
-        if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
-          const double rate =
-              ((v[3 * j] - v[3 * i]) * dx + (v[3 * j + 1] - v[3 * i + 1]) * dy + (v[3 * j + 2] - v[3 * i + 2]) * dz) *
-              inv_length;
-          tension += dashpot.tension(rate);
-          power += alive * dashpot.power(rate);
-        }
-        const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
-        const double gx = scale * dx, gy = scale * dy, gz = scale * dz;
-        fx += gx;
-        fy += gy;
-        fz += gz;
-        const auto k = 3 * static_cast<std::size_t>(slot[s]);
-        minus[k] = gx;
-        minus[k + 1] = gy;
-        minus[k + 2] = gz;
+    for (std::size_t s = s_begin; s < s_end; ++s) {
+      const auto i = static_cast<std::size_t>(si[s]), j = static_cast<std::size_t>(sj[s]);
+      const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
+      const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double rest = rest_s[s];
+      if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
+        alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
+        const std::int32_t id = active_id_[s];
+        intact[static_cast<std::size_t>(id)] = 0;
+        const auto u = static_cast<std::size_t>(b);
+        block_breaks_[u].push_back({step_, time_, id, (length - rest) / rest});
+        block_broken_energy_[u] += LinearSpring::energy(k_s[s], rest, length);
       }
-      plus[3 * i] = fx;
-      plus[3 * i + 1] = fy;
-      plus[3 * i + 2] = fz;
+      const double alive = alive_s[s];
+      const double inv_length = 1.0 / length;
+      double tension = LinearSpring::tension(k_s[s], rest, length);
+      if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
+        const double rate =
+            ((v[3 * j] - v[3 * i]) * dx + (v[3 * j + 1] - v[3 * i + 1]) * dy + (v[3 * j + 2] - v[3 * i + 2]) * dz) *
+            inv_length;
+        tension += dashpot.tension(rate);
+        power += alive * dashpot.power(rate);
+      }
+      const double scale = alive * tension * inv_length;  // force on i = T e_ij, e_ij = d / L
+      const double gx = scale * dx, gy = scale * dy, gz = scale * dz;
+      const auto p = 3 * static_cast<std::size_t>(plus_slot[s]), m = 3 * static_cast<std::size_t>(minus_slot[s]);
+      force[p] = gx;
+      force[p + 1] = gy;
+      force[p + 2] = gz;
+      force[m] = -gx;  // f - g == f + (-g) in IEEE: the same bits as subtracting
+      force[m + 1] = -gy;
+      force[m + 2] = -gz;
     }
     block_power_[static_cast<std::size_t>(b)] = power;
   }
@@ -230,8 +238,7 @@ void ShellModel::pressure_pass() {
 
 void ShellModel::gather_pass() {
   const std::size_t n = nodes_;
-  const double* __restrict plus = plus_force_.data();
-  const double* __restrict minus = minus_force_.data();
+  const double* __restrict force = node_force_.data();
   const double* __restrict ft = triangle_force_.data();
   const double* __restrict v = velocity.data();
   double* __restrict a = acceleration.data();
@@ -241,11 +248,12 @@ void ShellModel::gather_pass() {
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    double fx = plus[3 * i], fy = plus[3 * i + 1], fz = plus[3 * i + 2];
-    for (auto k = static_cast<std::size_t>(minus_begin_[i]); k < static_cast<std::size_t>(minus_begin_[i + 1]); ++k) {
-      fx -= minus[3 * k];
-      fy -= minus[3 * k + 1];
-      fz -= minus[3 * k + 2];
+    double fx = 0.0, fy = 0.0, fz = 0.0;
+    // Own springs (i < j), then the others' (j = i), each in spring order.
+    for (auto k = static_cast<std::size_t>(slot_begin_[i]); k < static_cast<std::size_t>(slot_begin_[i + 1]); ++k) {
+      fx += force[3 * k];
+      fy += force[3 * k + 1];
+      fz += force[3 * k + 2];
     }
     if (pressure) {
       for (auto k = static_cast<std::size_t>(triangle_begin_[i]); k < static_cast<std::size_t>(triangle_begin_[i + 1]);

@@ -102,14 +102,14 @@ class ShellModel {
   double total_mass_ = 0.0;
   std::int64_t step_ = 0;
   double time_ = 0.0;
-  // Forces, xyz per item: plus_force_ per node = sum of its active springs [plus_begin_[n],
-  // plus_begin_[n+1]) (n = i); minus_force_ per slot: the force on i of each active spring
-  // with n = j, at slots [minus_begin_[n], minus_begin_[n+1]) (minus_slot_[a]), subtracted by n;
-  // triangle_force_ per triangle, gathered through triangle_begin_ / triangle_of_.
-  std::vector<double> plus_force_, minus_force_, triangle_force_;
-  std::vector<std::int32_t> plus_begin_, minus_begin_, minus_slot_, triangle_begin_, triangle_of_;
+  // Forces, xyz per item: node_force_ per slot, node n's slots [slot_begin_[n], slot_begin_[n+1])
+  // = the force on n of each active spring at n: first its own springs [plus_begin_[n],
+  // plus_begin_[n+1]) (n = i, force g at plus_slot_), then those with n = j (-g at minus_slot_),
+  // each in spring order; triangle_force_ per triangle, gathered via triangle_begin_ / triangle_of_.
+  std::vector<double> node_force_, triangle_force_;
+  std::vector<std::int32_t> plus_begin_, slot_begin_, plus_slot_, minus_slot_, triangle_begin_, triangle_of_;
   // The springs the spring pass visits: intact at the last rebuild_active(), in spring order.
-  std::vector<std::int32_t> active_id_, active_j_;
+  std::vector<std::int32_t> active_id_, active_i_, active_j_;
   std::vector<double> active_stiffness_, active_rest_;
   std::vector<std::uint8_t> active_intact_;
   std::size_t broken_at_rebuild_ = 0;
