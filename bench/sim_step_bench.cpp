@@ -2,8 +2,9 @@
 // node-steps per second, N = 21000 and 200000, 1 and 2 threads, intact and breaking shell.
 // One "spring update" = one spring's share of a full step (spring pass, gather, integrator);
 // ns per spring update = wall time / (steps * springs of the mesh), broken ones included (so
-// that dropping them from the loop shows as a gain).
+// that dropping them from the loop shows as a gain); the fastest of five rounds (see run()).
 //   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact]
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,22 +43,34 @@ void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrat
   stepper->start(model, dt);
   for (int s = 0; s < 20; ++s) stepper->step(model, dt);  // warm-up
   const std::size_t broken_before = model.breaks().size();
-  const std::clock_t c0 = std::clock();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < steps; ++s) {
-    model.set_clock(s, s * dt);
-    stepper->step(model, dt);
+  // Five rounds of steps / 5, timed one by one: the fastest round is the figure least inflated
+  // by other processes on a shared machine (the mean over all rounds is printed as "mean").
+  // Breaking runs differ from round to round (broken springs leave the loop): compare the mean.
+  constexpr int kRounds = 5;
+  const int per_round = std::max(1, steps / kRounds);
+  double best_wall = 1e300, best_cpu = 1e300, total_wall = 0.0;
+  for (int r = 0, s = 0; r < kRounds; ++r) {
+    const std::clock_t c0 = std::clock();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < per_round; ++k, ++s) {
+      model.set_clock(s, s * dt);
+      stepper->step(model, dt);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // all threads
+    best_wall = std::min(best_wall, wall);
+    best_cpu = std::min(best_cpu, cpu);
+    total_wall += wall;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // all threads
   const double springs = static_cast<double>(model.spring_count());
+  const double updates = per_round * springs;
   // cpu/thread: CPU seconds per thread, which time-sharing with other processes does not inflate.
   std::printf(
-      "N=%-7zu %-6s %-8s %-8s threads=%d  %6.2f ns/spring-update (cpu/thread %6.2f)  %8.3g node-steps/s  %6.0f "
-      "steps/s  broken %zu\n",
+      "N=%-7zu %-6s %-8s %-8s threads=%d  %6.2f ns/spring-update (cpu/thread %6.2f, mean %6.2f)  %8.3g node-steps/s  "
+      "%6.0f steps/s  broken %zu\n",
       n, integrator, breaking ? "breaking" : "intact", pressure ? "pressure" : "impact", threads,
-      1e9 * wall / (steps * springs), 1e9 * cpu / threads / (steps * springs), steps * static_cast<double>(n) / wall,
-      steps / wall, model.breaks().size() - broken_before);
+      1e9 * best_wall / updates, 1e9 * best_cpu / threads / updates, 1e9 * total_wall / (kRounds * updates),
+      per_round * static_cast<double>(n) / best_wall, per_round / best_wall, model.breaks().size() - broken_before);
 }
 
 }  // namespace
