@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gsl_support.hpp"
+#include "midpoint_rule.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "tail_ks.hpp"
@@ -46,6 +47,7 @@ BoundedPowerLawFit fit_bounded_power_law(std::span<const double> masses, const B
     throw NumericalError(at + ": bounded power-law fit on [" + shortest_decimal(xmin) + ", " + shortest_decimal(xmax) +
                          "] did not converge (tau outside [-50, 50])");
   }
+  if (discrete) detail::check_midpoint_rule(tau, 0.0, xmin, nt, "bounded power law", at);
   BoundedPowerLawFit f;
   f.tau = tau;
   f.xmin = xmin;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gsl_support.hpp"
+#include "midpoint_rule.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "tail_ks.hpp"
@@ -78,6 +79,9 @@ CutoffPowerLawFit fit_cutoff_power_law(std::span<const double> masses, const Cut
   if (!std::isfinite(tau)) {
     throw NumericalError(at + ": cut-off power-law fit at xmin = " + shortest_decimal(xmin) +
                          " did not converge (xmin/m0 would exceed 50 or tau leave [-50, 50])");
+  }
+  if (options.kind == MassKind::discrete) {
+    detail::check_midpoint_rule(tau, lambda, xmin, s.at_or_above[i], "cut-off power law", at);
   }
   CutoffPowerLawFit f;
   f.tau = tau;

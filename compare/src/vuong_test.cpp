@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gsl_support.hpp"
+#include "midpoint_rule.hpp"
 #include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -75,6 +76,9 @@ std::vector<VuongResult> vuong_tests(std::span<const double> masses, const Vuong
   }
   // Power law (midpoint family).
   const double tau = 1.0 + n / (s1 - n * log_a);
+  if (options.kind == MassKind::discrete) {
+    detail::check_midpoint_rule(tau, 0.0, options.xmin, tail.size(), "likelihood-ratio tests", at);
+  }
   std::vector<double> pl(tail.size());
   for (std::size_t k = 0; k < tail.size(); ++k) pl[k] = std::log((tau - 1.0) / A) - tau * (std::log(tail[k]) - log_a);
 

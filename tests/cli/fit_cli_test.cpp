@@ -65,14 +65,28 @@ TEST(FitCli, JsonOnClausetsContinuousExampleIsValidAndReproducesThePaper) {
 }
 
 TEST(FitCli, DiscreteByDefaultForIntegersAndTheTableNamesEveryMethod) {
-  const Result r = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 10 --gof 10");
+  const Result r = shellfrag("fit " + example("discrete_data.txt") + " --xmin 10 --bootstrap 10 --gof 10");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "(10000 masses, discrete)")) << r.out;
   for (const char* m : {"mle ", "mle_bounded ", "mle_cutoff ", "ls_logbin ", "lognormal", "exponential",
                         "cutoff_power_law", "M2/M1 = "}) {
     EXPECT_TRUE(contains(r.out, m)) << m << "\n" << r.out;
   }
-  EXPECT_TRUE(contains(r.out, "2.5833")) << r.out;
+  EXPECT_FALSE(contains(r.out, "no fit")) << r.out;
+  EXPECT_FALSE(contains(r.out, "not run")) << r.out;
+  // Above xmin = 10 the exact discrete power law is not rejected in favour of a log-normal.
+  EXPECT_FALSE(contains(r.out, " lognormal\n")) << r.out;  // the favoured model ends the row
+  const Result scanned = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 0 --gof 0");
+  EXPECT_TRUE(contains(scanned.out, "2.5833")) << scanned.out;
+  // At the scanned xmin = 2 the midpoint-rule models would be bent by ~9% (they "favoured" a
+  // log-normal at p = 1e-6 on this exact discrete power law): refused, each saying why.
+  const Result small = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 0 --gof 0 --json");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  const Json doc = JsonParser::parse(small.out);
+  for (const char* m : {"mle_bounded", "mle_cutoff"}) {
+    EXPECT_TRUE(contains(fit_of(doc, m)["error"].string(), "midpoint")) << m;
+  }
+  EXPECT_TRUE(contains(doc["vuong"].array()[0]["error"].string(), "midpoint")) << small.out;
   // --continuous forces the continuous estimator.
   const Result c = shellfrag("fit " + example("discrete_data.txt") + " --continuous --bootstrap 0 --gof 0 --json");
   ASSERT_EQ(c.exit_code, 0) << c.err;

@@ -32,6 +32,19 @@ TEST(TwoSample, StatisticsOnTinyCases) {
   EXPECT_DOUBLE_EQ(ad_two_sample(a, b), ad_two_sample(b, a));
   EXPECT_DOUBLE_EQ(ks_two_sample(a, b), ks_two_sample(b, a));
   EXPECT_NEAR(kolmogorov_tail(1.3581), 0.05, 1e-3);  // the textbook 5% point
+}
+
+// Scholz and Stephens' (1987) paper-smoothness data (Lehmann), with ties. Their eq. 7 over all
+// four sets gives the published A2_akN = 8.3926; the same formula, written out directly in a
+// few lines of Python (and checked to give 8.3926 for the four sets), gives these pairs.
+TEST(TwoSample, AndersonDarlingMatchesScholzStephensOnTheirData) {
+  const std::vector<double> s1{38.7, 41.5, 43.8, 44.5, 45.5, 46.0, 47.7, 58.0};
+  const std::vector<double> s2{39.2, 39.3, 39.7, 41.4, 41.8, 42.9, 43.3, 45.8};
+  const std::vector<double> s3{34.0, 35.0, 39.0, 40.0, 43.0, 43.0, 44.0, 45.0};
+  const std::vector<double> s4{34.0, 34.8, 34.8, 35.4, 37.2, 37.8, 41.2, 42.8};
+  EXPECT_NEAR(ad_two_sample(s1, s2), 2.170571194868163, 1e-12);
+  EXPECT_NEAR(ad_two_sample(s3, s4), 1.8064547195377678, 1e-12);  // ties within and across
+  EXPECT_NEAR(ad_two_sample(s1, s4), 5.1754222641328615, 1e-12);
   EXPECT_EQ(kolmogorov_tail(0.1), 1.0);
 }
 

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "shellfrag/compare/bounded_power_law.hpp"
+#include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
 
@@ -69,6 +72,36 @@ TEST(Vuong, DiscreteDataAndBadInput) {
   EXPECT_EQ(find(v, "exponential").favoured, "power_law");
   EXPECT_THROW(vuong_tests(x, {MassKind::discrete, 0.0, 0.1}), InputError);
   EXPECT_THROW(vuong_tests(std::vector<double>{1, 2, 3}, {MassKind::continuous, 3.0, 0.1}), InputError);
+}
+
+// An exact discrete power law at small xmin: the midpoint-rule models are bent by about
+// tau (tau + 1) / (24 xmin^2), which over thousands of masses made the log-normal and the
+// cut-off "win" (R ~ -n eps^2). They are refused there, and where they are accepted they do not
+// reject the true model more often than at their level.
+TEST(Vuong, DiscreteDataAtSmallXminAreRefusedAndAcceptedOnesHoldTheirSize) {
+  Rng rng(11);
+  const auto small = draw_sample(5000, [&] { return draw_discrete_power_law(rng, 2.5, 2.0); });
+  try {
+    vuong_tests(small, {MassKind::discrete, 2.0, 0.1});
+    ADD_FAILURE() << "xmin = 2 with 5000 masses accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("midpoint"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(fit_cutoff_power_law(small, {MassKind::discrete, 2.0}), InputError);
+  EXPECT_THROW(fit_bounded_power_law(small, {MassKind::discrete, 2.0}), InputError);
+  // Accepted: 1000 masses at xmin = 8 (n eps^2 = 0.03). The alternatives are rejected in
+  // favour of themselves each at most at rate 0.1 (+ 4 binomial sigma over 40 samples).
+  std::size_t lognormal = 0;
+  std::size_t cutoff = 0;
+  for (std::uint64_t seed = 0; seed < 40; ++seed) {
+    Rng r = Rng::stream(23, seed);
+    const auto x = draw_sample(1000, [&] { return draw_discrete_power_law(r, 2.5, 8.0); });
+    const auto v = vuong_tests(x, {MassKind::discrete, 8.0, 0.1});
+    lognormal += find(v, "lognormal").favoured == "lognormal";
+    cutoff += find(v, "cutoff_power_law").favoured != "power_law";
+  }
+  EXPECT_LE(lognormal, 4u + 8u);
+  EXPECT_LE(cutoff, 4u + 8u);
 }
 
 }  // namespace

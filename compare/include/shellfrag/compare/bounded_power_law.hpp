@@ -12,6 +12,8 @@
 // Discrete data use the midpoint rule: P(m = k) ~ k^-tau with the normalisation integrated
 // over [xmin - 1/2, xmax + 1/2], which approximates the exact sum with a relative error
 // ~ tau (tau + 1) / (24 xmin^2) (below 2e-3 for xmin >= 10 at tau <= 2); stated, not hidden.
+// Where that bends the fit measurably (n_tail eps^2 > 0.1, src/midpoint_rule.hpp; e.g. xmin = 2
+// with thousands of masses) the fit refuses with an InputError naming the xmin that would do.
 #include <limits>
 #include <span>
 #include <string_view>

@@ -13,7 +13,8 @@
 // tau > 1; then m0 = inf (null in JSON). The search keeps xmin/m0 <= 50.
 // Errors: observed information (numerical Hessian of the log-likelihood in tau, lambda).
 //
-// Discrete data: midpoint rule, as for the bounded power law (Z integrated from xmin - 1/2).
+// Discrete data: midpoint rule, as for the bounded power law (Z integrated from xmin - 1/2),
+// refused with an InputError where it is too coarse (n_tail eps^2 > 0.1, src/midpoint_rule.hpp).
 #include <limits>
 #include <span>
 #include <string_view>

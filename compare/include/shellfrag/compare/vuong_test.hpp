@@ -8,7 +8,10 @@
 //   cutoff_power_law  p ~ m^-tau exp(-m/m0)                    (cutoff_power_law.hpp)
 // with A = xmin for continuous data. For discrete data all four use the midpoint rule
 // (normalisation from A = xmin - 1/2), so the ratio compares like with like; the exact discrete
-// power law of power_law_fit.hpp is not mixed in.
+// power law of power_law_fit.hpp is not mixed in. The midpoint rule bends the models by
+// eps ~ tau (tau + 1) / (24 xmin^2); over n masses that moves R by about n eps^2, enough for a
+// log-normal to "win" on an exact discrete power law at xmin = 2. So discrete data with
+// n eps^2 > 0.1 are refused (InputError naming the xmin that would do; src/midpoint_rule.hpp).
 //
 // R = sum_i [ln p_pl(m_i) - ln p_alt(m_i)]: R > 0 favours the power law. Non-nested
 // alternatives (lognormal, exponential): p = erfc(|R| / sqrt(2 n sigma^2)), sigma^2 the
@@ -44,8 +47,8 @@ struct VuongOptions {
   double significance = 0.1;  // as in CSN
 };
 
-// All three alternatives, in the order above. InputError for bad masses or too few distinct
-// masses above xmin.
+// All three alternatives, in the order above. InputError for bad masses, too few distinct
+// masses above xmin, or discrete data where the midpoint rule is too coarse (above).
 std::vector<VuongResult> vuong_tests(std::span<const double> masses, const VuongOptions& options,
                                      std::string_view where = "sample");
 
