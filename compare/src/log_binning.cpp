@@ -33,7 +33,9 @@ std::vector<double> log_bin_edges(double smallest, double largest, const LogBinO
   }
   double lo = options.lower > 0 ? options.lower : (options.integer_edges ? smallest - 0.5 : smallest);
   const double hi = options.upper > 0 ? options.upper : largest;
-  if (options.integer_edges) lo = std::max(std::floor(lo) + 0.5, 0.5);
+  // The lowest edge goes to the half-integer at or below it, so that a mass equal to `lower`
+  // is binned; the others to floor(e) + 1/2.
+  if (options.integer_edges) lo = std::max(std::floor(lo - 0.5) + 0.5, 0.5);
   if (!(hi >= lo)) {
     throw InputError("log binning: upper = " + shortest_decimal(hi) + " is below lower = " + shortest_decimal(lo));
   }

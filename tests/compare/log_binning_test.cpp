@@ -58,6 +58,13 @@ TEST(LogBinning, IntegerEdgesAreHalfIntegersAndNoBinIsNarrowerThanItsIntegers) {
   EXPECT_DOUBLE_EQ(bins[0].density, 2.0 / 12.0);
   EXPECT_EQ(bins[0].lower, 0.5);
   EXPECT_EQ(bins[0].upper, 1.5);
+  // A stated integer lower bound bins that integer too (the edge goes to 9.5, not 10.5).
+  o.lower = 10;
+  const auto from10 = log_binned_density(x, o);
+  EXPECT_EQ(from10.front().lower, 9.5);
+  std::size_t binned = 0;
+  for (const auto& b : from10) binned += b.count;
+  EXPECT_EQ(binned, 5u);  // 10, 13, 20, 50, 100
 }
 
 TEST(LogBinning, UnbinnedCcdf) {

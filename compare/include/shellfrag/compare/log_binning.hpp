@@ -7,8 +7,9 @@
 // below `lower`), so F integrates to the fraction of masses binned. Error bar: Poisson,
 // sqrt(count) / (n * width). Centre: geometric, sqrt(e_k e_{k+1}). Empty bins are left out.
 //
-// Integer masses (pixel or node counts): every edge is moved to the half-integer below it,
-// floor(e) + 1/2, and edges that coincide are merged, so a bin [a + 1/2, b + 1/2) holds
+// Integer masses (pixel or node counts): every edge is moved to a half-integer, floor(e) + 1/2
+// (the lowest to the half-integer at or below it, so that the masses >= lower are all binned),
+// and edges that coincide are merged, so a bin [a + 1/2, b + 1/2) holds
 // exactly the b - a possible integers its width claims (narrow bins at small m would
 // otherwise hold no integer at all, or one integer in a width < 1, and F would zigzag).
 #include <cstddef>
