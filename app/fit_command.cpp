@@ -368,9 +368,13 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
         std::printf("  %-12s no fit: %s\n", row.method.c_str(), row.error.c_str());
         continue;
       }
+      // A bootstrap p of 0 only says p < 1/replicates.
+      const std::size_t gof_ok = r.gof.replicates - r.gof.failed;
+      const std::string p =
+          row.p_value == 0.0 && gof_ok > 0 ? "<" + num(1.0 / static_cast<double>(gof_ok), 1) : num(row.p_value, 2);
       std::printf("  %-12s %8zu %8s %8s %19s %10s %10s %8s %6s %10s\n", row.method.c_str(), row.n_tail,
                   num(row.tau).c_str(), num(row.tau_err, 2).c_str(), interval.c_str(), num(row.xmin).c_str(),
-                  num(row.xmax).c_str(), num(row.ks, 3).c_str(), num(row.p_value, 2).c_str(), num(row.m0).c_str());
+                  num(row.xmax).c_str(), num(row.ks, 3).c_str(), p.c_str(), num(row.m0).c_str());
     }
     if (!r.vuong_error.empty()) std::printf("  likelihood-ratio tests not run: %s\n", r.vuong_error.c_str());
     if (!r.vuong.empty()) std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");

@@ -93,6 +93,21 @@ TEST(FitCli, DiscreteByDefaultForIntegersAndTheTableNamesEveryMethod) {
   EXPECT_EQ(fit_of(JsonParser::parse(c.out), "mle")["kind"].string(), "continuous");
 }
 
+// The bundled cut-off sample rejects the pure power law: the table says p < 1/replicates, not
+// p = 0, and the cut-off fit recovers the model's exponent.
+TEST(FitCli, ARejectedPowerLawShowsItsPValueBound) {
+  const std::string sample = q(std::string(SHELLFRAG_SOURCE_DIR) + "/data/samples/synthetic-impact-px.txt");
+  const Result r = shellfrag("fit " + sample + " --bootstrap 0 --gof 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, " <0.05 ")) << r.out;
+  const Result j = shellfrag("fit " + sample + " --bootstrap 0 --gof 20 --json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const Json doc = JsonParser::parse(j.out);
+  EXPECT_EQ(fit_of(doc, "mle")["p_value"].number(), 0.0);
+  const Json& cut = fit_of(doc, "mle_cutoff");
+  EXPECT_NEAR(cut["tau"].number(), 1.35, 4.0 * cut["tau_err"].number());
+}
+
 TEST(FitCli, SameSeedSameResultWhateverTheThreadCount) {
   const std::string args = "fit " + example("discrete_data.txt") + " --json --bootstrap 16 --gof 16 --seed 9";
   const Result a = shellfrag(args + " --threads 1");
