@@ -53,6 +53,7 @@ TEST(PowerLawBootstrap, PercentileIntervalCoversTheTrueTau) {
 // samples. For log-normal data it is small.
 TEST(PowerLawBootstrap, GoodnessOfFitHasTheRightSizeAndRejectsALogNormal) {
   std::size_t small = 0;
+  double p_sum = 0.0;
   const std::size_t trials = 40;
   for (std::size_t seed = 0; seed < trials; ++seed) {
     Rng rng = Rng::stream(77, seed);
@@ -60,8 +61,12 @@ TEST(PowerLawBootstrap, GoodnessOfFitHasTheRightSizeAndRejectsALogNormal) {
     const PowerLawOptions o;
     const GoodnessOfFit g = goodness_of_fit(x, fit_power_law(x, o), o, {50, 0.9, seed, 1});
     small += g.p_value < 0.1;
+    p_sum += g.p_value;
   }
   EXPECT_LE(small, 4u + 8u) << "p < 0.1 in " << small << " of " << trials;  // 0.1 * 40 + 4 sigma
+  // Not conservative either (a p stuck near 1 passes the line above): the mean of a uniform p
+  // is 1/2 with spread sqrt(1/12 / 40) = 0.046; 4 sigma.
+  EXPECT_NEAR(p_sum / static_cast<double>(trials), 0.5, 4.0 * std::sqrt(1.0 / 12.0 / static_cast<double>(trials)));
   // With xmin scanned, a log-normal tail can pass for a power law (CSN 4.1); with xmin fixed at
   // the bottom of a log-normal body the test has all its power.
   Rng rng(78);
