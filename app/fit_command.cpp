@@ -269,6 +269,7 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
       j.key("log_likelihood_ratio").value(v.log_likelihood_ratio);
       j.key("normalised_ratio").value(v.normalised_ratio);
       j.key("p_value").value(v.p_value);
+      j.key("p_value_chi2").value(v.p_value_chi2);
       j.key("favoured").value(v.favoured);
       j.end_object();
     }

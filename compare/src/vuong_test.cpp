@@ -36,7 +36,8 @@ VuongResult compare(const std::string& name, bool nested, const std::vector<doub
   r.log_likelihood_ratio = sum;
   r.normalised_ratio = sigma > 0 ? sum / (std::sqrt(n) * sigma) : 0.0;
   if (nested) {
-    r.p_value = 0.5 * std::erfc(std::sqrt(std::fabs(sum)));
+    r.p_value_chi2 = std::erfc(std::sqrt(std::fabs(sum)));
+    r.p_value = 0.5 * r.p_value_chi2;
     r.favoured = r.p_value < significance ? name : "power_law";
   } else {
     r.p_value = sigma > 0 ? std::erfc(std::fabs(sum) / (std::sqrt(2.0 * n) * sigma)) : 1.0;

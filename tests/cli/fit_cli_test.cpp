@@ -59,6 +59,11 @@ TEST(FitCli, JsonOnClausetsContinuousExampleIsValidAndReproducesThePaper) {
   EXPECT_FALSE(fit_of(doc, "mle_cutoff")["m0"].is_null());
   EXPECT_NEAR(fit_of(doc, "ls_logbin")["tau"].number(), 2.5, 0.2);
   EXPECT_EQ(doc["vuong"].array().size(), 3u);
+  // The nested test also gives the plain chi^2_1 p that CSN report, twice the boundary one.
+  const Json& nested = doc["vuong"].array()[2];
+  EXPECT_TRUE(nested["nested"].boolean());
+  EXPECT_DOUBLE_EQ(nested["p_value_chi2"].number(), 2.0 * nested["p_value"].number());
+  EXPECT_TRUE(doc["vuong"].array()[0]["p_value_chi2"].is_null());
   EXPECT_EQ(doc["moments"]["events"].array().size(), 1u);
   EXPECT_TRUE(doc["comparisons"].array().empty());
   EXPECT_FALSE(doc["log_bins"].array()[0]["bins"].array().empty());

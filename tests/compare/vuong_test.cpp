@@ -30,6 +30,10 @@ TEST(Vuong, PowerLawDataFavourThePowerLawOverTheExponential) {
   EXPECT_GT(find(v, "exponential").log_likelihood_ratio, 0.0);
   EXPECT_NE(find(v, "lognormal").favoured, "lognormal");
   EXPECT_TRUE(find(v, "cutoff_power_law").nested);
+  const VuongResult& nested = find(v, "cutoff_power_law");
+  EXPECT_DOUBLE_EQ(nested.p_value_chi2, std::erfc(std::sqrt(std::fabs(nested.log_likelihood_ratio))));
+  EXPECT_DOUBLE_EQ(nested.p_value, 0.5 * nested.p_value_chi2);
+  EXPECT_TRUE(std::isnan(find(v, "lognormal").p_value_chi2));
   EXPECT_LE(find(v, "cutoff_power_law").log_likelihood_ratio, 1e-6);  // nested: the larger model never loses
 }
 

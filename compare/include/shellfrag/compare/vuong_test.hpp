@@ -19,6 +19,7 @@
 // if both fit equally well. Nested (the power law is the cut-off model at 1/m0 = 0, on the
 // boundary of its parameter space): 2|R| follows the 50:50 mixture of chi^2_0 and chi^2_1
 // (Self and Liang 1987), so p = erfc(sqrt(|R|)) / 2, half the plain chi^2_1 tail.
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -34,6 +35,9 @@ struct VuongResult {
   double log_likelihood_ratio = 0.0;  // R
   double normalised_ratio = 0.0;      // R / (sqrt(n) sigma)
   double p_value = 0.0;
+  // Nested only: the plain chi^2_1 tail erfc(sqrt|R|) that CSN and the powerlaw package report
+  // (twice p_value), for comparison with published tables; NaN for non-nested alternatives.
+  double p_value_chi2 = std::numeric_limits<double>::quiet_NaN();
   std::string favoured;  // "power_law", the alternative, or "neither" (p >= significance)
   // The alternative's fitted parameters: lognormal (mu, sigma); exponential (lambda, -);
   // cutoff_power_law (tau, m0).
