@@ -191,8 +191,9 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
     row.n_tail = ls.count;
     row.tau = ls.tau;
     row.tau_err = ls.tau_err;
-    row.xmin = ls.lower;
-    row.xmax = ls.upper;
+    // The mass range the line uses (n_tail masses), not the bin centres that chose the bins.
+    row.xmin = ls.lower_edge;
+    row.xmax = ls.upper_edge;
   });
 
   try {

@@ -17,6 +17,8 @@ LogBinnedLineFit fit_log_binned_line(const std::vector<LogBin>& bins, double low
     x.push_back(std::log10(b.centre));
     y.push_back(std::log10(b.density));
     f.count += b.count;
+    if (x.size() == 1) f.lower_edge = b.lower;
+    f.upper_edge = b.upper;
   }
   if (x.size() < 3) {
     throw InputError("least-squares line: " + std::to_string(x.size()) + " non-empty bins with centres in [" +

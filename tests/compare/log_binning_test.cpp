@@ -112,6 +112,17 @@ TEST(LogBinnedLine, OnSampledDataItIsCloseButNotTheMle) {
   const auto f = fit_log_binned_line(bins);
   EXPECT_NEAR(f.tau, 2.0, 0.15);
   EXPECT_GT(f.tau_err, 0.0);
+  // A range of centres: the edges and the count are those of the bins whose centres lie in it.
+  const auto g = fit_log_binned_line(bins, 3.0, 300.0);
+  std::size_t first = 0;
+  while (bins[first].centre < 3.0) ++first;
+  std::size_t last = first;
+  std::size_t count = 0;
+  for (std::size_t k = first; k < bins.size() && bins[k].centre <= 300.0; ++k) last = k, count += bins[k].count;
+  EXPECT_EQ(g.lower_edge, bins[first].lower);
+  EXPECT_EQ(g.upper_edge, bins[last].upper);
+  EXPECT_EQ(g.count, count);
+  EXPECT_LT(g.lower_edge, 3.0);
 }
 
 }  // namespace

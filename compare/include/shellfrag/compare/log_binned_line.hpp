@@ -20,6 +20,8 @@ struct LogBinnedLineFit {
   double intercept = 0.0;  // log10 F at m = 1
   double lower = 0.0;      // range of bin centres used
   double upper = 0.0;
+  double lower_edge = 0.0;  // the masses used: [lower edge of the first bin, upper edge of the last)
+  double upper_edge = 0.0;
   std::size_t bins = 0;   // bins used
   std::size_t count = 0;  // masses in those bins
 };
