@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gsl_support.hpp"
+#include "midpoint_rule.hpp"
 #include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -35,7 +36,8 @@ VuongResult compare(const std::string& name, bool nested, const std::vector<doub
   r.log_likelihood_ratio = sum;
   r.normalised_ratio = sigma > 0 ? sum / (std::sqrt(n) * sigma) : 0.0;
   if (nested) {
-    r.p_value = 0.5 * std::erfc(std::sqrt(std::fabs(sum)));
+    r.p_value_chi2 = std::erfc(std::sqrt(std::fabs(sum)));
+    r.p_value = 0.5 * r.p_value_chi2;
     r.favoured = r.p_value < significance ? name : "power_law";
   } else {
     r.p_value = sigma > 0 ? std::erfc(std::fabs(sum) / (std::sqrt(2.0 * n) * sigma)) : 1.0;
@@ -75,6 +77,9 @@ std::vector<VuongResult> vuong_tests(std::span<const double> masses, const Vuong
   }
   // Power law (midpoint family).
   const double tau = 1.0 + n / (s1 - n * log_a);
+  if (options.kind == MassKind::discrete) {
+    detail::check_midpoint_rule(tau, 0.0, options.xmin, tail.size(), "likelihood-ratio tests", at);
+  }
   std::vector<double> pl(tail.size());
   for (std::size_t k = 0; k < tail.size(); ++k) pl[k] = std::log((tau - 1.0) / A) - tau * (std::log(tail[k]) - log_a);
 

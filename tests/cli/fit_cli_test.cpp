@@ -59,24 +59,58 @@ TEST(FitCli, JsonOnClausetsContinuousExampleIsValidAndReproducesThePaper) {
   EXPECT_FALSE(fit_of(doc, "mle_cutoff")["m0"].is_null());
   EXPECT_NEAR(fit_of(doc, "ls_logbin")["tau"].number(), 2.5, 0.2);
   EXPECT_EQ(doc["vuong"].array().size(), 3u);
+  // The nested test also gives the plain chi^2_1 p that CSN report, twice the boundary one.
+  const Json& nested = doc["vuong"].array()[2];
+  EXPECT_TRUE(nested["nested"].boolean());
+  EXPECT_DOUBLE_EQ(nested["p_value_chi2"].number(), 2.0 * nested["p_value"].number());
+  EXPECT_TRUE(doc["vuong"].array()[0]["p_value_chi2"].is_null());
   EXPECT_EQ(doc["moments"]["events"].array().size(), 1u);
   EXPECT_TRUE(doc["comparisons"].array().empty());
   EXPECT_FALSE(doc["log_bins"].array()[0]["bins"].array().empty());
 }
 
 TEST(FitCli, DiscreteByDefaultForIntegersAndTheTableNamesEveryMethod) {
-  const Result r = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 10 --gof 10");
+  const Result r = shellfrag("fit " + example("discrete_data.txt") + " --xmin 10 --bootstrap 10 --gof 10");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "(10000 masses, discrete)")) << r.out;
   for (const char* m : {"mle ", "mle_bounded ", "mle_cutoff ", "ls_logbin ", "lognormal", "exponential",
                         "cutoff_power_law", "M2/M1 = "}) {
     EXPECT_TRUE(contains(r.out, m)) << m << "\n" << r.out;
   }
-  EXPECT_TRUE(contains(r.out, "2.5833")) << r.out;
+  EXPECT_FALSE(contains(r.out, "no fit")) << r.out;
+  EXPECT_FALSE(contains(r.out, "not run")) << r.out;
+  // Above xmin = 10 the exact discrete power law is not rejected in favour of a log-normal.
+  EXPECT_FALSE(contains(r.out, " lognormal\n")) << r.out;  // the favoured model ends the row
+  const Result scanned = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 0 --gof 0");
+  EXPECT_TRUE(contains(scanned.out, "2.5833")) << scanned.out;
+  // At the scanned xmin = 2 the midpoint-rule models would be bent by ~9% (they "favoured" a
+  // log-normal at p = 1e-6 on this exact discrete power law): refused, each saying why.
+  const Result small = shellfrag("fit " + example("discrete_data.txt") + " --bootstrap 0 --gof 0 --json");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  const Json doc = JsonParser::parse(small.out);
+  for (const char* m : {"mle_bounded", "mle_cutoff"}) {
+    EXPECT_TRUE(contains(fit_of(doc, m)["error"].string(), "midpoint")) << m;
+  }
+  EXPECT_TRUE(contains(doc["vuong"].array()[0]["error"].string(), "midpoint")) << small.out;
   // --continuous forces the continuous estimator.
   const Result c = shellfrag("fit " + example("discrete_data.txt") + " --continuous --bootstrap 0 --gof 0 --json");
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_EQ(fit_of(JsonParser::parse(c.out), "mle")["kind"].string(), "continuous");
+}
+
+// The bundled cut-off sample rejects the pure power law: the table says p < 1/replicates, not
+// p = 0, and the cut-off fit recovers the model's exponent.
+TEST(FitCli, ARejectedPowerLawShowsItsPValueBound) {
+  const std::string sample = q(std::string(SHELLFRAG_SOURCE_DIR) + "/data/samples/synthetic-impact-px.txt");
+  const Result r = shellfrag("fit " + sample + " --bootstrap 0 --gof 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, " <0.05 ")) << r.out;
+  const Result j = shellfrag("fit " + sample + " --bootstrap 0 --gof 20 --json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const Json doc = JsonParser::parse(j.out);
+  EXPECT_EQ(fit_of(doc, "mle")["p_value"].number(), 0.0);
+  const Json& cut = fit_of(doc, "mle_cutoff");
+  EXPECT_NEAR(cut["tau"].number(), 1.35, 4.0 * cut["tau_err"].number());
 }
 
 TEST(FitCli, SameSeedSameResultWhateverTheThreadCount) {
