@@ -3,6 +3,7 @@
 // line through the log-binned F(m)), bootstrap interval and goodness-of-fit p-value,
 // likelihood-ratio tests, the paper's moments, and pairwise sample comparisons.
 // A human-readable table by default; --json prints one JSON object.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -211,8 +212,31 @@ struct PairResult {
   TwoSampleComparison c;
 };
 
+// Averages over events are taken per unit: experiments (px) and simulations (kg) are different
+// ensembles, and M2/M1 in px cannot be averaged with M2/M1 in kg.
+struct UnitAverage {
+  std::string unit;
+  MomentAverages average;
+};
+
+std::vector<UnitAverage> average_per_unit(const std::vector<SampleResult>& results) {
+  std::vector<UnitAverage> averages;
+  std::vector<std::string> units;
+  for (const auto& r : results) {
+    if (std::find(units.begin(), units.end(), r.sample.unit) == units.end()) units.push_back(r.sample.unit);
+  }
+  for (const auto& unit : units) {
+    std::vector<EventMoments> events;
+    for (const auto& r : results) {
+      if (r.sample.unit == unit) events.push_back(r.moments);
+    }
+    if (events.size() > 1) averages.push_back({unit, average_moments(events)});
+  }
+  return averages;
+}
+
 void write_json(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
-                const MomentAverages& avg) {
+                const std::vector<UnitAverage>& averages) {
   JsonWriter j(std::cout);
   j.begin_object();
   j.key("written_by").value(written_by());
@@ -295,12 +319,17 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   const auto mean_err = [&](const char* name, const MeanWithError& v) {
     j.key(name).begin_object().key("mean").value(v.mean).key("error").value(v.error).end_object();
   };
-  j.key("average").begin_object();
-  j.key("events").value(avg.events);
-  mean_err("average_mass", avg.average_mass);
-  mean_err("mmax_over_total", avg.largest_fraction);
-  mean_err("m2nd_over_total", avg.second_fraction);
-  j.end_object();
+  j.key("averages").begin_array();  // one entry per unit with two or more events
+  for (const auto& [unit, avg] : averages) {
+    j.begin_object();
+    j.key("unit").value(unit);
+    j.key("events").value(avg.events);
+    mean_err("average_mass", avg.average_mass);
+    mean_err("mmax_over_total", avg.largest_fraction);
+    mean_err("m2nd_over_total", avg.second_fraction);
+    j.end_object();
+  }
+  j.end_array();
   j.end_object();
   j.key("comparisons").begin_array();
   for (const auto& p : pairs) {
@@ -355,7 +384,7 @@ std::string num(double x, int digits = 5) {
 }
 
 void write_table(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
-                 const MomentAverages& avg) {
+                 const std::vector<UnitAverage>& averages) {
   std::printf("%s; seed %llu, %zu bootstrap and %zu goodness-of-fit replicates, %g%% intervals\n", written_by().c_str(),
               static_cast<unsigned long long>(o.seed), o.bootstrap, o.gof, 100.0 * o.confidence);
   for (const auto& r : results) {
@@ -388,8 +417,9 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
     std::printf("  moments: M2/M1 = %s, Mmax/Mtot = %s, M2nd/Mtot = %s (Mtot = %s)\n", num(e.average_mass).c_str(),
                 num(e.largest_fraction).c_str(), num(e.second_fraction).c_str(), num(e.total_mass).c_str());
   }
-  if (results.size() > 1) {
-    std::printf("\naverages over %zu samples (events), +- standard error:\n", avg.events);
+  for (const auto& [unit, avg] : averages) {
+    std::printf("\naverages over the %zu samples (events) in %s, +- standard error:\n", avg.events,
+                unit.empty() ? "no unit" : unit.c_str());
     std::printf("  M2/M1 = %s +- %s, Mmax/Mtot = %s +- %s, M2nd/Mtot = %s +- %s\n", num(avg.average_mass.mean).c_str(),
                 num(avg.average_mass.error, 2).c_str(), num(avg.largest_fraction.mean).c_str(),
                 num(avg.largest_fraction.error, 2).c_str(), num(avg.second_fraction.mean).c_str(),
@@ -436,13 +466,11 @@ void run_fit(const FitOptions& o) {
       }
     }
   }
-  std::vector<EventMoments> events;
-  for (const auto& r : results) events.push_back(r.moments);
-  const MomentAverages avg = average_moments(events);
+  const std::vector<UnitAverage> averages = average_per_unit(results);
   if (o.json) {
-    write_json(o, results, pairs, avg);
+    write_json(o, results, pairs, averages);
   } else {
-    write_table(o, results, pairs, avg);
+    write_table(o, results, pairs, averages);
   }
 }
 

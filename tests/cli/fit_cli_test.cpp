@@ -145,7 +145,8 @@ TEST(FitCli, TwoSamplesAreCompared) {
   EXPECT_GE(c["ad_p"].number(), 0.01);
   EXPECT_LE(c["ad_p"].number(), 1.0);
   EXPECT_LE(c["tau_difference_low"].number(), c["tau_difference"].number());
-  EXPECT_EQ(doc["moments"]["average"]["events"].number(), 2.0);
+  ASSERT_EQ(doc["moments"]["averages"].array().size(), 1u);  // both samples have the same unit
+  EXPECT_EQ(doc["moments"]["averages"].array()[0]["events"].number(), 2.0);
   // By the mean mass instead: another scale, so another common cut.
   const Result m = shellfrag("fit " + q(dir / "a.txt") + " " + q(dir / "b.txt") +
                              " --json --bootstrap 0 --gof 0 --permutations 9 --min-tail 5 --normalise mean");
@@ -158,6 +159,28 @@ TEST(FitCli, TwoSamplesAreCompared) {
 
 // A secondary method that cannot run (here: fewer than 3 log bins above xmin for the line)
 // says why in its row; the other fits stand.
+TEST(FitCli, MomentsAreAveragedOnlyOverSamplesOfOneUnit) {
+  testing::TempDir dir;
+  std::string a;
+  for (int k = 1; k <= 300; ++k) a += std::to_string(std::floor(1000.0 / k)) + "\n";
+  testing::write_file(dir / "a.txt", a);
+  for (const char* unit : {"px", "kg"}) {
+    const Result c =
+        shellfrag("convert " + q(dir / "a.txt") + " -o " + q(dir / (std::string(unit) + ".h5")) + " --unit " + unit);
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+  }
+  const std::string common = " --bootstrap 0 --gof 0 --permutations 9 --min-tail 5";
+  // px and kg: no average (they are different ensembles) ...
+  Result r = shellfrag("fit " + q(dir / "px.h5") + " " + q(dir / "kg.h5") + " --json" + common);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(JsonParser::parse(r.out)["moments"]["averages"].array().empty()) << r.out;
+  // ... px, px and kg: one average, over the two px samples.
+  r = shellfrag("fit " + q(dir / "px.h5") + " " + q(dir / "px.h5") + " " + q(dir / "kg.h5") + common);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "averages over the 2 samples (events) in px")) << r.out;
+  EXPECT_FALSE(contains(r.out, " in kg,")) << r.out;
+}
+
 TEST(FitCli, ASecondaryMethodThatCannotRunSaysWhy) {
   testing::TempDir dir;
   std::string narrow;
