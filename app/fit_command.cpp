@@ -375,13 +375,8 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.end_object();
 }
 
-std::string num(double x, int digits = 5) {
-  if (std::isnan(x)) return "-";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
-  return buffer;
-}
+// Table cells: a missing value (NaN) shows as "-".
+std::string num(double x, int digits = 5) { return std::isnan(x) ? "-" : significant(x, digits); }
 
 void write_table(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
                  const std::vector<UnitAverage>& averages) {

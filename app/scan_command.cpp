@@ -225,8 +225,7 @@ void add_scan_command(CLI::App& app) {
   sub->add_option("--csv", o->csv, "Fragment table to write (CSV)");
   sub->add_option("--overlay", o->overlay, "Folder for one QC overlay PNG per image");
   sub->add_option("--config", o->config, "TOML file of scan settings (see README)");
-  sub->add_option("--set", o->set, "Override a setting KEY=VALUE (repeatable), e.g. --set threshold.offset=5")
-      ->allow_extra_args(false);  // one value per --set: `--set k=v IMAGE` leaves IMAGE an image
+  sub->add_option("--set", o->set, "Override a setting KEY=VALUE (repeatable), e.g. --set threshold.offset=5");
   sub->add_option("--dpi", o->dpi, "Resolution of every image in dots per inch, overriding the files' own");
   sub->add_option("--foreground", o->foreground, "dark (default: fragments darker than the background) or bright");
   sub->add_option("--threshold", o->threshold,
