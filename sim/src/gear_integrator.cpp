@@ -32,12 +32,11 @@ class GearIntegrator final : public Integrator {
     double* __restrict b = b_.data();
     double* __restrict c = c_.data();
     const double dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0, dt4 = dt * dt * dt * dt / 24.0;
-    const double dtb = dt * dt / 2.0, dtc = dt * dt * dt / 6.0, dtc2 = dt * dt / 2.0;
 #pragma omp parallel for num_threads(model.threads()) schedule(static)
     for (std::int64_t k = 0; k < count; ++k) {  // predictor
       x[k] += dt * v[k] + dt2 * a[k] + dt3 * b[k] + dt4 * c[k];
-      v[k] += dt * a[k] + dtb * b[k] + dtc * c[k];
-      a[k] += dt * b[k] + dtc2 * c[k];
+      v[k] += dt * a[k] + dt2 * b[k] + dt3 * c[k];
+      a[k] += dt * b[k] + dt2 * c[k];
       b[k] += dt * c[k];
     }
     model.evaluate();

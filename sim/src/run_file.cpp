@@ -37,8 +37,8 @@ void write_series(h5::Group& parent, std::string_view name, const Observables& o
 I64 triangle_fragments(const SimulationResult& r) {
   I64 out;
   out.reserve(r.mesh.triangles.size());
+  const auto& f = r.fragments.node_fragment;
   for (const auto& t : r.mesh.triangles) {
-    const auto f = r.fragments.node_fragment;
     const std::int32_t a = f[t[0]], b = f[t[1]], c = f[t[2]];
     out.push_back(a == b && b == c ? a : -1);
   }
@@ -114,15 +114,14 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
       h5::Group box = shell.create_group("box");
       box.set_attribute("dimension", std::int64_t{3});
       box.set_attribute("boundary", std::string_view("none"));
-      std::vector<double> initial(3 * n), area(n);
+      std::vector<double> initial(3 * n);
       for (std::size_t i = 0; i < n; ++i) {
         for (int d = 0; d < 3; ++d) initial[3 * i + d] = r.mesh.positions[i][d];
-        area[i] = r.mesh.node_area[i];
       }
       shell.write("initial_position", std::span<const double>(initial), {n, 3});
       shell.write("final_position", std::span<const double>(r.final_position), {n, 3});
       shell.write("mass", std::span<const double>(r.node_mass));
-      shell.write("area", std::span<const double>(area));
+      shell.write("area", std::span<const double>(r.mesh.node_area));
       const I64 fragment(r.fragments.node_fragment.begin(), r.fragments.node_fragment.end());
       shell.write("fragment", std::span<const std::int64_t>(fragment));
       if (!r.snapshots.step.empty()) {

@@ -117,9 +117,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   auto snapshot = [&](std::int64_t step, double time) {
     result.snapshots.step.push_back(step);
     result.snapshots.time.push_back(time);
-    for (std::size_t i = 0; i < n; ++i) {
-      for (int d = 0; d < 3; ++d) result.snapshots.position.push_back(model.position[3 * i + d]);
-    }
+    result.snapshots.position.insert(result.snapshots.position.end(), model.position.begin(), model.position.end());
   };
   observe(0, 0.0);
   if (scene.snapshot_every > 0) snapshot(0, 0.0);
@@ -157,10 +155,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   result.end_time = time;
   result.breaks = model.breaks();
   result.intact = model.intact;
-  result.final_position.resize(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) result.final_position[3 * i + d] = model.position[3 * i + d];
-  }
+  result.final_position = model.position;
   result.fragments = find_fragments(model.spring_i, model.spring_j, model.intact, model.mass);
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;

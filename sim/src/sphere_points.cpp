@@ -10,11 +10,10 @@
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::sim {
-namespace {
 
-// Uniform in [0, 1) from the top 53 bits; std::uniform_real_distribution is not specified
-// exactly by the standard, so it could differ between library implementations.
 double unit_uniform(std::mt19937_64& engine) { return static_cast<double>(engine() >> 11) * 0x1.0p-53; }
+
+namespace {
 
 Vec3 draw(std::mt19937_64& engine, double radius) {
   const double z = 2.0 * unit_uniform(engine) - 1.0;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "shellfrag/sim/shell_model.hpp"
+#include "shellfrag/sim/sphere_points.hpp"
 
 namespace shellfrag::sim {
 
@@ -36,7 +37,7 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
   Eigen::Matrix3Xd x(3, n), y(3, n);
   std::mt19937_64 engine(20050116);
   for (Eigen::Index i = 0; i < n; ++i) {
-    for (int d = 0; d < 3; ++d) x(d, i) = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+    for (int d = 0; d < 3; ++d) x(d, i) = unit_uniform(engine) - 0.5;
   }
   x /= x.norm();
   double lambda = 0.0, lambda_before = 0.0;

@@ -3,11 +3,16 @@
 // section "Simulations": N points independent and uniform on the sphere of radius R).
 #include <array>
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace shellfrag::sim {
 
 using Vec3 = std::array<double, 3>;  // Cartesian position [m]
+
+// A uniform double in [0, 1) from the top 53 bits of one draw: the same on every platform
+// (std::uniform_real_distribution's algorithm is not fixed by the standard).
+double unit_uniform(std::mt19937_64& engine);
 
 // N points independent and uniform on the sphere of radius `radius` [m] centred at 0.
 // Uses z = uniform(-1, 1), phi = uniform(0, 2 pi) (Archimedes: uniform z gives uniform area)
