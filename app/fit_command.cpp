@@ -120,7 +120,6 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
   r.name = path;
   r.sample = read_mass_sample(path, o.read).sample;
   const auto& m = r.sample.masses;
-  if (m.empty()) throw InputError(path + ": empty sample (no masses to fit)");
   r.kind = o.discrete ? MassKind::discrete
                       : (o.continuous ? MassKind::continuous
                                       : (is_integer_valued(m) ? MassKind::discrete : MassKind::continuous));
@@ -130,9 +129,10 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
   plo.min_tail = o.min_tail;
   if (o.exhaustive) plo.exhaustive_work = std::numeric_limits<double>::infinity();
   r.mle = fit_power_law(m, plo, path);
-  const BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
+  BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
   if (o.bootstrap > 0) r.interval = bootstrap_tau(m, plo, bo);
-  if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, BootstrapOptions{o.gof, o.confidence, o.seed, o.threads});
+  bo.replicates = o.gof;
+  if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, bo);
 
   FitRow mle{"mle", r.mle.n, r.mle.n_tail, r.mle.tau, r.mle.tau_err};
   mle.tau_low = o.bootstrap > 0 ? r.interval.tau_low : nan;
@@ -165,8 +165,9 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
     row.ks = b.ks;
     row.log_likelihood = b.log_likelihood;
   });
+  std::optional<CutoffPowerLawFit> cutoff;  // reused by the likelihood-ratio test below
   attempt("mle_cutoff", [&](FitRow& row) {
-    const CutoffPowerLawFit c = fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path);
+    const CutoffPowerLawFit& c = cutoff.emplace(fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path));
     row.n_tail = c.n_tail;
     row.tau = c.tau;
     row.tau_err = c.tau_err;
@@ -198,11 +199,11 @@ SampleResult fit_sample(const std::string& path, const FitOptions& o) {
   });
 
   try {
-    r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance}, path);
+    r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance, cutoff ? &*cutoff : nullptr}, path);
   } catch (const Error& e) {
     r.vuong_error = e.what();
   }
-  r.moments = event_moments(m, r.sample.total_mass > 0 ? r.sample.total_mass : sum_of_masses(m));
+  r.moments = event_moments(m, r.sample.total_mass);  // readers set it (sum of masses when unstated)
   return r;
 }
 
@@ -445,15 +446,15 @@ void run_fit(const FitOptions& o) {
   std::vector<SampleResult> results;
   for (const auto& path : o.samples) results.push_back(fit_sample(path, o));
   std::vector<PairResult> pairs;
+  TwoSampleOptions t;
+  t.by = normalisations.at(o.normalise);
+  t.permutations = o.permutations;
+  t.seed = o.seed;
+  t.confidence = o.confidence;
+  t.bins_per_decade = o.bins_per_decade;
+  t.fit.min_tail = o.min_tail;
   for (std::size_t a = 0; a < results.size(); ++a) {
     for (std::size_t b = a + 1; b < results.size(); ++b) {
-      TwoSampleOptions t;
-      t.by = normalisations.at(o.normalise);
-      t.permutations = o.permutations;
-      t.seed = o.seed;
-      t.confidence = o.confidence;
-      t.bins_per_decade = o.bins_per_decade;
-      t.fit.min_tail = o.min_tail;
       try {
         pairs.push_back({a, b, compare_samples(results[a].sample, results[b].sample, t)});
       } catch (const Error& e) {

@@ -121,7 +121,8 @@ std::vector<VuongResult> vuong_tests(std::span<const double> masses, const Vuong
     out.push_back(r);
   }
   {
-    const CutoffPowerLawFit c = fit_cutoff_power_law(masses, {options.kind, options.xmin}, where);
+    const CutoffPowerLawFit c =
+        options.cutoff != nullptr ? *options.cutoff : fit_cutoff_power_law(masses, {options.kind, options.xmin}, where);
     for (std::size_t k = 0; k < tail.size(); ++k) diff[k] = pl[k] - cutoff_log_density(c, options.kind, tail[k]);
     VuongResult r = compare("cutoff_power_law", true, diff, options.significance);
     // Nested: the cut-off model can only gain; rounding in its optimiser aside, R <= 0.

@@ -25,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/compare/power_law_fit.hpp"
 
 namespace shellfrag {
@@ -49,6 +50,9 @@ struct VuongOptions {
   MassKind kind = MassKind::continuous;
   double xmin = 0.0;          // > 0
   double significance = 0.1;  // as in CSN
+  // The cut-off fit of these masses at the same kind and xmin, when the caller already has it
+  // (it is not refitted then); nullptr: fitted here.
+  const CutoffPowerLawFit* cutoff = nullptr;
 };
 
 // All three alternatives, in the order above. InputError for bad masses, too few distinct
