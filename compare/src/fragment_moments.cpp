@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
@@ -13,16 +14,6 @@ namespace shellfrag {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-void check(std::span<const double> masses) {
-  if (masses.empty()) throw InputError("moments: empty sample");
-  for (std::size_t i = 0; i < masses.size(); ++i) {
-    if (!std::isfinite(masses[i]) || masses[i] <= 0.0) {
-      throw InputError("moments: mass[" + std::to_string(i) + "] = " + shortest_decimal(masses[i]) +
-                       " is not a mass (masses must be finite and > 0)");
-    }
-  }
-}
 
 // Neumaier sum of m^k over all masses but one occurrence of the largest.
 double sum_without_largest(std::span<const double> masses, double k) {
@@ -63,12 +54,12 @@ MeanWithError mean_with_error(const std::vector<double>& values) {
 }  // namespace
 
 double event_moment(std::span<const double> masses, double k) {
-  check(masses);
+  require_masses(masses, "moments");
   return sum_without_largest(masses, k);
 }
 
 EventMoments event_moments(std::span<const double> masses, double total_mass) {
-  check(masses);
+  require_masses(masses, "moments");
   if (!(total_mass > 0.0) || !std::isfinite(total_mass)) {
     throw InputError("moments: total mass = " + shortest_decimal(total_mass) + " must be finite and > 0");
   }

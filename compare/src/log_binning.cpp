@@ -4,23 +4,11 @@
 #include <cmath>
 #include <string>
 
+#include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag {
-namespace {
-
-void check_masses(std::span<const double> masses) {
-  if (masses.empty()) throw InputError("log binning: empty sample");
-  for (std::size_t i = 0; i < masses.size(); ++i) {
-    if (!std::isfinite(masses[i]) || masses[i] <= 0.0) {
-      throw InputError("log binning: mass[" + std::to_string(i) + "] = " + shortest_decimal(masses[i]) +
-                       " is not a mass (masses must be finite and > 0)");
-    }
-  }
-}
-
-}  // namespace
 
 std::vector<double> log_bin_edges(double smallest, double largest, const LogBinOptions& options) {
   if (!(options.bins_per_decade > 0.0) || !std::isfinite(options.bins_per_decade)) {
@@ -53,7 +41,7 @@ std::vector<double> log_bin_edges(double smallest, double largest, const LogBinO
 }
 
 std::vector<LogBin> log_binned_density(std::span<const double> masses, const LogBinOptions& options) {
-  check_masses(masses);
+  require_masses(masses, "log binning");
   const auto [mn, mx] = std::minmax_element(masses.begin(), masses.end());
   const std::vector<double> edges = log_bin_edges(*mn, *mx, options);
   std::vector<std::size_t> counts(edges.size() - 1, 0);
@@ -81,7 +69,7 @@ std::vector<LogBin> log_binned_density(std::span<const double> masses, const Log
 }
 
 std::vector<CcdfPoint> complementary_cdf(std::span<const double> masses) {
-  check_masses(masses);
+  require_masses(masses, "log binning");
   std::vector<double> sorted(masses.begin(), masses.end());
   std::sort(sorted.begin(), sorted.end());
   const double n = static_cast<double>(sorted.size());

@@ -14,6 +14,16 @@ std::string mass_problem(double mass) {
   return {};
 }
 
+void require_masses(std::span<const double> masses, std::string_view where) {
+  if (masses.empty()) throw InputError(std::string(where) + ": empty sample");
+  for (std::size_t i = 0; i < masses.size(); ++i) {
+    if (!std::isfinite(masses[i]) || masses[i] <= 0.0) {
+      throw InputError(std::string(where) + ": mass[" + std::to_string(i) + "] = " + shortest_decimal(masses[i]) +
+                       " is not a mass (masses must be finite and > 0)");
+    }
+  }
+}
+
 bool total_mass_covers(double total_mass, double sum) { return total_mass >= sum * (1.0 - 1e-9); }
 
 double sum_of_masses(std::span<const double> masses) {
