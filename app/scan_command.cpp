@@ -54,7 +54,7 @@ std::string toml_string(const std::string& text) {
 Config build_config(const ScanOptions& o) {
   Config config = o.config.empty() ? Config::empty("command line") : Config::from_file(o.config);
   if (o.dpi) {
-    if (!std::isfinite(*o.dpi) || *o.dpi < min_dpi || *o.dpi > max_dpi) {
+    if (!dpi_problem(*o.dpi).empty()) {
       throw UsageError("--dpi " + shortest_decimal(*o.dpi) + ": out of range, allowed " + dpi_range_text());
     }
     config.set("dpi=" + shortest_decimal(*o.dpi));

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <stdexcept>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -178,12 +179,13 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
     default:
       throw InputError(name + ": unsupported number of channels " + std::to_string(raw.channels()));
   }
-  cv::Mat wide;
-  grey.convertTo(wide, CV_16U);
+  // Converted straight into the image's own buffer: a header of the right size and type is
+  // written in place by convertTo (no second full-size copy).
   image.values.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
-  for (int y = 0; y < image.height; ++y) {
-    const auto* row = wide.ptr<std::uint16_t>(y);
-    std::copy(row, row + image.width, image.values.begin() + static_cast<std::ptrdiff_t>(y) * image.width);
+  cv::Mat values(image.height, image.width, CV_16U, image.values.data());
+  grey.convertTo(values, CV_16U);
+  if (values.data != reinterpret_cast<unsigned char*>(image.values.data())) {
+    throw std::logic_error("read_grey_image: OpenCV reallocated the output buffer");
   }
   return image;
 }

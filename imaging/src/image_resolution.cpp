@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
@@ -147,14 +145,6 @@ std::optional<Resolution> parse_resolution(std::span<const unsigned char> bytes,
   if (starts_with(bytes, "\xFF\xD8", 2)) return jpeg_resolution(b, name);
   if (starts_with(bytes, "BM", 2)) return bmp_resolution(b, name);
   return std::nullopt;
-}
-
-std::optional<Resolution> read_resolution(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open image file" + errno_reason());
-  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path.string() + ": cannot read image file" + errno_reason());
-  return parse_resolution(bytes, path.string());
 }
 
 }  // namespace shellfrag::imaging

@@ -10,7 +10,6 @@
 //   JPEG  JFIF APP0: units 1 dots per inch, 2 dots per cm; 0 (aspect only) gives none.
 //         Resolution kept only in EXIF (APP1) is not read.
 //   BMP   BITMAPINFOHEADER biXPelsPerMeter / biYPelsPerMeter; 0 means not stated.
-#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -42,8 +41,5 @@ std::string dpi_problem(double dpi);
 // their signatures); nullopt when the format carries none or says "no unit". A stated
 // resolution outside [min_dpi, max_dpi] is an InputError naming `name` and the value.
 std::optional<Resolution> parse_resolution(std::span<const unsigned char> bytes, const std::string& name);
-
-// Reads the file and calls parse_resolution. InputError when the file cannot be read.
-std::optional<Resolution> read_resolution(const std::filesystem::path& path);
 
 }  // namespace shellfrag::imaging
