@@ -7,7 +7,8 @@ add_executable(shellfrag
   fit_command.cpp
   info_command.cpp
   scan_command.cpp
-  simulate_command.cpp)
+  simulate_command.cpp
+  render_scan_command.cpp)
 target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)
 # build/shellfrag is the command (README): put it at the top of the build tree.

@@ -15,7 +15,13 @@ add_library(shellfrag_imaging
   src/split_touching.cpp
   src/scan_image.cpp
   src/overlay.cpp
-  src/experiment.cpp)
+  src/experiment.cpp
+  src/shell_geometry.cpp
+  src/flat_pieces.cpp
+  src/page_layout.cpp
+  src/scanner_noise.cpp
+  src/render_scan.cpp
+  src/scan_truth.cpp)
 target_include_directories(shellfrag_imaging PUBLIC include)
 target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare shellfrag_core
                       PRIVATE OpenCVImaging::OpenCVImaging shellfrag_warnings)

@@ -40,6 +40,7 @@ target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve 
 shellfrag_test(imaging_tests
   SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/scan_image_test.cpp
           imaging/experiment_test.cpp imaging/square_filter_test.cpp
+          imaging/render_scan_test.cpp
   LIBS shellfrag_imaging)
 # The imaging tests draw their synthetic scans with OpenCV (imaging/ is the one module that may).
 find_package(OpenCVImaging REQUIRED)
@@ -52,6 +53,7 @@ shellfrag_test(cli_tests
     cli/fit_cli_test.cpp
     cli/scan_cli_test.cpp
     cli/simulate_cli_test.cpp
+    cli/render_scan_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
