@@ -16,6 +16,8 @@ packages=(
   libhdf5-dev libgsl-dev
   libcli11-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox                  # every plot (report/ runs gnuplot's SVG terminal)
+  openmpi-bin libopenmpi-dev   # sweep --mpi
 )
 
 missing=()

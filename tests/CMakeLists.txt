@@ -14,7 +14,7 @@ endfunction()
 
 shellfrag_test(core_tests
   SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
-          core/json_writer_test.cpp
+          core/json_writer_test.cpp core/json_value_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
@@ -45,6 +45,10 @@ shellfrag_test(imaging_tests
 find_package(OpenCVImaging REQUIRED)
 target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
 target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
+# report/: gnuplot figures, HTML, report sections.
+shellfrag_test(report_tests
+  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp
+  LIBS shellfrag_report)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
   SOURCES

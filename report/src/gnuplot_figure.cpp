@@ -1,0 +1,224 @@
+#include "shellfrag/report/gnuplot_figure.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/report/html.hpp"
+
+extern char** environ;
+
+namespace shellfrag::report {
+
+namespace {
+
+// A private directory for the script and gnuplot's output, removed on every path out.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "shellfrag-gnuplot-XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) {
+      throw InputError("cannot create a temporary directory for gnuplot in " +
+                       std::filesystem::temp_directory_path().string() + errno_reason());
+    }
+    path_ = pattern;
+  }
+  ~ScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] std::filesystem::path operator/(const char* name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+bool valid_block_name(const std::string& name) {
+  static const std::regex pattern("[A-Za-z][A-Za-z0-9_]*");
+  return std::regex_match(name, pattern);
+}
+
+// "sans,11" -> sans,11 inside a gnuplot string: only the quote needs care.
+std::string gnuplot_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string script_text(const GnuplotFigure& figure) {
+  std::ostringstream s;
+  s << "set encoding utf8\n";
+  for (const DataBlock& block : figure.data) {
+    if (!valid_block_name(block.name)) {
+      throw std::invalid_argument("gnuplot data block name '" + block.name + "' is not [A-Za-z][A-Za-z0-9_]*");
+    }
+    const std::size_t rows = block.columns.empty() ? 0 : block.columns.front().size();
+    for (const auto& column : block.columns) {
+      if (column.size() != rows) throw std::invalid_argument("gnuplot data block $" + block.name + ": ragged columns");
+    }
+    s << '$' << block.name << " << EOD\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+      for (std::size_t c = 0; c < block.columns.size(); ++c) {
+        const double x = block.columns[c][r];
+        s << (c ? " " : "") << (std::isfinite(x) ? shortest_decimal(x) : std::string("NaN"));
+      }
+      s << '\n';
+    }
+    s << "EOD\n";
+  }
+  s << "set terminal svg size " << figure.width_px << ',' << figure.height_px << " enhanced font "
+    << gnuplot_string(figure.font) << " background \"white\"\n"
+    << "set output\n"  // stdout
+    << figure.script << '\n';
+  return s.str();
+}
+
+// The first line of gnuplot's stderr that says what went wrong, for the one-line message.
+std::string first_error_line(const std::string& err) {
+  std::istringstream lines(err);
+  std::string line;
+  std::string first;
+  while (std::getline(lines, line)) {
+    if (line.find_first_not_of(" \t^") == std::string::npos) continue;
+    if (first.empty()) first = line;
+    if (line.find("error") != std::string::npos || line.find("rror") != std::string::npos) return line;
+  }
+  return first;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs gnuplot on `script`, returns its stdout; stderr goes to `err`.
+std::string run_gnuplot(const std::string& script, std::string& err) {
+  const ScratchDir dir;
+  const auto script_path = dir / "figure.gp";
+  const auto out_path = dir / "figure.svg";
+  const auto err_path = dir / "gnuplot.err";
+  {
+    std::ofstream out(script_path, std::ios::binary);
+    out << script;
+    if (!out) throw InputError("cannot write the gnuplot script " + script_path.string() + errno_reason());
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  std::string script_arg = script_path.string();
+  char program[] = "gnuplot";
+  char* argv[] = {program, script_arg.data(), nullptr};
+  pid_t pid = 0;
+  const int spawn_error = posix_spawnp(&pid, program, &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) {
+    throw InputError("cannot run gnuplot (" + std::string(std::strerror(spawn_error)) +
+                     "): install Debian's gnuplot-nox (scripts/setup.sh does)");
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw NumericalError("waiting for gnuplot failed" + errno_reason());
+  }
+  err = read_file(err_path);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+      throw InputError("cannot run gnuplot: install Debian's gnuplot-nox (scripts/setup.sh does)");
+    }
+    throw NumericalError("gnuplot failed: " + first_error_line(err));
+  }
+  return read_file(out_path);
+}
+
+// Gives every id in `svg` (and every reference to one) the prefix `prefix`.
+std::string prefix_ids(const std::string& svg, const std::string& prefix) {
+  static const std::regex id_attribute(R"((\bid=)(['"])([A-Za-z_][-\w.]*)(['"]))");
+  std::set<std::string> ids;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_attribute); it != std::sregex_iterator(); ++it) {
+    ids.insert((*it)[3].str());
+  }
+  std::string renamed = std::regex_replace(svg, id_attribute, "$1$2" + prefix + "$3$4");
+  static const std::regex reference(R"(#([A-Za-z_][-\w.]*)(?=['")]))");
+  std::string out;
+  auto last = renamed.cbegin();
+  for (auto it = std::sregex_iterator(renamed.begin(), renamed.end(), reference); it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    out.append(last, m[0].first);
+    out += ids.count(m[1].str()) ? "#" + prefix + m[1].str() : m[0].str();
+    last = m[0].second;
+  }
+  out.append(last, renamed.cend());
+  return out;
+}
+
+std::atomic<unsigned> figure_counter{0};
+
+}  // namespace
+
+std::string render_svg(const GnuplotFigure& figure) {
+  if (figure.width_px < 16 || figure.height_px < 16 || figure.width_px > 20000 || figure.height_px > 20000) {
+    throw std::invalid_argument("gnuplot figure size " + std::to_string(figure.width_px) + "x" +
+                                std::to_string(figure.height_px) + " is outside [16, 20000] px");
+  }
+  std::string err;
+  const std::string raw = run_gnuplot(script_text(figure), err);
+  const std::size_t start = raw.find("<svg");
+  const std::size_t end = raw.rfind("</svg>");
+  if (start == std::string::npos || end == std::string::npos || end < start) {
+    throw NumericalError("gnuplot drew no SVG" + (err.empty() ? std::string() : ": " + first_error_line(err)));
+  }
+  std::string svg = raw.substr(start, end + 6 - start);
+  const std::size_t title = svg.find("<title>Gnuplot</title>");
+  if (title != std::string::npos) {
+    svg.replace(title, 22, "<title>" + html_escape(figure.title.empty() ? "figure" : figure.title) + "</title>");
+  }
+  return prefix_ids(svg, "f" + std::to_string(++figure_counter) + "_");
+}
+
+void write_svg_file(const GnuplotFigure& figure, const std::filesystem::path& path) {
+  const std::string svg = render_svg(figure);
+  AtomicFile file(path);
+  {
+    std::ofstream out(file.temp_path(), std::ios::binary);
+    out << "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" << svg << '\n';
+    if (!out.flush()) throw InputError("cannot write " + path.string() + errno_reason());
+  }
+  file.commit();
+}
+
+bool gnuplot_available() {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return false;
+  std::istringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const auto candidate = std::filesystem::path(dir.empty() ? "." : dir) / "gnuplot";
+    if (access(candidate.c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+}  // namespace shellfrag::report
