@@ -142,7 +142,22 @@ std::vector<FlatPiece> lay_flat(const ShellGeometry& shell, double shell_diamete
         syy += (p[1] - my) * (p[1] - my);
         sxy += (p[0] - mx) * (p[1] - my);
       }
-    const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    // The bounding box of the turned piece: lie it with its longer side along x.
+    const auto extent = [&](double a) {
+      double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+      for (const auto& poly : piece.cells)
+        for (const auto& p : poly) {
+          const double x = std::cos(a) * (p[0] - mx) + std::sin(a) * (p[1] - my);
+          const double y = -std::sin(a) * (p[0] - mx) + std::cos(a) * (p[1] - my);
+          lo_x = std::min(lo_x, x);
+          hi_x = std::max(hi_x, x);
+          lo_y = std::min(lo_y, y);
+          hi_y = std::max(hi_y, y);
+        }
+      return std::pair{hi_x - lo_x, hi_y - lo_y};
+    };
+    if (const auto [w, h] = extent(angle); h > w) angle += std::numbers::pi / 2;
     const double ca = std::cos(angle), sa = std::sin(angle);
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (auto& poly : piece.cells)

@@ -22,7 +22,7 @@ void check(bool ok, const std::string& option, double value, const std::string& 
 constexpr int shift_bits = 8;
 constexpr double shift_scale = 1 << shift_bits;
 
-// Places `count` specks of 1 .. max_px - 1 pixels grown at random on free background
+// Places `count` specks of 1 .. max_px pixels grown at random on free background
 // (label 0 within 3 px of every speck pixel), labelling them -1.
 void draw_dust(std::vector<std::int32_t>& labels, int w, int h, std::int64_t count, std::int64_t max_px,
                std::mt19937_64& rng, RenderedScan& out) {
@@ -39,8 +39,7 @@ void draw_dust(std::vector<std::int32_t>& labels, int w, int h, std::int64_t cou
   };
   const std::array<std::array<int, 2>, 4> steps{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
   for (std::int64_t s = 0; s < count; ++s) {
-    const auto target =
-        1 + static_cast<std::int64_t>(unit_uniform(rng) * static_cast<double>(std::max<std::int64_t>(1, max_px - 1)));
+    const auto target = 1 + static_cast<std::int64_t>(unit_uniform(rng) * static_cast<double>(max_px));
     bool placed = false;
     for (int attempt = 0; attempt < 50 && !placed; ++attempt) {
       const int x0 = static_cast<int>(unit_uniform(rng) * w), y0 = static_cast<int>(unit_uniform(rng) * h);
@@ -209,7 +208,10 @@ RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& setti
   check_separated(out.labels, w, h);
 
   std::mt19937_64 rng(settings.seed);
-  if (settings.dust_specks > 0) draw_dust(out.labels, w, h, settings.dust_specks, settings.dust_px, rng, out);
+  // Specks stay below half the cut-off, so that blur and noise do not lift one over it.
+  if (settings.dust_specks > 0) {
+    draw_dust(out.labels, w, h, settings.dust_specks, std::max<std::int64_t>(1, settings.dust_px / 2), rng, out);
+  }
   measure(out, w, h);
 
   cv::Mat grey(h, w, CV_32F);

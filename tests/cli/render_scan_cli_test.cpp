@@ -24,8 +24,8 @@ using testing::shellfrag;
 
 std::string scene(const std::string& name) { return std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/" + name; }
 
-// A small impacted shell: 600 nodes, about 150 fragments (seconds in Release and ASan).
-void simulate_small(const std::filesystem::path& out, double energy = 500) {
+// A small impacted shell: 600 nodes at 650 J, about 100 fragments (seconds in Release and ASan).
+void simulate_small(const std::filesystem::path& out, double energy = 650) {
   const Result r = shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(out) +
                              " --set mesh.nodes=600 --set load.energy=" + std::to_string(energy));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -76,7 +76,7 @@ TEST(RenderScanCli, ScanGivesBackTheTrueMassesExactlyWithoutNoise) {
   const Result s = shellfrag("scan " + q(dir / "scan.png") + " --no-fill-holes --dust 20 -o " + q(dir / "exp.h5") +
                              " --csv " + q(dir / "f.csv"));
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  EXPECT_TRUE(contains(s.out, "199.9988 dpi (PNG pHYs)")) << s.out;
+  EXPECT_TRUE(contains(s.out, "199.9996 dpi (PNG pHYs)")) << s.out;
   std::vector<double> want = sample.sample.masses;
   std::sort(want.begin(), want.end());
   EXPECT_EQ(csv_areas(dir / "f.csv"), want);

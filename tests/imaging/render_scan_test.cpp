@@ -9,6 +9,7 @@
 #include <numbers>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
+#include <map>
 #include <set>
 
 #include "imaging/shell_run_fixture.hpp"
@@ -86,7 +87,7 @@ TEST(LayFlat, PiecesKeepTheirAreaAndTheirMassAndLieFromTheOrigin) {
     EXPECT_NEAR(y0, 0, 1e-9);
     EXPECT_NEAR(x1, p.width_mm, 1e-9);
     EXPECT_NEAR(y1, p.height_mm, 1e-9);
-    EXPECT_GE(p.width_mm, p.height_mm * 0.999);  // principal axis along x
+    EXPECT_GE(p.width_mm, p.height_mm);  // lying on its long side
   }
   EXPECT_EQ(nodes, 642);
   EXPECT_NEAR(sphere, std::numbers::pi * 45.0 * 45.0, 1e-9 * sphere);  // 4 pi (D/2)^2
@@ -162,12 +163,28 @@ TEST(RenderScan, EveryPieceIsOneSolidObjectOfItsTrueAreaAndTheScanGivesItBackExa
   ASSERT_EQ(r.image.resolution->dpi_x, 150);
   std::set<std::uint16_t> levels(r.image.values.begin(), r.image.values.end());
   EXPECT_EQ(levels, (std::set<std::uint16_t>{piece_grey, page_grey}));
+  const auto flat = lay_flat(g, s.shell_diameter_mm);
   for (std::size_t i = 0; i < r.pieces.size(); ++i) {
     const TruePiece& p = r.pieces[i];
-    // Pixel mass = polygon area in px^2 up to the boundary (about half a pixel along the outline).
-    const double ideal = p.flat.planar_area_mm2 * px_per_mm * px_per_mm;
-    const double perimeter = 2 * (p.flat.width_mm + p.flat.height_mm) * px_per_mm;
-    EXPECT_NEAR(static_cast<double>(p.area_px), ideal, 0.5 * perimeter + 4) << "piece " << i;
+    // Pixel mass = polygon area in px^2 plus the boundary layer OpenCV's fill draws: about half a
+    // pixel along the outline (the cell edges that are not shared with another cell of the piece).
+    std::map<std::array<long, 4>, int> edges;
+    const auto key = [](const Point2& a) { return std::array<long, 2>{std::lround(a[0] * 1e6), std::lround(a[1] * 1e6)}; };
+    for (const auto& cell : flat[i].cells) {
+      for (std::size_t k = 0; k < cell.size(); ++k) {
+        auto a = key(cell[k]), b = key(cell[(k + 1) % cell.size()]);
+        if (b < a) std::swap(a, b);
+        ++edges[{a[0], a[1], b[0], b[1]}];
+      }
+    }
+    double outline = 0;
+    for (const auto& [e, count] : edges) {
+      if (count == 1) outline += std::hypot(static_cast<double>(e[2] - e[0]), static_cast<double>(e[3] - e[1])) * 1e-6;
+    }
+    outline *= px_per_mm;
+    const double excess = static_cast<double>(p.area_px) - p.flat.planar_area_mm2 * px_per_mm * px_per_mm;
+    EXPECT_GT(excess, 0.3 * outline) << "piece " << i;
+    EXPECT_LT(excess, 0.8 * outline) << "piece " << i;
     EXPECT_EQ(p.hole_px, 0) << "piece " << i;  // octants and cells have no holes: adjacent cells leave no gap
   }
   // One 8-connected object per piece (the label image), and the scan finds exactly those.
@@ -193,11 +210,12 @@ TEST(RenderScan, EveryPieceIsOneSolidObjectOfItsTrueAreaAndTheScanGivesItBackExa
 }
 
 TEST(RenderScan, PiecesBelowTheDustCutOffAreFlaggedAndCountedInTheTotal) {
-  // At 50 dpi a single cell of the level-3 sphere (45 mm shell) has about 8 px: below 20.
+  // At 50 dpi a single cell of the level-3 sphere (45 mm shell, 9.9 mm^2) has about 40-60 px:
+  // below a cut-off of 80; an octant has thousands.
   const ShellGeometry g = run(3, testing::octants_with_singles(0.97));
   RenderSettings s = low_res();
   s.dpi = 50;
-  s.dust_px = 20;
+  s.dust_px = 80;
   const RenderedScan r = render_scan(g, s);
   const MassSample truth = truth_sample(r, s, g);
   std::int64_t below = 0, total = 0;
@@ -208,7 +226,7 @@ TEST(RenderScan, PiecesBelowTheDustCutOffAreFlaggedAndCountedInTheTotal) {
   EXPECT_GT(below, 0);
   EXPECT_EQ(truth.masses.size() + static_cast<std::size_t>(below), r.pieces.size());
   EXPECT_EQ(truth.total_mass, static_cast<double>(total));
-  EXPECT_EQ(truth.resolution_limit, 20);
+  EXPECT_EQ(truth.resolution_limit, 80);
   ScanSettings scan;
   scan.dust_px = s.dust_px;
   const ImageScan found = scan_image(r.image, scan);
@@ -235,7 +253,7 @@ TEST(RenderScan, NoiseIsSeededAndTheScanRecoversTheMassesWithinAFewPerCent) {
   EXPECT_EQ(a.speck_px.size(), 30U);
   for (const auto px : a.speck_px) {
     EXPECT_GE(px, 1);
-    EXPECT_LT(px, 20);
+    EXPECT_LE(px, 10);  // half the dust cut-off
   }
   ScanSettings scan;
   scan.dust_px = s.dust_px;

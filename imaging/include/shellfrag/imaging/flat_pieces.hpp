@@ -19,8 +19,8 @@
 // The cells' straight edges between projected vertices differ from the projected arcs by
 // O((cell size / R)^2); planar_area_mm2 / sphere_area_mm2 measures the net effect.
 //
-// Every piece is then turned so that its principal axis (of its cell vertices) lies along x,
-// and shifted so that its bounding box starts at (0, 0).
+// Every piece is then turned so that its principal axis (of its cell vertices) lies along x or
+// y, whichever makes the box wider than tall, and shifted so that its box starts at (0, 0).
 #include <array>
 #include <cstdint>
 #include <vector>

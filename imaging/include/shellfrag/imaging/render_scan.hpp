@@ -11,7 +11,8 @@
 //   illumination  uneven lamp: brightness falls linearly by this fraction across the page
 //                 along a random direction (multiplicative, like a real lamp profile);
 //   noise         Gaussian sensor noise, sigma in grey levels, then rounding to 8 bit;
-//   dust specks   dark blobs of 1 .. dust_px - 1 pixels (4-connected random growth), on the
+//   dust specks   dark blobs of 1 .. dust_px / 2 pixels (4-connected random growth; half the
+//                 cut-off, so that blur and noise do not lift one over it), on the
 //                 background at least 3 px from any piece and each other (dust on a dark
 //                 piece is invisible; dust touching one would merge with it: not modelled).
 // Without noise the image has two grey levels and `shellfrag scan --dust D` gives back the
