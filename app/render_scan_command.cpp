@@ -23,6 +23,7 @@ using namespace shellfrag::imaging;
 
 struct RenderOptions {
   std::string run, output, truth;
+  int compression = 6;
   RenderSettings settings;
 };
 
@@ -61,7 +62,7 @@ void run_render_scan(const RenderOptions& o) {
   const ShellGeometry shell = read_shell_geometry(o.run);
   AtomicFile png(o.output), truth_file(truth);  // fail now on a missing folder
   const RenderedScan scan = render_scan(shell, o.settings);
-  write_grey_image(scan.image, png.temp_path());
+  write_grey_image(scan.image, png.temp_path(), o.compression);
   write_scan_truth(scan, o.settings, shell, {command_line(), settings_toml(o.settings), o.output},
                    truth_file.temp_path(), truth);
   png.commit();
@@ -130,6 +131,8 @@ void add_render_scan_command(CLI::App& app) {
   sub->add_option("--noise", o->settings.noise, "Gaussian scanner noise sigma in grey levels (default 0)");
   sub->add_option("--dust-specks", o->settings.dust_specks, "Number of dust specks on the page (default 0)");
   sub->add_option("--seed", o->settings.seed, "Seed of the noise and the specks (default 1)");
+  sub->add_option("--compression", o->compression, "PNG compression level 0-9 (default 6; 9: smallest, slowest)")
+      ->check(CLI::Range(0, 9));
   sub->callback([o] { run_render_scan(*o); });
 }
 

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -106,11 +107,14 @@ cv::Mat as_mat(const GreyImage& image) {
   return {image.height, image.width, CV_16U, const_cast<std::uint16_t*>(image.values.data())};
 }
 
-void write_png(const cv::Mat& image, const std::filesystem::path& path, const std::optional<Resolution>& resolution) {
+void write_png(const cv::Mat& image, const std::filesystem::path& path, const std::optional<Resolution>& resolution,
+               int compression) {
   const std::string name = path.string();
   std::vector<unsigned char> bytes;
+  std::vector<int> params;
+  if (compression >= 0) params = {cv::IMWRITE_PNG_COMPRESSION, std::min(compression, 9)};
   try {
-    if (!cv::imencode(".png", image, bytes)) throw InputError(name + ": cannot encode PNG");
+    if (!cv::imencode(".png", image, bytes, params)) throw InputError(name + ": cannot encode PNG");
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot encode PNG (" + e.msg + ")");
   }
@@ -190,7 +194,7 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
   return image;
 }
 
-void write_grey_image(const GreyImage& image, const std::filesystem::path& path) {
+void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression) {
   const std::string name = path.string();
   const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   if (image.width <= 0 || image.height <= 0 || image.values.size() != expected) {
@@ -210,7 +214,7 @@ void write_grey_image(const GreyImage& image, const std::filesystem::path& path)
   const std::string ext = lower_extension(path);
   if (ext == ".png") {
     AtomicFile file(path);
-    write_png(out, file.temp_path(), image.resolution);
+    write_png(out, file.temp_path(), image.resolution, png_compression);
     file.commit();
     return;
   }

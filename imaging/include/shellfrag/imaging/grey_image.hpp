@@ -34,8 +34,9 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
 // Writes `image` as PNG, TIFF or BMP (chosen by the extension; 16-bit needs PNG or TIFF),
 // through a temporary name and rename. A resolution is written into PNG (pHYs, whole pixels
 // per metre, so 600 dpi reads back as 599.9988) and TIFF (whole dots per inch); BMP and
-// JPEG get none. Throws InputError naming the file on failure.
-void write_grey_image(const GreyImage& image, const std::filesystem::path& path);
+// JPEG get none. `png_compression` 0..9 is the zlib level of a PNG (9: smallest file, slowest);
+// -1 OpenCV's fast default. Throws InputError naming the file on failure.
+void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression = -1);
 
 // True when OpenCV recognises the file's bytes as an image format it can decode.
 bool looks_like_image(const std::filesystem::path& path);
