@@ -8,8 +8,9 @@ add_executable(shellfrag
   info_command.cpp
   scan_command.cpp
   simulate_command.cpp
-  render_scan_command.cpp)
-target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
+  render_scan_command.cpp
+  report_command.cpp)
+target_link_libraries(shellfrag PRIVATE shellfrag_report shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)
 # build/shellfrag is the command (README): put it at the top of the build tree.
 set_target_properties(shellfrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

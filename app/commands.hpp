@@ -13,6 +13,7 @@ void add_scan_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_render_scan_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -26,6 +27,7 @@ inline constexpr std::array commands{
     Command{"simulate", add_simulate_command},
     Command{"fit", add_fit_command},
     Command{"render-scan", add_render_scan_command},
+    Command{"report", add_report_command},
 };
 
 }  // namespace shellfrag::app

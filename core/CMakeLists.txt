@@ -11,6 +11,7 @@ add_library(shellfrag_core
   src/nearest_name.cpp
   src/number_text.cpp
   src/version.cpp
+  src/sha256.cpp
   ${SHELLFRAG_VERSION_CPP})
 add_dependencies(shellfrag_core shellfrag_version_info)
 target_include_directories(shellfrag_core PUBLIC include)

@@ -21,7 +21,8 @@ add_library(shellfrag_imaging
   src/page_layout.cpp
   src/scanner_noise.cpp
   src/render_scan.cpp
-  src/scan_truth.cpp)
+  src/scan_truth.cpp
+  src/thumbnail.cpp)
 target_include_directories(shellfrag_imaging PUBLIC include)
 target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare shellfrag_core
                       PRIVATE OpenCVImaging::OpenCVImaging shellfrag_warnings)

@@ -6,3 +6,18 @@ add_library(shellfrag_report
   src/html.cpp)
 target_include_directories(shellfrag_report PUBLIC include)
 target_link_libraries(shellfrag_report PUBLIC shellfrag_compare shellfrag_core PRIVATE shellfrag_warnings)
+# Issue 6: the experiment-versus-model report (`shellfrag report`).
+target_sources(shellfrag_report PRIVATE
+  src/base64.cpp
+  src/report_document.cpp
+  src/report_inputs.cpp
+  src/sample_fits.cpp
+  src/summary_section.cpp
+  src/fit_table_section.cpp
+  src/mass_distribution_section.cpp
+  src/rescaled_section.cpp
+  src/diagnostics_section.cpp
+  src/scan_overlays_section.cpp
+  src/provenance_section.cpp)
+# The overlay thumbnails are shrunk by imaging/ (report never sees OpenCV).
+target_link_libraries(shellfrag_report PUBLIC shellfrag_imaging)

@@ -1,0 +1,84 @@
+#pragma once
+// The numbers the report shows for its samples, computed once by compare/'s estimators and
+// shared by the sections: per sample the maximum-likelihood tau (xmin by KS, bootstrap
+// interval, goodness-of-fit p), the least-squares line through the log-binned F(m) (the
+// papers' estimator, from xmin up, as `shellfrag fit`'s ls_logbin), F(m/M_tot) on log bins
+// common to all samples, and the paper's moments; per experiment-model pair the two-sample
+// tests and the difference of tau (two_sample_test.hpp).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shellfrag/compare/fragment_moments.hpp"
+#include "shellfrag/compare/log_binned_line.hpp"
+#include "shellfrag/compare/log_binning.hpp"
+#include "shellfrag/compare/mass_sample.hpp"
+#include "shellfrag/compare/power_law_bootstrap.hpp"
+#include "shellfrag/compare/power_law_fit.hpp"
+#include "shellfrag/compare/two_sample_test.hpp"
+
+namespace shellfrag::report {
+
+struct FitOptions {
+  std::size_t bootstrap = 200;  // replicates of the tau interval (0: none)
+  std::size_t gof = 100;        // replicates of the goodness-of-fit p (0: none)
+  std::size_t permutations = 999;
+  double confidence = 0.95;
+  double bins_per_decade = 5;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;  // 0: all cores (results do not depend on it)
+};
+
+struct LabelledSample {
+  std::string label;  // legend name
+  std::string role;   // "experiment" or "model"
+  MassSample sample;
+  // Break-up events pooled in the sample: the images (eggs) of an experiment file, 1 for a
+  // run. Masses are compared as fractions of one event's mass, total_mass / events (the
+  // paper's F(m / M_tot) of one egg, averaged over eggs).
+  std::size_t events = 1;
+};
+
+struct SampleFit {
+  std::string label, role, unit;
+  MassKind kind = MassKind::continuous;
+  std::size_t n = 0;
+  double total_mass = 0;
+  std::size_t events = 1;
+  double event_mass = 0;        // total_mass / events: what masses are divided by in F(m / M_tot)
+  double resolution_limit = 0;  // in the sample's unit (dust cut-off, one node's mass)
+  PowerLawFit mle;
+  BootstrapInterval interval;  // replicates = 0 when not run
+  GoodnessOfFit gof;           // replicates = 0 when not run
+  std::optional<LogBinnedLineFit> ls;
+  std::string ls_error;          // why there is no least-squares line
+  std::vector<LogBin> own_bins;  // F(m) in the sample's unit
+  std::vector<LogBin> bins;      // F(x) of x = m / total_mass on the common edges
+  EventMoments moments;          // of the pooled sample, Mmax and M2nd as fractions of event_mass
+  double seconds = 0;            // time the fits took
+};
+
+struct PairComparison {
+  std::string a, b;  // labels (a: experiment, b: model)
+  std::optional<TwoSampleComparison> result;
+  std::string error;  // why it could not be run
+  // tau agree: the interval of tau_a - tau_b holds 0.
+  [[nodiscard]] bool tau_agree() const {
+    return result && result->tau_difference_low <= 0 && 0 <= result->tau_difference_high;
+  }
+};
+
+struct FitResults {
+  std::vector<SampleFit> samples;
+  std::vector<PairComparison> comparisons;
+  double common_lower = 0;  // lowest common edge of x = m / event_mass
+  FitOptions options;
+  double fit_seconds = 0, comparison_seconds = 0;
+};
+
+// Fits every sample (InputError from the estimators names the sample's label) and compares
+// every experiment with every model; with only one role present, every pair of samples.
+FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOptions& options);
+
+}  // namespace shellfrag::report

@@ -1,0 +1,187 @@
+#include <sstream>
+
+#include "report_text.hpp"
+#include "shellfrag/report/experiment_model_sections.hpp"
+#include "shellfrag/report/html.hpp"
+
+namespace shellfrag::report {
+namespace {
+
+void write_fit(JsonWriter& w, const SampleFit& f) {
+  w.begin_object();
+  w.key("label").value(f.label);
+  w.key("role").value(f.role);
+  w.key("unit").value(f.unit);
+  w.key("kind").value(kind_name(f.kind));
+  w.key("n").value(f.n);
+  w.key("total_mass").value(f.total_mass);
+  w.key("events").value(f.events);
+  w.key("resolution_limit").value(f.resolution_limit);
+  w.key("mle").begin_object();
+  w.key("tau").value(f.mle.tau);
+  w.key("tau_err").value(f.mle.tau_err);
+  w.key("tau_low").value(f.interval.replicates > 0 ? f.interval.tau_low : NAN);
+  w.key("tau_high").value(f.interval.replicates > 0 ? f.interval.tau_high : NAN);
+  w.key("bootstrap_replicates").value(f.interval.replicates);
+  w.key("xmin").value(f.mle.xmin);
+  w.key("n_tail").value(f.mle.n_tail);
+  w.key("ks").value(f.mle.ks);
+  w.key("p_value").value(f.gof.replicates > 0 ? f.gof.p_value : NAN);
+  w.key("gof_replicates").value(f.gof.replicates);
+  w.end_object();
+  w.key("ls_logbin");
+  if (f.ls) {
+    w.begin_object();
+    w.key("tau").value(f.ls->tau);
+    w.key("tau_err").value(f.ls->tau_err);
+    w.key("xmin").value(f.ls->lower_edge);
+    w.key("xmax").value(f.ls->upper_edge);
+    w.key("n_tail").value(f.ls->count);
+    w.key("bins").value(f.ls->bins);
+    w.key("intercept").value(f.ls->intercept);
+    w.end_object();
+  } else {
+    w.begin_object();
+    w.key("error").value(f.ls_error);
+    w.end_object();
+  }
+  w.key("moments").begin_object();
+  w.key("average_mass").value(f.moments.average_mass);
+  w.key("largest_fraction").value(f.moments.largest_fraction);
+  w.key("second_fraction").value(f.moments.second_fraction);
+  w.end_object();
+  w.end_object();
+}
+
+void write_comparison(JsonWriter& w, const PairComparison& c) {
+  w.begin_object();
+  w.key("a").value(c.a);
+  w.key("b").value(c.b);
+  if (!c.result) {
+    w.key("error").value(c.error);
+    w.end_object();
+    return;
+  }
+  const TwoSampleComparison& r = *c.result;
+  w.key("cut").value(r.cut);
+  w.key("n_a").value(r.n_a);
+  w.key("n_b").value(r.n_b);
+  w.key("ks").value(r.ks);
+  w.key("ks_p").value(r.ks_p);
+  w.key("ks_p_asymptotic").value(r.ks_p_asymptotic);
+  w.key("ad").value(r.ad);
+  w.key("ad_p").value(r.ad_p);
+  w.key("permutations").value(r.permutations);
+  w.key("tau_a").value(r.fit_a.tau);
+  w.key("tau_a_err").value(r.fit_a.tau_err);
+  w.key("tau_b").value(r.fit_b.tau);
+  w.key("tau_b_err").value(r.fit_b.tau_err);
+  w.key("tau_difference").value(r.tau_difference);
+  w.key("tau_difference_err").value(r.tau_difference_err);
+  w.key("tau_difference_low").value(r.tau_difference_low);
+  w.key("tau_difference_high").value(r.tau_difference_high);
+  w.key("tau_agree").value(c.tau_agree());
+  w.end_object();
+}
+
+}  // namespace
+
+std::optional<ReportSection> fit_table_section(const FitResults& fits) {
+  if (fits.samples.empty()) return std::nullopt;
+  const int pct = static_cast<int>(std::lround(fits.options.confidence * 100));
+  std::ostringstream h;
+  h << "<table>\n<tr><th class=\"text\">sample</th><th class=\"text\">method</th><th>n</th><th>n<sub>tail</sub></th>"
+       "<th>&tau;</th><th>error</th><th>"
+    << pct << "% interval</th><th>x<sub>min</sub></th><th>x<sub>max</sub></th><th>KS</th><th>p</th>"
+    << "<th class=\"text\">unit</th></tr>\n";
+  for (const SampleFit& f : fits.samples) {
+    const std::string name = html_escape(f.label) + " <span class=\"note\">(" + f.role + ")</span>";
+    h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">mle (" << kind_name(f.kind) << ")</td><td>"
+      << f.n << "</td><td>" << f.mle.n_tail << "</td><td>" << num(f.mle.tau, 5) << "</td><td>" << num(f.mle.tau_err, 2)
+      << "</td><td>";
+    if (f.interval.replicates > 0) {
+      h << "[" << num(f.interval.tau_low) << ", " << num(f.interval.tau_high) << "]";
+    } else {
+      h << "–";
+    }
+    h << "</td><td>" << num(f.mle.xmin) << "</td><td>–</td><td>" << num(f.mle.ks, 3) << "</td><td>"
+      << (f.gof.replicates > 0 ? num(f.gof.p_value, 2) : "–") << "</td><td class=\"text\">" << html_escape(f.unit)
+      << "</td></tr>\n";
+    h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">ls_logbin</td><td>" << f.n << "</td>";
+    if (f.ls) {
+      h << "<td>" << f.ls->count << "</td><td>" << num(f.ls->tau, 5) << "</td><td>" << num(f.ls->tau_err, 2)
+        << "</td><td>–</td><td>" << num(f.ls->lower_edge) << "</td><td>" << num(f.ls->upper_edge)
+        << "</td><td>–</td><td>–</td>";
+    } else {
+      h << "<td colspan=\"8\" class=\"text\">no fit: " << html_escape(f.ls_error) << "</td>";
+    }
+    h << "<td class=\"text\">" << html_escape(f.unit) << "</td></tr>\n";
+  }
+  h << "</table>\n<p class=\"note\">mle: maximum likelihood above x<sub>min</sub> chosen by the smallest "
+       "Kolmogorov-Smirnov distance (Clauset, Shalizi, Newman 2009), exact discrete likelihood for integer masses; "
+       "error: analytic; interval: bootstrap percentile over "
+    << (fits.samples.front().interval.replicates) << " replicates (x<sub>min</sub> re-estimated); p: "
+    << "goodness of fit by " << fits.samples.front().gof.replicates
+    << " semi-parametric bootstrap replicates (p &lt; 0.1 rules the power law out). ls_logbin: least-squares line "
+       "through the log-binned F(m) from x<sub>min</sub> up; its error is the regression error, not a standard "
+       "error of &tau;. x<sub>min</sub>, x<sub>max</sub> in the sample's unit.</p>\n";
+
+  h << "<table>\n<tr><th "
+       "class=\"text\">moments</th><th>M<sub>2</sub>/M<sub>1</sub></th><th>M<sub>max</sub>/M<sub>tot</sub>"
+       "</th><th>M<sub>2nd</sub>/M<sub>tot</sub></th><th class=\"text\">unit</th></tr>\n";
+  for (const SampleFit& f : fits.samples) {
+    h << "<tr><td class=\"text\">" << html_escape(f.label) << "</td><td>" << num(f.moments.average_mass) << "</td><td>"
+      << num(f.moments.largest_fraction) << "</td><td>" << num(f.moments.second_fraction) << "</td><td class=\"text\">"
+      << html_escape(f.unit) << "</td></tr>\n";
+  }
+  h << "</table>\n";
+
+  if (!fits.comparisons.empty()) {
+    h << "<h3>Comparisons</h3>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>cut</th>"
+         "<th>n<sub>a</sub></th><th>n<sub>b</sub></th><th>KS D</th><th>p</th><th>AD A&sup2;</th><th>p</th>"
+         "<th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th><th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th><th>"
+      << pct << "% interval</th><th class=\"text\">&tau;</th></tr>\n";
+    for (const PairComparison& c : fits.comparisons) {
+      h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b) << "</td>";
+      if (!c.result) {
+        h << "<td colspan=\"12\" class=\"text\">not compared: " << html_escape(c.error) << "</td></tr>\n";
+        continue;
+      }
+      const auto& r = *c.result;
+      h << "<td>" << num(r.cut) << "</td><td>" << r.n_a << "</td><td>" << r.n_b << "</td><td>" << num(r.ks, 3)
+        << "</td><td>" << num(r.ks_p, 3) << "</td><td>" << num(r.ad, 4) << "</td><td>" << num(r.ad_p, 3) << "</td><td>"
+        << num(r.fit_a.tau) << " &plusmn; " << num(r.fit_a.tau_err, 2) << "</td><td>" << num(r.fit_b.tau)
+        << " &plusmn; " << num(r.fit_b.tau_err, 2) << "</td><td>" << num(r.tau_difference) << " &plusmn; "
+        << num(r.tau_difference_err, 2) << "</td><td>[" << num(r.tau_difference_low) << ", "
+        << num(r.tau_difference_high) << "]</td><td class=\"text "
+        << (c.tau_agree() ? "agree\">agree" : "disagree\">differ") << "</td></tr>\n";
+    }
+    h << "</table>\n<p class=\"note\">Masses divided by one shell's mass (an experiment's total over its images) and "
+         "compared above the larger of "
+         "the two normalised resolution limits (cut). KS: two-sample Kolmogorov-Smirnov, AD: Anderson-Darling "
+         "(Scholz-Stephens); p-values by "
+      << fits.options.permutations
+      << " label permutations. &tau;<sub>a</sub>, &tau;<sub>b</sub>: maximum likelihood on the compared range "
+         "(x<sub>min</sub> scanned above the cut), so they differ from the table above; the interval of the "
+         "difference is normal with the two analytic errors. &tau; agree when it holds 0.</p>\n";
+  }
+  ReportSection section;
+  section.id = "fits";
+  section.title = "Fits of tau and comparisons";
+  section.html = h.str();
+  const FitResults copy = fits;
+  section.write_numbers = [copy](JsonWriter& w) {
+    w.begin_object();
+    w.key("confidence").value(copy.options.confidence);
+    w.key("fits").begin_array();
+    for (const SampleFit& f : copy.samples) write_fit(w, f);
+    w.end_array();
+    w.key("comparisons").begin_array();
+    for (const PairComparison& c : copy.comparisons) write_comparison(w, c);
+    w.end_array();
+    w.end_object();
+  };
+  return section;
+}
+
+}  // namespace shellfrag::report

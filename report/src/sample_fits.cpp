@@ -1,0 +1,98 @@
+#include "shellfrag/report/sample_fits.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag::report {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOptions& o) {
+  FitResults out;
+  out.options = o;
+  const auto t_fit = std::chrono::steady_clock::now();
+  double lower = std::numeric_limits<double>::infinity();
+  for (const auto& s : samples) {
+    for (const double m : s.sample.masses)
+      lower = std::min(lower, m * static_cast<double>(s.events) / s.sample.total_mass);
+  }
+  out.common_lower = lower;
+  for (const auto& s : samples) {
+    const auto t0 = std::chrono::steady_clock::now();
+    SampleFit f;
+    f.label = s.label;
+    f.role = s.role;
+    f.unit = s.sample.unit;
+    f.n = s.sample.masses.size();
+    f.total_mass = s.sample.total_mass;
+    f.events = std::max<std::size_t>(1, s.events);
+    f.event_mass = f.total_mass / static_cast<double>(f.events);
+    f.resolution_limit = s.sample.resolution_limit;
+    const auto& m = s.sample.masses;
+    f.kind = is_integer_valued(m) ? MassKind::discrete : MassKind::continuous;
+    PowerLawOptions plo;
+    plo.kind = f.kind;
+    f.mle = fit_power_law(m, plo, s.label);
+    BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
+    if (o.bootstrap > 0) f.interval = bootstrap_tau(m, plo, bo);
+    bo.replicates = o.gof;
+    if (o.gof > 0) f.gof = goodness_of_fit(m, f.mle, plo, bo);
+    LogBinOptions own;
+    own.bins_per_decade = o.bins_per_decade;
+    own.integer_edges = f.kind == MassKind::discrete;
+    f.own_bins = log_binned_density(m, own);
+    try {
+      f.ls = fit_log_binned_line(f.own_bins, f.mle.xmin);
+    } catch (const Error& e) {
+      f.ls_error = e.what();
+    }
+    std::vector<double> x(m.size());
+    std::transform(m.begin(), m.end(), x.begin(), [&](double v) { return v / f.event_mass; });
+    LogBinOptions common;
+    common.bins_per_decade = o.bins_per_decade;
+    common.lower = lower;
+    f.bins = log_binned_density(x, common);
+    f.moments = event_moments(m, f.event_mass);
+    f.seconds = seconds_since(t0);
+    out.samples.push_back(std::move(f));
+  }
+  out.fit_seconds = seconds_since(t_fit);
+
+  const auto t_cmp = std::chrono::steady_clock::now();
+  const bool both = std::any_of(samples.begin(), samples.end(), [](const auto& s) { return s.role == "experiment"; }) &&
+                    std::any_of(samples.begin(), samples.end(), [](const auto& s) { return s.role == "model"; });
+  TwoSampleOptions to;
+  to.permutations = o.permutations;
+  to.seed = o.seed;
+  to.confidence = o.confidence;
+  to.bins_per_decade = o.bins_per_decade;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    for (std::size_t j = both ? 0 : i + 1; j < samples.size(); ++j) {
+      if (both && (samples[i].role != "experiment" || samples[j].role != "model")) continue;
+      PairComparison c{samples[i].label, samples[j].label, std::nullopt, {}};
+      // Normalised by one event's mass (compare divides by total_mass).
+      MassSample a = samples[i].sample, b = samples[j].sample;
+      a.total_mass /= static_cast<double>(std::max<std::size_t>(1, samples[i].events));
+      b.total_mass /= static_cast<double>(std::max<std::size_t>(1, samples[j].events));
+      try {
+        c.result = compare_samples(a, b, to);
+      } catch (const Error& e) {
+        c.error = e.what();
+      }
+      out.comparisons.push_back(std::move(c));
+    }
+  }
+  out.comparison_seconds = seconds_since(t_cmp);
+  return out;
+}
+
+}  // namespace shellfrag::report
