@@ -1,0 +1,89 @@
+// End-to-end runs of `shellfrag report` on a small experiment and two model runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "cli/report_fixture.hpp"
+#include "shellfrag/core/json_value.hpp"
+#include "shellfrag/core/sha256.hpp"
+#include "support/run_shellfrag.hpp"
+#include "support/temp_dir.hpp"
+
+namespace shellfrag {
+namespace {
+
+using testing::contains;
+using testing::q;
+using testing::Result;
+using testing::shellfrag;
+
+TEST(ReportCli, EverySectionWithItsDataAndEveryNumberInTheJson) {
+  testing::TempDir dir;
+  const auto in = testing::make_report_inputs(dir);
+  const Result r = shellfrag(testing::report_args(in, dir / "rep"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "wrote " + (dir / "rep" / "report.html").string())) << r.out;
+  EXPECT_TRUE(contains(r.out, "experiment exp: tau = ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "exp vs run-650")) << r.out;
+  const std::string html = testing::read_file(dir / "rep" / "report.html");
+  const JsonValue j = parse_json(testing::read_file(dir / "rep" / "report.json"), "report.json");
+  std::set<std::string> ids;
+  for (const auto& s : j["sections"].array()) ids.insert(s.string());
+  EXPECT_EQ(ids, (std::set<std::string>{"summary", "mass-distribution", "fits", "rescaled", "diagnostics", "scans",
+                                        "provenance"}));
+  for (const auto& id : ids) EXPECT_TRUE(contains(html, "<section id=\"" + id + "\">")) << id;
+  // The fit table's numbers are the JSON's.
+  const auto& fits = j["numbers"]["fits"]["fits"].array();
+  ASSERT_EQ(fits.size(), 3U);
+  EXPECT_EQ(fits[0]["role"].string(), "experiment");
+  EXPECT_EQ(fits[0]["unit"].string(), "px");
+  EXPECT_EQ(fits[1]["unit"].string(), "kg");
+  EXPECT_GT(fits[1]["mle"]["tau"].number(), 1.0);
+  EXPECT_EQ(j["numbers"]["fits"]["comparisons"].array().size(), 2U);  // the experiment against each run
+  EXPECT_EQ(j["numbers"]["scans"].array().size(), 1U);
+  EXPECT_EQ(j["numbers"]["diagnostics"].array().size(), 2U);
+  // Provenance: checksums of the inputs as they are on disk.
+  const auto& inputs = j["numbers"]["provenance"]["inputs"].array();
+  ASSERT_EQ(inputs.size(), 3U);
+  EXPECT_EQ(inputs[1]["sha256"].string(), sha256_file(in.model_a));
+  EXPECT_TRUE(contains(html, sha256_file(in.experiment)));
+  // Self-contained: images inline, no script, nothing fetched (the only URLs are XML namespaces).
+  EXPECT_TRUE(contains(html, "src=\"data:image/png;base64,"));
+  EXPECT_FALSE(contains(html, "<script"));
+  EXPECT_FALSE(contains(html, "<link"));
+  EXPECT_FALSE(contains(html, "src=\"http"));
+  EXPECT_FALSE(contains(html, "href=\"http"));
+  EXPECT_FALSE(contains(html, "url(http"));
+}
+
+TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
+  testing::TempDir dir;
+  const std::string sample = std::string(SHELLFRAG_SOURCE_DIR) + "/data/samples/synthetic-impact-px.txt";
+  Result r = shellfrag("report --experiment " + q(sample) + " -o " + q(dir / "a") + " --bootstrap 10 --gof 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JsonValue j = parse_json(testing::read_file(dir / "a" / "report.json"), "report.json");
+  std::set<std::string> ids;
+  for (const auto& s : j["sections"].array()) ids.insert(s.string());
+  EXPECT_EQ(ids, (std::set<std::string>{"summary", "mass-distribution", "fits", "provenance"}));
+
+  r = shellfrag("report -o " + q(dir / "b"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "give at least one --experiment or --model")) << r.err;
+  testing::write_file(dir / "empty.txt", "");
+  r = shellfrag("report --experiment " + q(dir / "empty.txt") + " -o " + q(dir / "c"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(contains(r.err, "empty.txt")) << r.err;
+  r = shellfrag("report --model " + q(sample) + " -o " + q(dir / "c"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "not an HDF5 run file")) << r.err;
+  r = shellfrag("report --experiment " + q(dir / "missing.h5") + " -o " + q(dir / "c"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "b"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+}  // namespace
+}  // namespace shellfrag

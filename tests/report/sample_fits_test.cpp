@@ -1,0 +1,97 @@
+// fit_samples and the section builders on seeded synthetic samples: tau recovered within its
+// error, common bins, per-event normalisation, sections present only with their data.
+#include "shellfrag/report/sample_fits.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "shellfrag/compare/random_masses.hpp"
+#include "shellfrag/report/experiment_model_sections.hpp"
+#include "shellfrag/report/gnuplot_figure.hpp"
+
+namespace shellfrag::report {
+namespace {
+
+LabelledSample power_law(const std::string& label, const std::string& role, double tau, std::uint64_t seed,
+                         double scale, std::size_t events = 1) {
+  Rng rng(seed);
+  LabelledSample s{label, role, {}, events};
+  s.sample.masses = draw_sample(1500, [&] { return scale * draw_power_law(rng, tau, 1.0); });
+  s.sample.unit = role == "model" ? "kg" : "px";
+  double sum = 0;
+  for (const double m : s.sample.masses) sum += m;
+  s.sample.total_mass = sum;
+  s.sample.resolution_limit = scale;
+  return s;
+}
+
+FitOptions quick() {
+  FitOptions o;
+  o.bootstrap = 20;
+  o.gof = 0;
+  o.permutations = 99;
+  o.threads = 1;
+  return o;
+}
+
+TEST(FitSamples, RecoversTauAndComparesExperimentWithModelOnOneEventsMass) {
+  // Same law in px (pooled over 3 events) and in kg: the comparison must not see a difference.
+  const auto exp = power_law("egg", "experiment", 1.8, 1, 1.0, 3);
+  const auto mod = power_law("run", "model", 1.8, 2, 1e-4);
+  const FitResults r = fit_samples({exp, mod}, quick());
+  ASSERT_EQ(r.samples.size(), 2U);
+  for (const SampleFit& f : r.samples) {
+    EXPECT_NEAR(f.mle.tau, 1.8, 4 * f.mle.tau_err) << f.label;
+    ASSERT_TRUE(f.ls.has_value()) << f.ls_error;
+    EXPECT_GT(f.interval.replicates, 0U);
+  }
+  EXPECT_EQ(r.samples[0].events, 3U);
+  EXPECT_DOUBLE_EQ(r.samples[0].event_mass, exp.sample.total_mass / 3);
+  // Common bins: the edges of both samples lie on one grid lower * 10^(k / 5).
+  for (const SampleFit& f : r.samples) {
+    for (const LogBin& b : f.bins) {
+      const double k = std::log10(b.lower / r.common_lower) * 5;
+      EXPECT_NEAR(k, std::round(k), 1e-6);
+    }
+  }
+  ASSERT_EQ(r.comparisons.size(), 1U);
+  ASSERT_TRUE(r.comparisons[0].result.has_value()) << r.comparisons[0].error;
+  EXPECT_EQ(r.comparisons[0].a, "egg");
+  EXPECT_EQ(r.comparisons[0].b, "run");
+  // Divided by one event's mass the scales match; the pooled total would shift them by 3.
+  EXPECT_NEAR(r.comparisons[0].result->scale_a, exp.sample.total_mass / 3, 1e-9 * exp.sample.total_mass);
+}
+
+TEST(FitSamples, ADifferentLawIsSeenAsDifferent) {
+  const FitResults r =
+      fit_samples({power_law("a", "experiment", 1.5, 3, 1.0), power_law("b", "model", 2.5, 4, 1.0)}, quick());
+  ASSERT_TRUE(r.comparisons[0].result.has_value());
+  EXPECT_FALSE(r.comparisons[0].tau_agree());
+  EXPECT_LT(r.comparisons[0].result->ks_p, 0.05);
+}
+
+TEST(Sections, AppearOnlyWithTheirData) {
+  const FitResults none = fit_samples({}, quick());
+  EXPECT_FALSE(summary_section(none).has_value());
+  EXPECT_FALSE(mass_distribution_section(none).has_value());
+  EXPECT_FALSE(fit_table_section(none).has_value());
+  EXPECT_FALSE(diagnostics_section({}).has_value());
+  EXPECT_FALSE(rescaled_section({}, none).has_value());
+  EXPECT_FALSE(scan_overlays_section({}, {"/nonexistent"}).has_value());
+  const FitResults one = fit_samples({power_law("a", "experiment", 1.7, 5, 1.0)}, quick());
+  std::vector<std::string> lines;
+  const auto summary = summary_section(one, &lines);
+  ASSERT_TRUE(summary.has_value());
+  ASSERT_EQ(lines.size(), 1U);  // one sample, nothing to compare
+  EXPECT_NE(lines[0].find("experiment a: tau = "), std::string::npos) << lines[0];
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
+  const auto fm = mass_distribution_section(one);
+  ASSERT_TRUE(fm.has_value());
+  EXPECT_EQ(fm->id, "mass-distribution");
+  EXPECT_NE(fm->html.find("<svg"), std::string::npos);
+  EXPECT_NE(fm->html.find("ML τ = "), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shellfrag::report
