@@ -1,21 +1,38 @@
 #!/usr/bin/env bash
-# Sets everything up and runs the main job on the bundled data: the bundled (synthetic)
-# fragment-mass list stands in for an experiment (no scans are bundled yet), the two small
-# scenes are simulated, and `fit` puts the estimators of tau, the moments and the
-# experiment-versus-model tests side by side. Results go to out/demo/.
+# The main job: sets everything up (scripts/setup.sh), scans the bundled sample scans
+# (data/scans: SYNTHETIC pages rendered from simulated eggs, see data/scans/README.md), runs
+# matched simulations (the small impact scene, N = 2000 nodes, at the scans' load E0 = 800 J and
+# at 1200 J for the rescaled plot; other seeds than the scans' eggs), fits both, and writes the
+# report. Prints the report's path and a short summary. Results go to out/main/; a second run
+# rebuilds nothing and rewrites the same results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.3f", b - a }'; }
+
+t=$(now)
 scripts/setup.sh
-out=out/demo
+t_setup=$(elapsed "$t")
+exe=build/shellfrag
+out=out/main
 mkdir -p "$out"
-build/shellfrag convert data/samples/synthetic-impact-px.txt -o "$out/synthetic-impact-px.h5" \
-  --provenance stage=main-job
-for scene in impact-small pressure-small; do
-  echo "== simulate data/scenes/$scene.toml"
-  build/shellfrag simulate "data/scenes/$scene.toml" -o "$out/$scene.h5"
+
+echo "== scan data/scans (synthetic sample scans)"
+t=$(now)
+"$exe" scan data/scans --dust 20 -o "$out/experiment.h5" --csv "$out/fragments.csv" --overlay "$out/overlays"
+t_scan=$(elapsed "$t")
+
+models=()
+stages=(--stage "setup and build=$t_setup" --stage "scan=$t_scan")
+for energy in 800 1200; do
+  echo "== simulate data/scenes/impact-small.toml at E0 = $energy J"
+  t=$(now)
+  "$exe" simulate data/scenes/impact-small.toml -o "$out/impact-${energy}J.h5" --set load.energy=$energy
+  stages+=(--stage "simulate impact-${energy}J (command)=$(elapsed "$t")")
+  models+=(--model "$out/impact-${energy}J.h5")
 done
-echo "== fit"
-build/shellfrag fit "$out/synthetic-impact-px.h5" "$out/impact-small.h5" "$out/pressure-small.h5" \
-  --json >"$out/fit.json.tmp" && mv "$out/fit.json.tmp" "$out/fit.json"
-build/shellfrag fit "$out/synthetic-impact-px.h5" "$out/impact-small.h5" "$out/pressure-small.h5"
-echo "== wrote $out/: synthetic-impact-px.h5, impact-small.h5, pressure-small.h5 (+ .xdmf), fit.json"
+
+echo "== report"
+"$exe" report --experiment "$out/experiment.h5" "${models[@]}" --overlays "$out/overlays" -o "$out/report" \
+  --title "Egg shells under impact: synthetic scans against the DEM model" "${stages[@]}"
+echo "== report: $out/report/report.html (numbers: $out/report/report.json)"

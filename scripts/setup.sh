@@ -17,6 +17,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                  # every plot (report/ runs gnuplot's SVG terminal)
+  chromium                     # the report's browser test renders report.html headless (tests only)
   openmpi-bin libopenmpi-dev   # sweep --mpi
 )
 

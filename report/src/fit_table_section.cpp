@@ -84,6 +84,13 @@ void write_comparison(JsonWriter& w, const PairComparison& c) {
   w.end_object();
 }
 
+// A bootstrap p of 0 means below 1 / replicates, not zero.
+std::string p_text(const GoodnessOfFit& g) {
+  if (g.replicates == 0) return "–";
+  if (g.p_value == 0) return "&lt;" + num(1.0 / static_cast<double>(g.replicates), 2);
+  return num(g.p_value, 2);
+}
+
 }  // namespace
 
 std::optional<ReportSection> fit_table_section(const FitResults& fits) {
@@ -105,7 +112,7 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
       h << "–";
     }
     h << "</td><td>" << num(f.mle.xmin) << "</td><td>–</td><td>" << num(f.mle.ks, 3) << "</td><td>"
-      << (f.gof.replicates > 0 ? num(f.gof.p_value, 2) : "–") << "</td><td class=\"text\">" << html_escape(f.unit)
+      << p_text(f.gof) << "</td><td class=\"text\">" << html_escape(f.unit)
       << "</td></tr>\n";
     h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">ls_logbin</td><td>" << f.n << "</td>";
     if (f.ls) {

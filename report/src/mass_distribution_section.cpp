@@ -52,7 +52,10 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     }
     fig.data.push_back(ml);
     const std::string label = f.label + " (" + f.role + ")";
-    plot << (i ? ", \\\n     " : "") << "$B" << id << " using 1:2:3:4 with yerrorbars pt 7 ps 0.55 lc rgb '" << c
+    // Experiments filled circles, models open squares, so that coinciding curves stay visible.
+    const bool experiment = f.role == "experiment";
+    plot << (i ? ", \\\n     " : "") << "$B" << id << " using 1:2:3:4 with yerrorbars pt " << (experiment ? 7 : 4)
+         << " ps " << (experiment ? "0.6" : "0.9") << " lc rgb '" << c
          << "' title " << gp_text(label) << ", \\\n     $M" << id << " using 1:2 with lines lw 2 lc rgb '" << c
          << "' title " << gp_text("  ML τ = " + num(f.mle.tau, 3) + " ± " + num(f.mle.tau_err, 2));
     if (f.ls) {
