@@ -80,6 +80,26 @@ void write_comparison(JsonWriter& w, const PairComparison& c) {
   w.key("tau_difference_err").value(r.tau_difference_err);
   w.key("tau_difference_low").value(r.tau_difference_low);
   w.key("tau_difference_high").value(r.tau_difference_high);
+  w.key("common_xmin");
+  if (c.common.error_text.empty()) {
+    w.begin_object();
+    w.key("xmin").value(c.common.xmin);
+    w.key("n_tail_a").value(c.common.a.n_tail);
+    w.key("n_tail_b").value(c.common.b.n_tail);
+    w.key("tau_a").value(c.common.a.tau);
+    w.key("tau_a_err").value(c.common.a.tau_err);
+    w.key("tau_b").value(c.common.b.tau);
+    w.key("tau_b_err").value(c.common.b.tau_err);
+    w.key("tau_difference").value(c.common.difference);
+    w.key("tau_difference_err").value(c.common.error);
+    w.key("tau_difference_low").value(c.common.low);
+    w.key("tau_difference_high").value(c.common.high);
+    w.end_object();
+  } else {
+    w.begin_object();
+    w.key("error").value(c.common.error_text);
+    w.end_object();
+  }
   w.key("tau_agree").value(c.tau_agree());
   w.end_object();
 }
@@ -111,9 +131,8 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
     } else {
       h << "–";
     }
-    h << "</td><td>" << num(f.mle.xmin) << "</td><td>–</td><td>" << num(f.mle.ks, 3) << "</td><td>"
-      << p_text(f.gof) << "</td><td class=\"text\">" << html_escape(f.unit)
-      << "</td></tr>\n";
+    h << "</td><td>" << num(f.mle.xmin) << "</td><td>–</td><td>" << num(f.mle.ks, 3) << "</td><td>" << p_text(f.gof)
+      << "</td><td class=\"text\">" << html_escape(f.unit) << "</td></tr>\n";
     h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">ls_logbin</td><td>" << f.n << "</td>";
     if (f.ls) {
       h << "<td>" << f.ls->count << "</td><td>" << num(f.ls->tau, 5) << "</td><td>" << num(f.ls->tau_err, 2)
@@ -147,11 +166,13 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
     h << "<h3>Comparisons</h3>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>cut</th>"
          "<th>n<sub>a</sub></th><th>n<sub>b</sub></th><th>KS D</th><th>p</th><th>AD A&sup2;</th><th>p</th>"
          "<th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th><th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th><th>"
-      << pct << "% interval</th><th class=\"text\">&tau;</th></tr>\n";
+      << pct << "% interval</th><th>common x<sub>min</sub></th><th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th>"
+      << "<th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th><th>" << pct
+      << "% interval</th><th class=\"text\">&tau;</th></tr>\n";
     for (const PairComparison& c : fits.comparisons) {
       h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b) << "</td>";
       if (!c.result) {
-        h << "<td colspan=\"12\" class=\"text\">not compared: " << html_escape(c.error) << "</td></tr>\n";
+        h << "<td colspan=\"17\" class=\"text\">not compared: " << html_escape(c.error) << "</td></tr>\n";
         continue;
       }
       const auto& r = *c.result;
@@ -160,8 +181,16 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
         << num(r.fit_a.tau) << " &plusmn; " << num(r.fit_a.tau_err, 2) << "</td><td>" << num(r.fit_b.tau)
         << " &plusmn; " << num(r.fit_b.tau_err, 2) << "</td><td>" << num(r.tau_difference) << " &plusmn; "
         << num(r.tau_difference_err, 2) << "</td><td>[" << num(r.tau_difference_low) << ", "
-        << num(r.tau_difference_high) << "]</td><td class=\"text "
-        << (c.tau_agree() ? "agree\">agree" : "disagree\">differ") << "</td></tr>\n";
+        << num(r.tau_difference_high) << "]</td>";
+      if (c.common.error_text.empty()) {
+        h << "<td>" << num(c.common.xmin) << "</td><td>" << num(c.common.a.tau) << " &plusmn; "
+          << num(c.common.a.tau_err, 2) << "</td><td>" << num(c.common.b.tau) << " &plusmn; "
+          << num(c.common.b.tau_err, 2) << "</td><td>" << num(c.common.difference) << " &plusmn; "
+          << num(c.common.error, 2) << "</td><td>[" << num(c.common.low) << ", " << num(c.common.high) << "]</td>";
+      } else {
+        h << "<td colspan=\"5\" class=\"text\">" << html_escape(c.common.error_text) << "</td>";
+      }
+      h << "<td class=\"text " << (c.tau_agree() ? "agree\">agree" : "disagree\">differ") << "</td></tr>\n";
     }
     h << "</table>\n<p class=\"note\">Masses divided by one shell's mass (an experiment's total over its images) and "
          "compared above the larger of "
@@ -169,8 +198,11 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
          "(Scholz-Stephens); p-values by "
       << fits.options.permutations
       << " label permutations. &tau;<sub>a</sub>, &tau;<sub>b</sub>: maximum likelihood on the compared range "
-         "(x<sub>min</sub> scanned above the cut), so they differ from the table above; the interval of the "
-         "difference is normal with the two analytic errors. &tau; agree when it holds 0.</p>\n";
+         "(x<sub>min</sub> scanned above the cut for each sample), so they differ from the table above; then both "
+         "fitted above one common x<sub>min</sub> (the larger of the two, in m/M<sub>tot</sub>): the ML &tau; of a "
+         "distribution that is not one power law depends on where the fit starts, so only this pair compares like "
+         "with like. Intervals are normal with the two analytic errors; &tau; agree when the common-range interval "
+         "holds 0.</p>\n";
   }
   ReportSection section;
   section.id = "fits";

@@ -55,9 +55,9 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     // Experiments filled circles, models open squares, so that coinciding curves stay visible.
     const bool experiment = f.role == "experiment";
     plot << (i ? ", \\\n     " : "") << "$B" << id << " using 1:2:3:4 with yerrorbars pt " << (experiment ? 7 : 4)
-         << " ps " << (experiment ? "0.6" : "0.9") << " lc rgb '" << c
-         << "' title " << gp_text(label) << ", \\\n     $M" << id << " using 1:2 with lines lw 2 lc rgb '" << c
-         << "' title " << gp_text("  ML τ = " + num(f.mle.tau, 3) + " ± " + num(f.mle.tau_err, 2));
+         << " ps " << (experiment ? "0.6" : "0.9") << " lc rgb '" << c << "' title " << gp_text(label)
+         << ", \\\n     $M" << id << " using 1:2 with lines lw 2 lc rgb '" << c << "' title "
+         << gp_text("  ML τ = " + num(f.mle.tau, 3) + " ± " + num(f.mle.tau_err, 2));
     if (f.ls) {
       // LS: log10 F_m = intercept - tau log10 m in the sample's unit; F_x(x) = M F_m(x M).
       DataBlock ls{"S" + id, {{}, {}}};

@@ -10,6 +10,16 @@
 namespace shellfrag::report {
 namespace {
 
+// The standard normal quantile by bisection on erfc (only a handful of calls).
+double normal_quantile(double p) {
+  double lo = -10, hi = 10;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = (lo + hi) / 2;
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -78,7 +88,7 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
   for (std::size_t i = 0; i < samples.size(); ++i) {
     for (std::size_t j = both ? 0 : i + 1; j < samples.size(); ++j) {
       if (both && (samples[i].role != "experiment" || samples[j].role != "model")) continue;
-      PairComparison c{samples[i].label, samples[j].label, std::nullopt, {}};
+      PairComparison c{samples[i].label, samples[j].label, std::nullopt, {}, {}};
       // Normalised by one event's mass (compare divides by total_mass).
       MassSample a = samples[i].sample, b = samples[j].sample;
       a.total_mass /= static_cast<double>(std::max<std::size_t>(1, samples[i].events));
@@ -87,6 +97,29 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
         c.result = compare_samples(a, b, to);
       } catch (const Error& e) {
         c.error = e.what();
+      }
+      if (c.result) {
+        CommonRangeTau& t = c.common;
+        const auto& r = *c.result;
+        t.xmin = std::max(r.fit_a.xmin, r.fit_b.xmin);
+        const auto scaled = [&](const MassSample& s) {
+          std::vector<double> x;
+          for (const double m : s.masses) x.push_back(m / s.total_mass);
+          return x;
+        };
+        PowerLawOptions fixed;
+        fixed.xmin = t.xmin;
+        try {
+          t.a = fit_power_law(scaled(a), fixed, samples[i].label);
+          t.b = fit_power_law(scaled(b), fixed, samples[j].label);
+          t.difference = t.a.tau - t.b.tau;
+          t.error = std::hypot(t.a.tau_err, t.b.tau_err);
+          const double z = normal_quantile(0.5 + o.confidence / 2);
+          t.low = t.difference - z * t.error;
+          t.high = t.difference + z * t.error;
+        } catch (const Error& e) {
+          t.error_text = e.what();
+        }
       }
       out.comparisons.push_back(std::move(c));
     }

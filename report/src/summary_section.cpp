@@ -33,15 +33,20 @@ std::optional<ReportSection> summary_section(const FitResults& fits, std::vector
   if (first) {
     const auto& r = *first->result;
     agree = first->tau_agree();
-    const std::string line =
-        first->a + " vs " + first->b + " (above " + num(r.cut) + " of the total mass): tau " + num(r.fit_a.tau) +
-        " +- " + num(r.fit_a.tau_err, 2) + " vs " + num(r.fit_b.tau) + " +- " + num(r.fit_b.tau_err, 2) +
-        ", difference " + num(r.tau_difference) + " +- " + num(r.tau_difference_err, 2) + " -> " +
-        (agree ? "tau agree" : "tau differ") + " (" + std::to_string(static_cast<int>(fits.options.confidence * 100)) +
-        "% interval [" + num(r.tau_difference_low) + ", " + num(r.tau_difference_high) +
-        "]); KS p = " + num(r.ks_p, 3) + ", AD p = " + num(r.ad_p, 3) + " (" +
-        (r.ks_p >= 0.05 && r.ad_p >= 0.05 ? "same distribution not rejected at 5%" : "distributions differ at 5%") +
-        ")";
+    const CommonRangeTau& t = first->common;
+    std::string line = first->a + " vs " + first->b + " (masses above " + num(r.cut) + " of one shell): ";
+    if (t.error_text.empty()) {
+      line += "above the common xmin " + num(t.xmin) + ": tau " + num(t.a.tau) + " +- " + num(t.a.tau_err, 2) + " vs " +
+              num(t.b.tau) + " +- " + num(t.b.tau_err, 2) + ", difference " + num(t.difference) + " +- " +
+              num(t.error, 2) + " (" + std::to_string(static_cast<int>(fits.options.confidence * 100)) +
+              "% interval [" + num(t.low) + ", " + num(t.high) + "]) -> " + (agree ? "tau agree" : "tau differ");
+    } else {
+      line += "no common-range fit (" + t.error_text + ")";
+    }
+    line += "; each from its own xmin (" + num(r.fit_a.xmin) + ", " + num(r.fit_b.xmin) + "): " + num(r.fit_a.tau) +
+            " vs " + num(r.fit_b.tau) + "; KS p = " + num(r.ks_p, 3) + ", AD p = " + num(r.ad_p, 3) + " (" +
+            (r.ks_p >= 0.05 && r.ad_p >= 0.05 ? "same distribution not rejected at 5%" : "distributions differ at 5%") +
+            ")";
     text.push_back(line);
     h << "<p><span class=\"" << (agree ? "agree" : "disagree") << "\">" << (agree ? "Agree" : "Differ")
       << "</span>: " << html_escape(line) << "</p>\n";

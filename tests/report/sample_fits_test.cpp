@@ -61,6 +61,15 @@ TEST(FitSamples, RecoversTauAndComparesExperimentWithModelOnOneEventsMass) {
   EXPECT_EQ(r.comparisons[0].b, "run");
   // Divided by one event's mass the scales match; the pooled total would shift them by 3.
   EXPECT_NEAR(r.comparisons[0].result->scale_a, exp.sample.total_mass / 3, 1e-9 * exp.sample.total_mass);
+  // Both fitted again above the larger of their two xmins: same law, so tau agree there.
+  const CommonRangeTau& t = r.comparisons[0].common;
+  ASSERT_TRUE(t.error_text.empty()) << t.error_text;
+  EXPECT_EQ(t.xmin, std::max(r.comparisons[0].result->fit_a.xmin, r.comparisons[0].result->fit_b.xmin));
+  EXPECT_EQ(t.a.xmin, t.xmin);
+  EXPECT_EQ(t.b.xmin, t.xmin);
+  EXPECT_NEAR(t.difference, t.a.tau - t.b.tau, 1e-12);
+  EXPECT_NEAR(t.high - t.low, 2 * 1.959964 * t.error, 1e-5);
+  EXPECT_TRUE(r.comparisons[0].tau_agree());
 }
 
 TEST(FitSamples, ADifferentLawIsSeenAsDifferent) {

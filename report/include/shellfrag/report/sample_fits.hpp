@@ -59,13 +59,24 @@ struct SampleFit {
   double seconds = 0;            // time the fits took
 };
 
+// tau of both samples above one common xmin (of m / event mass): the larger of the two xmins
+// their own KS scans chose in the compared range. Like for like: the ML tau of a mass
+// distribution that is not one power law depends on where the fit starts.
+struct CommonRangeTau {
+  double xmin = 0;  // of m / event mass
+  PowerLawFit a, b;
+  double difference = 0, error = 0, low = 0, high = 0;  // tau_a - tau_b, sqrt(err_a^2 + err_b^2), interval
+  std::string error_text;                               // why it could not be fitted
+};
+
 struct PairComparison {
   std::string a, b;  // labels (a: experiment, b: model)
   std::optional<TwoSampleComparison> result;
   std::string error;  // why it could not be run
-  // tau agree: the interval of tau_a - tau_b holds 0.
+  CommonRangeTau common;
+  // tau agree: the interval of tau_a - tau_b above the common xmin holds 0.
   [[nodiscard]] bool tau_agree() const {
-    return result && result->tau_difference_low <= 0 && 0 <= result->tau_difference_high;
+    return result && common.error_text.empty() && common.low <= 0 && 0 <= common.high;
   }
 };
 
