@@ -29,7 +29,13 @@ std::string energy_figure(const ModelInput& m) {
     e.columns[5].push_back(at(m.pressure_work, i));
   }
   fig.data.push_back(e);
-  const double dv_max = n ? *std::max_element(m.dv.value.begin(), m.dv.value.end()) : 1;
+  // The uniform-expansion curve describes the intact shell: drawn up to twice the dv at which
+  // the elastic energy peaks (where breaking takes over).
+  double dv_max = n ? *std::max_element(m.dv.value.begin(), m.dv.value.end()) : 1;
+  if (m.elastic.value.size() == n && n > 0) {
+    const auto peak = std::max_element(m.elastic.value.begin(), m.elastic.value.end()) - m.elastic.value.begin();
+    dv_max = std::min(dv_max, 2 * m.dv.value[static_cast<std::size_t>(peak)]);
+  }
   DataBlock c{"C", {{}, {}}};
   for (int k = 0; k <= 100; ++k) {
     const double dv = std::max(dv_max, 1e-6) * k / 100.0;
@@ -47,7 +53,7 @@ std::string energy_figure(const ModelInput& m) {
   if (m.load_kind == "pressure")
     s << ", \\\n     $E using 1:6 with lines lw 1.5 lc rgb '#ff7f0e' title 'work of the pressure'";
   s << ", \\\n     $C using 1:2 with lines dt 2 lc rgb '#555555' title "
-    << gp_text("C[(dv+1)^{1/3} - 1]^2, C = " + num(m.affine_c, 3) + " J").substr(0) << "\n";
+    << "'C[(dv+1)^{1/3} - 1]^2, C = " << num(m.affine_c, 3) << " J'\n";  // enhanced text: superscripts
   fig.script = s.str();
   return render_svg(fig);
 }
@@ -194,9 +200,9 @@ std::optional<ReportSection> diagnostics_section(const std::vector<ModelInput>& 
       n.ekin_final = m.kinetic.empty() ? NAN : m.kinetic.value.back();
       n.eel_max = *std::max_element(m.elastic.value.begin(), m.elastic.value.end());
       h << figure_html(energy_figure(m),
-                       "Energies against the relative volume change dv (Wittel et al. 2005, Fig. 4), every " +
+                       "Energies against the relative volume change dv (Wittel et al. 2005, Fig. 4), " +
                            std::to_string(m.dv.time.size()) +
-                           " observation; dashed: the elastic energy of a uniform expansion of the intact shell, "
+                           " observations; dashed: the elastic energy of a uniform expansion of the intact shell, "
                            "C[(dv+1)<sup>1/3</sup> &minus; 1]<sup>2</sup> with C of the run's stiffness rule. The "
                            "elastic curve leaves it where springs start to break.");
     }

@@ -70,6 +70,12 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
            << gp_text("  LS τ = " + num(f.ls->tau, 3) + " ± " + num(f.ls->tau_err, 2));
     }
   }
+  // The experiments' points once more on top (models drawn later would hide coinciding points).
+  for (std::size_t i = 0; i < fits.samples.size(); ++i) {
+    if (fits.samples[i].role != "experiment") continue;
+    plot << ", \\\n     $B" << i << " using 1:2:3:4 with yerrorbars pt 7 ps 0.6 lc rgb '" << sample_colour(i)
+         << "' notitle";
+  }
   fig.script = s.str() + plot.str() + "\n";
   std::ostringstream html;
   html << figure_html(
