@@ -157,15 +157,26 @@ std::string crack_map_figure(const ModelInput& m, std::size_t& multi_node_fragme
     p.columns[2].push_back(static_cast<double>(fragment_rgb(f, size[static_cast<std::size_t>(f)] == 1)));
   }
   fig.data.push_back(p);
+  // The equators (radius sqrt 2 in this projection), as two polylines separated by a NaN row.
+  DataBlock o{"O", {{}, {}}};
+  for (const double cx : {-1.6, 1.6}) {
+    for (int k = 0; k <= 180; ++k) {
+      const double a = 2 * std::numbers::pi * k / 180;
+      o.columns[0].push_back(cx + std::sqrt(2.0) * std::cos(a));
+      o.columns[1].push_back(std::sqrt(2.0) * std::sin(a));
+    }
+    o.columns[0].push_back(NAN);
+    o.columns[1].push_back(NAN);
+  }
+  fig.data.push_back(o);
   const double ps =
       std::clamp(18.0 / std::sqrt(static_cast<double>(std::max<std::size_t>(1, m.node_fragment.size()))), 0.12, 0.6);
   std::ostringstream s;
   s << "unset border\nunset tics\nunset key\nset size ratio -1\nset xrange [-3.1:3.1]\nset yrange [-1.6:1.75]\n"
     << "set label 1 'northern hemisphere (z > 0)' at -1.6, 1.6 center font ',10'\n"
     << "set label 2 'southern hemisphere (z < 0)' at 1.6, 1.6 center font ',10'\n"
-    << "set object 1 circle at -1.6, 0 size 1.4142 fs empty border lc rgb '#999999'\n"
-    << "set object 2 circle at 1.6, 0 size 1.4142 fs empty border lc rgb '#999999'\n"
-    << "plot $P using 1:2:3 with points pt 7 ps " << shortest_decimal(ps) << " lc rgb variable\n";
+    << "plot $O using 1:2 with lines lc rgb '#999999', $P using 1:2:3 with points pt 7 ps " << shortest_decimal(ps)
+    << " lc rgb variable\n";
   fig.script = s.str();
   return render_svg(fig);
 }
@@ -208,7 +219,8 @@ std::optional<ReportSection> diagnostics_section(const std::vector<ModelInput>& 
     }
     h << figure_html(breaks_figure(m), "Cumulative number of broken springs against time (one record per break).");
     if (!m.node_fragment.empty()) {
-      h << figure_html(crack_map_figure(m, n.multi),
+      const std::string svg = crack_map_figure(m, n.multi);  // sets n.multi, used in the caption
+      h << figure_html(svg,
                        "Crack map: every node at its initial position, coloured by its final fragment (" +
                            std::to_string(n.multi) +
                            " fragments of two or more nodes; single nodes light grey), each hemisphere in Lambert's "
