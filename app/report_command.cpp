@@ -118,9 +118,16 @@ void add_report_command(CLI::App& app) {
   auto o = std::make_shared<ReportOptions>();
   CLI::App* sub =
       app.add_subcommand("report", "Write a self-contained HTML report (and JSON) of experiments beside model runs");
-  sub->add_option("--experiment", o->experiments,
-                  "Experiment file of shellfrag scan, or any mass sample (repeat the option for several)");
-  sub->add_option("--model", o->models, "Run file of shellfrag simulate (repeat the option for several)");
+  CLI::Option* experiment = sub->add_option("--experiment", o->experiments,
+                                            "Experiment files of shellfrag scan, or any mass samples (one or more)");
+  CLI::Option* model = sub->add_option("--model", o->models, "Run files of shellfrag simulate (one or more)");
+  // `--experiment a.h5 b.h5 --model c.h5`: these two take every file up to the next option
+  // (main.cpp limits repeatable options to one value each after the commands are added, so
+  // this is set when the subcommand starts parsing; report has no positional argument to lose).
+  sub->preparse_callback([experiment, model](std::size_t) {
+    experiment->allow_extra_args(true);
+    model->allow_extra_args(true);
+  });
   sub->add_option("-o,--output", o->output, "Folder for report.html and report.json")->required();
   sub->add_option("--overlays", o->overlays, "Folder of scan --overlay images to show as thumbnails (repeatable)");
   sub->add_option("--title", o->title, "Title of the report");
