@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "cli/report_fixture.hpp"
@@ -76,14 +75,23 @@ TEST(ReportBrowser, PageLoadsAndEveryPlotIsDrawnInChromium) {
   for (auto at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs_in_file;
   EXPECT_GE(svgs_in_file, 8U);  // F(m), rescaled, 3 per run
   std::size_t svgs = 0;
-  static const std::regex path_data(R"(<path[^>]*\sd="([^"]{40,})\")");
+  // A <path> whose d attribute holds at least 40 characters of drawing commands.
+  const auto has_drawn_path = [](const std::string& svg) {
+    for (auto at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1)) {
+      const auto end = svg.find('>', at);
+      const auto d = svg.find(" d=\"", at);
+      if (d == std::string::npos || d > end) continue;
+      const auto close = svg.find('"', d + 4);
+      if (close != std::string::npos && close - (d + 4) >= 40) return true;
+    }
+    return false;
+  };
   for (auto at = dom.find("<svg"); at != std::string::npos; at = dom.find("<svg", at + 1)) {
     ++svgs;
     const auto end = dom.find("</svg>", at);
     ASSERT_NE(end, std::string::npos);
     const std::string one = dom.substr(at, end - at);
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(one, m, path_data)) << "svg " << svgs << " has no drawn path";
+    EXPECT_TRUE(has_drawn_path(one)) << "svg " << svgs << " has no drawn path";
   }
   EXPECT_EQ(svgs, svgs_in_file);
   EXPECT_TRUE(contains(dom, "<img src=\"data:image/png;base64,"));
