@@ -23,7 +23,8 @@ add_library(shellfrag_sim
   src/simulation.cpp
   src/sphere_points.cpp
   src/stability.cpp
-  src/velocity_verlet.cpp)
+  src/velocity_verlet.cpp
+  src/work_precision.cpp)
 target_include_directories(shellfrag_sim PUBLIC include)
 target_link_libraries(shellfrag_sim PUBLIC shellfrag_compare shellfrag_core
                       PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX shellfrag_warnings)

@@ -24,7 +24,7 @@ class GearIntegrator final : public Integrator {
     b_.assign(a_.size(), 0.0);
     c_.assign(a_.size(), 0.0);
   }
-  void step(ShellModel& model, double dt) override {
+  bool step(ShellModel& model, double dt) override {
     const auto count = static_cast<std::int64_t>(model.position.size());
     double* __restrict x = model.position.data();
     double* __restrict v = model.velocity.data();
@@ -43,7 +43,8 @@ class GearIntegrator final : public Integrator {
     const double* __restrict evaluated = model.acceleration.data();
     const double cx = kAlpha0 * dt * dt / 2.0, cv = kAlpha1 * dt / 2.0, cb = kAlpha3 * 3.0 / dt,
                  cc = kAlpha4 * 12.0 / (dt * dt);
-#pragma omp parallel for num_threads(model.threads()) schedule(static)
+    double probe = 0.0;  // 0, or NaN when a corrected x or v is not finite (order-independent)
+#pragma omp parallel for simd num_threads(model.threads()) schedule(static) reduction(+ : probe)
     for (std::int64_t k = 0; k < count; ++k) {  // corrector
       const double delta = evaluated[k] - a[k];
       x[k] += cx * delta;
@@ -51,7 +52,9 @@ class GearIntegrator final : public Integrator {
       a[k] = evaluated[k];  // alpha_2 = 1
       b[k] += cb * delta;
       c[k] += cc * delta;
+      probe += 0.0 * x[k] + 0.0 * v[k];
     }
+    return probe == 0.0;
   }
 
  private:

@@ -65,6 +65,7 @@ Scene read_scene(Config& config) {
   s.max_time = config.number("time.max_time", s.max_time, positive);
   s.quiet_time = config.number("time.quiet_time", s.quiet_time, positive);
 
+  s.energy_tolerance = config.number("monitor.energy_tolerance", s.energy_tolerance, positive);
   s.observe_every = config.integer("output.observe_every", s.observe_every, 1, 1'000'000'000);
   s.snapshot_every = config.integer("output.snapshot_every", s.snapshot_every, 0, 1'000'000'000);
   config.finish();

@@ -1,15 +1,30 @@
 #include "shellfrag/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/integrator.hpp"
 
 namespace shellfrag::sim {
+
+std::string_view status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::non_finite:
+      return "non_finite";
+    case RunStatus::energy_balance:
+      return "energy_balance";
+  }
+  return "unknown";
+}
 
 ShellMesh make_mesh(const Scene& scene) {
   const auto n = static_cast<std::size_t>(scene.nodes);
@@ -35,7 +50,8 @@ ModelParameters model_parameters(const Scene& scene) {
   return p;
 }
 
-SimulationResult simulate(const Scene& scene, const std::function<void(const Progress&)>& progress) {
+SimulationResult simulate(const Scene& scene, const std::function<void(const Progress&)>& progress,
+                          OnFailure on_failure) {
   using Clock = std::chrono::steady_clock;
   const auto wall_start = Clock::now();
   SimulationResult result;
@@ -83,19 +99,44 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
 
   double dissipated = 0.0;
   double pressure_work = 0.0;
+  double dissipation_before = model.dissipation_power(), pressure_power_before = model.pressure_power();
+  const double before_weight = entry->half_step_velocity ? 0.0 : 0.5;
   double last_break_time = 0.0;
   std::size_t breaks_seen = model.breaks().size();
   double largest = result.total_mass;
   std::size_t breaks_at_largest = 0;
   Observables& obs = result.observables;
+  // The last good state: the positions at the last observation that passed every check.
+  std::vector<double> good_position = model.position;
+  std::int64_t good_step = 0;
+  double good_time = 0.0;
+  auto fail = [&](RunStatus status, std::int64_t step, double time, const std::string& what) {
+    result.status = status;
+    result.failed_step = step;
+    result.failure = "step " + std::to_string(step) + " (t = " + shortest_decimal(time) + " s): " + what;
+  };
+  // Appends an observation; false (and the run failed) when a check does not pass.
   auto observe = [&](std::int64_t step, double time) {
     const double kinetic = model.kinetic_energy();
     const double elastic = model.elastic_energy();
     const double volume = model.volume();
     const double work = pressure_work;
-    if (!std::isfinite(kinetic) || !std::isfinite(volume)) {
-      throw NumericalError("simulation diverged at step " + std::to_string(step) + " (t = " + shortest_decimal(time) +
-                           " s): non-finite state; lower time.dt");
+    for (const auto& [value, name] :
+         {std::pair{kinetic, "kinetic energy"}, std::pair{elastic, "elastic energy"}, std::pair{volume, "volume"},
+          std::pair{work, "pressure work"}, std::pair{dissipated, "dissipated energy"}}) {
+      if (!std::isfinite(value)) {
+        fail(RunStatus::non_finite, step, time, std::string(name) + " is not finite");
+        return false;
+      }
+    }
+    const double residual = kinetic + elastic + dissipated + model.broken_energy() - work - kinetic0;
+    const double scale = std::max(kinetic0 + std::abs(work), kinetic + elastic + dissipated + model.broken_energy());
+    if (std::abs(residual) > scene.energy_tolerance * scale) {
+      fail(RunStatus::energy_balance, step, time,
+           "energy balance residual " + significant(residual, 4) + " J exceeds the tolerance " +
+               significant(scene.energy_tolerance * scale, 4) + " J (monitor.energy_tolerance = " +
+               shortest_decimal(scene.energy_tolerance) + " of " + significant(scale, 4) + " J)");
+      return false;
     }
     if (model.breaks().size() != breaks_at_largest) {
       largest = find_fragments(model.spring_i, model.spring_j, model.intact, model.mass).mass.front();
@@ -108,38 +149,63 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     obs.pressure_work.push_back(work);
     obs.dissipated.push_back(dissipated);
     obs.broken.push_back(model.broken_energy());
-    obs.residual.push_back(kinetic + elastic + dissipated + model.broken_energy() - work - kinetic0);
+    obs.residual.push_back(residual);
     obs.volume.push_back(volume);
     obs.dv.push_back((volume - volume0) / volume0);
     obs.intact.push_back(static_cast<std::int64_t>(model.intact_count()));
     obs.largest_fragment.push_back(largest);
+    good_position = model.position;
+    good_step = step;
+    good_time = time;
+    return true;
   };
   auto snapshot = [&](std::int64_t step, double time) {
     result.snapshots.step.push_back(step);
     result.snapshots.time.push_back(time);
     result.snapshots.position.insert(result.snapshots.position.end(), model.position.begin(), model.position.end());
   };
-  observe(0, 0.0);
+  // The first node whose position or velocity is not finite (after a failed step).
+  auto non_finite_node = [&] {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (const auto* values : {&model.position, &model.velocity}) {
+        for (int d = 0; d < 3; ++d) {
+          if (!std::isfinite((*values)[3 * i + d])) {
+            return "node " + std::to_string(i) + (values == &model.position ? " position" : " velocity") +
+                   " is not finite";
+          }
+        }
+      }
+    }
+    return std::string("state is not finite");
+  };
+  const auto loop_start = Clock::now();
+  bool running = observe(0, 0.0);
   if (scene.snapshot_every > 0) snapshot(0, 0.0);
 
   std::int64_t step = 0;
   double time = 0.0;
   auto last_progress = Clock::now();
   result.stop_reason = "max_time";
-  while (true) {
+  while (running) {
     ++step;
     time = static_cast<double>(step) * dt;
     model.set_clock(step, time);
-    integrator->step(model, dt);
-    dissipated += model.dissipation_power() * dt;
-    pressure_work += model.pressure_power() * dt;
+    if (!integrator->step(model, dt)) {
+      fail(RunStatus::non_finite, step, time, non_finite_node());
+      break;
+    }
+    // Work over the step: midpoint or trapezoidal rule (IntegratorEntry::half_step_velocity).
+    dissipated += (before_weight * dissipation_before + (1.0 - before_weight) * model.dissipation_power()) * dt;
+    pressure_work += (before_weight * pressure_power_before + (1.0 - before_weight) * model.pressure_power()) * dt;
+    dissipation_before = model.dissipation_power();
+    pressure_power_before = model.pressure_power();
     if (model.breaks().size() != breaks_seen) {
       breaks_seen = model.breaks().size();
       last_break_time = time;
     }
     const bool quiet = time - last_break_time >= scene.quiet_time;
     const bool done = quiet || time >= scene.max_time;
-    if (step % scene.observe_every == 0 || done) observe(step, time);
+    if ((step % scene.observe_every == 0 || done) && !observe(step, time)) break;
     if (scene.snapshot_every > 0 && (step % scene.snapshot_every == 0 || done)) snapshot(step, time);
     if (progress && Clock::now() - last_progress > std::chrono::seconds(1)) {
       last_progress = Clock::now();
@@ -151,13 +217,35 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
       break;
     }
   }
-  result.steps = step;
-  result.end_time = time;
+  result.stepping_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
   result.breaks = model.breaks();
   result.intact = model.intact;
-  result.final_position = model.position;
-  result.fragments = find_fragments(model.spring_i, model.spring_j, model.intact, model.mass);
+  if (result.status == RunStatus::completed) {
+    result.steps = step;
+    result.end_time = time;
+    result.final_position = model.position;
+  } else {  // back to the last good observation: nothing after it is a result
+    result.stop_reason = std::string(status_name(result.status));
+    result.steps = good_step;
+    result.end_time = good_time;
+    result.final_position = std::move(good_position);
+    while (!result.breaks.empty() && result.breaks.back().step > good_step) {
+      result.intact[static_cast<std::size_t>(result.breaks.back().spring)] = 1;
+      result.breaks.pop_back();
+    }
+    auto& snaps = result.snapshots;
+    while (!snaps.step.empty() && snaps.step.back() > good_step) {
+      snaps.step.pop_back();
+      snaps.time.pop_back();
+      snaps.position.resize(snaps.position.size() - 3 * n);
+    }
+  }
+  result.fragments = find_fragments(model.spring_i, model.spring_j, result.intact, model.mass);
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (!result.completed() && on_failure == OnFailure::throw_error) {
+    throw NumericalError(result.failure + "; no result (lower time.dt" +
+                         (result.status == RunStatus::energy_balance ? " or raise monitor.energy_tolerance)" : ")"));
+  }
   return result;
 }
 

@@ -12,20 +12,26 @@ namespace {
 class VelocityVerlet final : public Integrator {
  public:
   void start(ShellModel& model, double) override { model.evaluate(); }
-  void step(ShellModel& model, double dt) override {
+  bool step(ShellModel& model, double dt) override {
     const auto count = static_cast<std::int64_t>(model.position.size());
     double* __restrict x = model.position.data();
     double* __restrict v = model.velocity.data();
     const double* __restrict a = model.acceleration.data();
     const double half = 0.5 * dt;
-#pragma omp parallel for num_threads(model.threads()) schedule(static)
+    double probe = 0.0;  // 0, or NaN when a new x or v is not finite (order-independent)
+#pragma omp parallel for simd num_threads(model.threads()) schedule(static) reduction(+ : probe)
     for (std::int64_t k = 0; k < count; ++k) {
       v[k] += half * a[k];
       x[k] += dt * v[k];
+      probe += 0.0 * x[k];
     }
     model.evaluate();
-#pragma omp parallel for num_threads(model.threads()) schedule(static)
-    for (std::int64_t k = 0; k < count; ++k) v[k] += half * a[k];
+#pragma omp parallel for simd num_threads(model.threads()) schedule(static) reduction(+ : probe)
+    for (std::int64_t k = 0; k < count; ++k) {
+      v[k] += half * a[k];
+      probe += 0.0 * v[k];
+    }
+    return probe == 0.0;
   }
 };
 

@@ -41,6 +41,10 @@ struct Scene {
   bool allow_unstable_dt = false;
   double max_time = 0.05;    // [s]
   double quiet_time = 0.01;  // [s]: stop when no spring broke for this long
+  // [monitor] Energy balance: a run stops when |E_kin + E_el + dissipated + broken - W - E_kin(0)|
+  // exceeds energy_tolerance times the energy scale max(E_kin(0) + |W|, E_kin + E_el +
+  // dissipated + broken), checked at every observation (simulation.hpp). inf: never.
+  double energy_tolerance = 0.05;
   // [output]
   std::int64_t observe_every = 100;  // steps between observables
   std::int64_t snapshot_every = 0;   // steps between position snapshots; 0 = none

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shellfrag/sim/fragments.hpp"
@@ -38,6 +39,12 @@ struct Snapshots {  // positions, only when the scene asks (output.snapshot_ever
   std::vector<double> position;  // frames x N x 3 [m], row-major
 };
 
+// How a run ended. A failed run (non-finite state, energy balance violated) keeps the last
+// good state: everything in the result (observables, breaks, final_position, fragments) stops
+// at the last observation that passed both checks (`steps`, `end_time`).
+enum class RunStatus { completed, non_finite, energy_balance };
+std::string_view status_name(RunStatus status);  // "completed", "non_finite", "energy_balance"
+
 struct SimulationResult {
   ShellMesh mesh;                 // initial mesh (positions at rest)
   std::vector<double> node_mass;  // [kg]
@@ -53,8 +60,16 @@ struct SimulationResult {
   double dt = 0.0;         // used [s]
   std::int64_t steps = 0;
   double end_time = 0.0;    // [s]
-  std::string stop_reason;  // "quiet" (no break for quiet_time) or "max_time"
+  std::string stop_reason;  // "quiet" (no break for quiet_time), "max_time", or status_name() of a failure
   double wall_seconds = 0.0;
+  double stepping_seconds = 0.0;  // wall time of the time loop alone (no mesh, no stability estimate)
+  RunStatus status = RunStatus::completed;
+  // Failure, one line: "step 1234 (t = 0.00037 s): node 17 position is not finite" or
+  // "step 800 (t = ...): energy balance residual 12 J exceeds the tolerance 2.5 J (...)"; empty
+  // when completed. failed_step: the step where the check failed (-1 when completed).
+  std::string failure;
+  std::int64_t failed_step = -1;
+  [[nodiscard]] bool completed() const { return status == RunStatus::completed; }
   Observables observables;
   Snapshots snapshots;
   std::vector<SpringBreak> breaks;
@@ -81,9 +96,20 @@ inline constexpr double kAutoFraction = 0.5;
 ShellMesh make_mesh(const Scene& scene);
 ModelParameters model_parameters(const Scene& scene);
 
+// What simulate() does when a run fails its checks: throw NumericalError (message =
+// SimulationResult::failure), or return the result with its status and the last good state
+// (sweeps that record failed tasks).
+enum class OnFailure { throw_error, return_result };
+
 // Runs the scene. Throws NumericalError before stepping if dt exceeds the stable limit (unless
-// allow_unstable_dt) and when the state becomes non-finite. `progress` (may be empty) is
-// called about once per second of wall time.
-SimulationResult simulate(const Scene& scene, const std::function<void(const Progress&)>& progress = {});
+// allow_unstable_dt). Checks every run:
+//   - non-finite state after every step (folded into the integrator's update loops: free);
+//   - energy balance at every observation (output.observe_every and the last step):
+//     |residual| <= monitor.energy_tolerance * max(E_kin(0) + |W|, E_kin + E_el + dissipated +
+//     broken) (Observables::residual; W = pressure work).
+// A failed check stops the run (see OnFailure). `progress` (may be empty) is called about once
+// per second of wall time.
+SimulationResult simulate(const Scene& scene, const std::function<void(const Progress&)>& progress = {},
+                          OnFailure on_failure = OnFailure::throw_error);
 
 }  // namespace shellfrag::sim
