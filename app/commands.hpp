@@ -12,6 +12,7 @@ void add_convert_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
+void add_numerics_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -24,6 +25,7 @@ inline constexpr std::array commands{
     Command{"scan", add_scan_command},
     Command{"simulate", add_simulate_command},
     Command{"fit", add_fit_command},
+    Command{"numerics", add_numerics_command},
 };
 
 }  // namespace shellfrag::app

@@ -3,6 +3,7 @@
 # report.json are assembled from sections that the modules with the data build.
 add_library(shellfrag_report
   src/gnuplot_figure.cpp
-  src/html.cpp)
+  src/html.cpp
+  src/numerics_section.cpp)
 target_include_directories(shellfrag_report PUBLIC include)
 target_link_libraries(shellfrag_report PUBLIC shellfrag_compare shellfrag_core PRIVATE shellfrag_warnings)

@@ -1,0 +1,199 @@
+#include "shellfrag/report/numerics_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/report/html.hpp"
+
+namespace shellfrag::report {
+namespace {
+
+// The observables drawn, in this order, each with its point type and legend text.
+struct Drawn {
+  const char* observable;
+  int point_type;
+  const char* label;
+};
+constexpr Drawn kDrawn[] = {
+    {"position", 7, "positions at t_a"},
+    {"energy", 5, "energy residual, intact phase"},
+    {"energy_fracture", 9, "energy residual, whole run"},
+    {"broken_curve", 11, "broken springs B(t)"},
+    {"largest_fraction", 13, "Mmax/Mtot"},
+};
+
+std::string block_name(const std::string& integrator, const std::string& observable) {
+  std::string name = integrator + "_" + observable;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+std::string num(double x, int digits = 3) { return std::isfinite(x) ? significant(x, digits) : "&ndash;"; }
+
+}  // namespace
+
+std::optional<GnuplotFigure> work_precision_figure(const JsonValue& study) {
+  GnuplotFigure fig;
+  fig.title = "Work-precision, " + study["scene"].string();
+  fig.width_px = 760;
+  fig.height_px = 500;
+  // integrator -> observable -> (wall, error) of the completed levels; the noise floors.
+  std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> curves;
+  std::map<std::string, double> floors;
+  double wall_min = INFINITY, wall_max = 0.0;
+  for (const JsonValue& p : study["ladder"].array()) {
+    const double error = p["error"].number_or_nan(), wall = p["wall_seconds"].number_or_nan();
+    const std::string& observable = p["observable"].string();
+    const double floor = p["noise_floor"].number_or_nan();
+    if (std::isfinite(floor) && floor > 0.0) floors[observable] = std::max(floors[observable], floor);
+    if (p["status"].string() != "completed" || !(error > 0.0) || !(wall > 0.0)) continue;
+    curves[p["integrator"].string()][observable].emplace_back(wall, error);
+    wall_min = std::min(wall_min, wall);
+    wall_max = std::max(wall_max, wall);
+  }
+  std::ostringstream plot;
+  int line_type = 0;
+  for (auto& [integrator, by_observable] : curves) {
+    ++line_type;
+    for (const Drawn& d : kDrawn) {
+      auto it = by_observable.find(d.observable);
+      if (it == by_observable.end() || it->second.empty()) continue;
+      std::sort(it->second.begin(), it->second.end());
+      DataBlock block{block_name(integrator, d.observable), {{}, {}}};
+      for (const auto& [wall, error] : it->second) {
+        block.columns[0].push_back(wall);
+        block.columns[1].push_back(error);
+      }
+      plot << (plot.tellp() > 0 ? ", \\\n     " : "plot ") << '$' << block.name << " using 1:2 with linespoints lt "
+           << line_type << " pt " << d.point_type << " title '" << integrator << ": " << d.label << "'";
+      fig.data.push_back(std::move(block));
+    }
+  }
+  if (fig.data.empty()) return std::nullopt;
+  for (const Drawn& d : kDrawn) {  // the seed spread: a floor no smaller step can beat
+    const auto f = floors.find(d.observable);
+    if (f == floors.end()) continue;
+    DataBlock block{std::string("floor_") + d.observable, {{wall_min, wall_max}, {f->second, f->second}}};
+    plot << ", \\\n     $" << block.name
+         << " using 1:2 with lines dt 2 lc rgb '#777777' title 'seed spread: " << d.label << "'";
+    fig.data.push_back(std::move(block));
+  }
+  fig.script =
+      "set logscale xy\n"
+      "set xlabel 'wall time of the time loop per run [s]'\n"
+      "set ylabel 'error (relative; Mmax/Mtot and B(t)/springs absolute)'\n"
+      "set format y '10^{%L}'\n"
+      "set key outside below maxrows 6 font ',9'\n"
+      "set grid\n" +
+      plot.str() + "\n";
+  return fig;
+}
+
+ReportSection numerics_section(const JsonValue& numerics, std::string_view source) {
+  if (!numerics.has("kind") || !numerics["kind"].is_string() || numerics["kind"].string() != "shellfrag numerics") {
+    throw InputError(std::string(source) +
+                     ": not a numerics.json of shellfrag numerics (no kind 'shellfrag numerics')");
+  }
+  ReportSection section;
+  section.id = "numerics";
+  section.title = "Numerics: error against run time, stability";
+  std::ostringstream html;
+  html << "<p>Work-precision study (<code>" << html_escape(numerics["command"].string())
+       << "</code>): every integrator over a ladder dt<sub>0</sub> 2<sup>-k</sup>, errors against a reference at "
+          "a much smaller step; after fracture, the spread over seeds (meshes) is the noise floor.</p>\n";
+  for (const JsonValue& scene : numerics["scenes"].array()) {
+    const JsonValue& s = scene["study"];
+    html << "<h3>" << html_escape(s["scene"].string()) << "</h3>\n<p>" << num(s["nodes"].number(), 6) << " nodes; "
+         << "omega<sub>max</sub> = " << num(s["omega_max_power_iteration"].number(), 4)
+         << " rad/s (power iteration), Gershgorin bound " << num(s["omega_max_gershgorin_bound"].number(), 4)
+         << " rad/s; dt<sub>0</sub> = " << num(s["dt0"].number_or_nan(), 4)
+         << " s; positions compared at t<sub>a</sub> = " << num(s["position_time"].number_or_nan(), 4) << " s.</p>\n";
+    if (const auto fig = work_precision_figure(s)) html << render_svg(*fig) << '\n';
+    const auto& orders = s["orders"].array();
+    if (!orders.empty()) {
+      html << "<table class=\"numbers\"><caption>Measured convergence orders (slope of ln error against ln dt)"
+              "</caption>\n<tr><th>integrator</th><th>observable</th><th>order</th><th>levels used</th></tr>\n";
+      for (const JsonValue& o : orders) {
+        html << "<tr><td>" << html_escape(o["integrator"].string()) << "</td><td>"
+             << html_escape(o["observable"].string()) << "</td><td>" << num(o["order"].number_or_nan()) << "</td><td>"
+             << num(o["points"].number(), 3) << "</td></tr>\n";
+      }
+      html << "</table>\n";
+    }
+    html << "<table class=\"numbers\"><caption>Stability: observed blow-up step against omega<sub>max</sub>"
+            "</caption>\n<tr><th>integrator</th><th>(omega dt)<sub>max</sub> theory</th><th>accepted dt [s]</th>"
+            "<th>blow-up dt [s]</th><th>omega<sub>max</sub> dt there</th><th>Gershgorin omega dt there</th>"
+            "<th>run at auto dt</th><th>energy residual</th><th>broken</th></tr>\n";
+    for (const JsonValue& r : s["stability"].array()) {
+      html << "<tr><td>" << html_escape(r["integrator"].string()) << "</td><td>"
+           << num(r["theory_omega_dt"].number(), 4) << "</td><td>" << num(r["accepted_dt"].number()) << "</td><td>"
+           << num(r["blowup_dt"].number_or_nan()) << "</td><td>" << num(r["blowup_omega_dt"].number_or_nan(), 4)
+           << "</td><td>" << num(r["blowup_gershgorin_omega_dt"].number_or_nan(), 4) << "</td><td>"
+           << html_escape(r["auto_status"].string()) << "</td><td>" << num(r["auto_energy_error"].number_or_nan())
+           << "</td><td>" << num(r["auto_broken_fraction"].number_or_nan()) << "</td></tr>\n";
+    }
+    html << "</table>\n";
+  }
+  section.html = html.str();
+  // The numbers shown: per scene, its omegas, orders, stability rows and noise floors.
+  section.write_numbers = [numerics](JsonWriter& j) {
+    j.begin_object();
+    j.key("command").value(numerics["command"].string());
+    j.key("scenes").begin_array();
+    for (const JsonValue& scene : numerics["scenes"].array()) {
+      const JsonValue& s = scene["study"];
+      j.begin_object();
+      j.key("scene").value(s["scene"].string());
+      j.key("nodes").value(s["nodes"].number());
+      j.key("omega_max_power_iteration").value(s["omega_max_power_iteration"].number());
+      j.key("omega_max_gershgorin_bound").value(s["omega_max_gershgorin_bound"].number());
+      j.key("dt0").value(s["dt0"].number_or_nan());
+      j.key("position_time").value(s["position_time"].number_or_nan());
+      j.key("orders").begin_array();
+      for (const JsonValue& o : s["orders"].array()) {
+        j.begin_object();
+        j.key("integrator").value(o["integrator"].string());
+        j.key("observable").value(o["observable"].string());
+        j.key("order").value(o["order"].number_or_nan());
+        j.key("points").value(o["points"].number());
+        j.end_object();
+      }
+      j.end_array();
+      j.key("noise_floors").begin_array();
+      for (const JsonValue& r : s["reference_spread"].array()) {
+        j.begin_object();
+        j.key("observable").value(r["observable"].string());
+        j.key("mean").value(r["mean"].number_or_nan());
+        j.key("sd").value(r["sd"].number_or_nan());
+        j.end_object();
+      }
+      j.end_array();
+      j.key("stability").begin_array();
+      for (const JsonValue& r : s["stability"].array()) {
+        j.begin_object();
+        for (const char* key : {"theory_omega_dt", "accepted_dt", "auto_dt", "blowup_dt", "blowup_omega_dt",
+                                "blowup_gershgorin_omega_dt", "auto_energy_error", "auto_broken_fraction"}) {
+          j.key(key).value(r[key].number_or_nan());
+        }
+        j.key("integrator").value(r["integrator"].string());
+        j.key("auto_status").value(r["auto_status"].string());
+        j.end_object();
+      }
+      j.end_array();
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  };
+  return section;
+}
+
+}  // namespace shellfrag::report
