@@ -358,7 +358,8 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
           double floor = 1e-13;  // round-off
           if (p.observable == "position") floor = 10.0 * study.reference_position_error;
           if (std::isfinite(p.noise_floor)) floor = std::max(floor, p.noise_floor);
-          if (p.status == "completed" && p.error > floor) {
+          // Levels beyond the scheme's oscillator limit are unstable, not "coarse".
+          if (p.status == "completed" && p.error > floor && p.omega_dt <= entry.stable_omega_dt) {
             dts.push_back(p.dt);
             errs.push_back(p.error);
           }
@@ -376,6 +377,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
   unbreakable.quiet_time = kNever;
   unbreakable.observe_every = std::max<std::int64_t>(1, opt.stability_steps / 20);
   for (const auto& entry : integrator_table) {
+    if (!opt.stability) break;
     const std::string name(entry.name);
     StabilityRow row;
     row.integrator = name;

@@ -24,8 +24,9 @@
 // The noise floor of a fracture observable is its standard deviation over the seeds'
 // reference runs: another mesh of the same scene, so no smaller step can beat it.
 // Convergence orders: least-squares slope of ln(error) against ln(dt) over the completed
-// levels whose error is above 10 x the reference's own error (position: the reference
-// against the reference at half its step).
+// levels with omega_max dt within the scheme's oscillator limit whose error is above the
+// floor: 10 x the reference's own error for positions (the reference against the reference
+// at half its step), the noise floor after fracture, 1e-13 otherwise.
 // Stability: omega_max (power iteration) and the Gershgorin bound against the step where each
 // integrator is observed to blow up (bisection in ln dt, `bisections` times, on the scene
 // with breaking off, `stability_steps` steps per try, failed = the run's non-finite or energy
@@ -48,6 +49,7 @@ struct WorkPrecisionOptions {
   int threads = 1;
   bool ladder = true;                   // false: only the stability table (extreme scenes)
   bool fracture = true;                 // the after-fracture observables (the expensive part)
+  bool stability = true;                // the stability table (blow-up bisection and runs at "auto")
   int bisections = 8;                   // of the blow-up step; [1, 30]
   std::int64_t stability_steps = 2000;  // steps per stability try; [10, 1e7]
 };
