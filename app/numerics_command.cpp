@@ -162,10 +162,12 @@ void run_numerics(const NumericsOptions& o) {
       if (names[a] == names[b]) throw UsageError("two scenes named '" + names[a] + "' (their tables would clash)");
     }
   }
+  try {
+    sim::validate(options);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
   const std::filesystem::path dir(o.output);
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create directory (" + ec.message() + ")");
 
   std::vector<sim::WorkPrecisionStudy> studies;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
@@ -271,7 +273,11 @@ void run_numerics(const NumericsOptions& o) {
     j.end_object();
     json_text << '\n';
   }
-  // Everything is written to temporary names and renamed together at the end.
+  // Everything is written to temporary names and renamed together at the end (the folder is
+  // made only now: a study that fails leaves nothing behind).
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create directory (" + ec.message() + ")");
   std::vector<std::unique_ptr<AtomicFile>> files;
   write_text(dir / "ladder.csv", ladder.str(), files);
   write_text(dir / "orders.csv", orders.str(), files);

@@ -48,7 +48,7 @@ target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
 target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
 # report/: gnuplot figures, HTML, report sections.
 shellfrag_test(report_tests
-  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp
+  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/numerics_section_test.cpp
   LIBS shellfrag_report)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
@@ -57,6 +57,7 @@ shellfrag_test(cli_tests
     cli/fit_cli_test.cpp
     cli/scan_cli_test.cpp
     cli/simulate_cli_test.cpp
+    cli/numerics_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -153,9 +153,7 @@ double log_log_slope(const std::vector<double>& x, const std::vector<double>& y)
   return denominator > 0.0 ? (n * sxy - sx * sy) / denominator : kNaN;
 }
 
-WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& scene_name,
-                                      const WorkPrecisionOptions& opt,
-                                      const std::function<void(const std::string&)>& progress) {
+void validate(const WorkPrecisionOptions& opt) {
   require(opt.levels >= 1 && opt.levels <= 12, "levels " + std::to_string(opt.levels) + " out of range [1, 12]");
   require(opt.reference_levels >= 1 && opt.reference_levels <= 8,
           "reference levels " + std::to_string(opt.reference_levels) + " out of range [1, 8]");
@@ -166,6 +164,12 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
   require(opt.stability_steps >= 10 && opt.stability_steps <= 10'000'000, "stability steps out of range [10, 1e7]");
   require(find_integrator(opt.reference_integrator) != nullptr,
           "unknown reference integrator '" + opt.reference_integrator + "'");
+}
+
+WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& scene_name,
+                                      const WorkPrecisionOptions& opt,
+                                      const std::function<void(const std::string&)>& progress) {
+  validate(opt);
   auto say = [&](const std::string& line) {
     if (progress) progress(line);
   };
@@ -372,7 +376,13 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
   }
 
   // Stability: bisection of the blow-up step on the scene with breaking off.
+  // The load at 1% (velocity, pressure; energy 1e-4): the linear regime that omega_max
+  // describes. At full load an unbreakable shell strains far (150% at 100 P_c), stiffens
+  // and excites its fast modes, and the monitor fires well below the linear limit.
   Scene unbreakable = base;
+  unbreakable.velocity *= 0.01;
+  unbreakable.energy *= 1e-4;
+  unbreakable.pressure *= 0.01;
   unbreakable.breaking_strain = kNever;
   unbreakable.quiet_time = kNever;
   unbreakable.observe_every = std::max<std::int64_t>(1, opt.stability_steps / 20);

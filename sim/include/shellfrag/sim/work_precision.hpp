@@ -29,8 +29,10 @@
 // at half its step), the noise floor after fracture, 1e-13 otherwise.
 // Stability: omega_max (power iteration) and the Gershgorin bound against the step where each
 // integrator is observed to blow up (bisection in ln dt, `bisections` times, on the scene
-// with breaking off, `stability_steps` steps per try, failed = the run's non-finite or energy
-// monitor fired); plus a run of each integrator at its "auto" step.
+// with breaking off and its load at 1% (the linear regime omega_max describes),
+// `stability_steps` steps per try, failed = the run's non-finite or energy monitor fired),
+// bracketed by [1/4, 4] x (omega dt)_max / omega_max; plus a run of each integrator at its
+// "auto" step on the scene as given.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -116,6 +118,9 @@ struct WorkPrecisionStudy {
   };
   std::vector<Spread> reference_spread;
 };
+
+// Throws InputError naming the first option out of range (or an unknown reference integrator).
+void validate(const WorkPrecisionOptions& options);
 
 // Runs the study of `scene` (its seed is the first seed; scene.threads is replaced by
 // options.threads). Throws InputError for options out of range or an unknown reference
