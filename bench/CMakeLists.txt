@@ -15,3 +15,8 @@ target_link_libraries(bench_sim_step PRIVATE shellfrag_sim shellfrag_warnings)
 # Speed targets of the statistics (xmin scan, bootstrap); plain main printing figures.
 add_executable(bench_power_law_fit power_law_fit_bench.cpp)
 target_link_libraries(bench_power_law_fit PRIVATE shellfrag_compare shellfrag_warnings)
+
+# Memory per node for N = 100 .. 10^6 (peak RSS, one process per N) and the energy drift of
+# an undamped shell over 10^6 steps (plain main; issue 7).
+add_executable(bench_sim_scaling sim_scaling_bench.cpp)
+target_link_libraries(bench_sim_scaling PRIVATE shellfrag_sim shellfrag_warnings)
