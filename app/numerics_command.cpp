@@ -2,6 +2,7 @@
 // stability limits of each scene (sim/work_precision.hpp). Writes DIR/ladder.csv,
 // DIR/orders.csv, DIR/stability.csv, DIR/numerics.json and DIR/work_precision-NAME.svg
 // (drawn from the JSON by the report's numerics section: the same figure as in report.html).
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>

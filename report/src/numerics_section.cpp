@@ -1,6 +1,7 @@
 #include "shellfrag/report/numerics_section.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <sstream>
