@@ -1,4 +1,4 @@
-// Gear's predictor-corrector for second-order equations with 5 values (4th order), in the
+// Gear's predictor-corrector for second-order equations with 5 values, in the
 // form of Allen & Tildesley, "Computer Simulation of Liquids" (1987), section 3.2 and
 // appendix E: values x, v, a, b = da/dt, c = d2a/dt2 are predicted by their Taylor series,
 // the force is evaluated once at the predicted x and v, and with
@@ -18,11 +18,42 @@ constexpr double kAlpha0 = 19.0 / 120.0, kAlpha1 = 3.0 / 4.0, kAlpha3 = 1.0 / 2.
 
 class GearIntegrator final : public Integrator {
  public:
-  void start(ShellModel& model, double) override {
-    model.evaluate();
+  // The start values b0 = da/dt and c0 = d2a/dt2 by central differences of the acceleration
+  // along the Taylor trajectory x(+-h), v(+-h), h = dt, evaluated without breaking:
+  //   b0 = (a+ - a-) / 2h, c0 = (a+ - 2 a0 + a-) / h^2.
+  // Starting with b = c = 0 instead leaves an O(dt^2) velocity offset (dt^2 b0 / 8 after the
+  // first step) wherever b0 != 0 (every impact), and the scheme converges at order 2 only.
+  // Two passes: the second puts the first pass's b, c into the Taylor points, so that
+  // velocity-dependent forces (dashpots) see v(+-h) to O(h^3) and c0 is O(h^2) accurate too.
+  void start(ShellModel& model, double dt) override {
+    const std::vector<double> x0 = model.position, v0 = model.velocity;
+    model.evaluate(/*break_springs=*/false);
+    const std::vector<double> a0 = model.acceleration;
+    const std::size_t count = a0.size();
+    b_.assign(count, 0.0);
+    c_.assign(count, 0.0);
+    std::vector<double> plus(count), minus(count);
+    const double h = dt, h2 = h * h / 2.0, h3 = h * h * h / 6.0;
+    auto acceleration_at = [&](double sign, std::vector<double>& out) {
+      for (std::size_t k = 0; k < count; ++k) {
+        model.position[k] = x0[k] + sign * h * v0[k] + h2 * a0[k] + sign * h3 * b_[k];
+        model.velocity[k] = v0[k] + sign * h * a0[k] + h2 * b_[k] + sign * h3 * c_[k];
+      }
+      model.evaluate(/*break_springs=*/false);
+      out = model.acceleration;
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      acceleration_at(1.0, plus);
+      acceleration_at(-1.0, minus);
+      for (std::size_t k = 0; k < count; ++k) {
+        b_[k] = (plus[k] - minus[k]) / (2.0 * h);
+        c_[k] = (plus[k] - 2.0 * a0[k] + minus[k]) / (h * h);
+      }
+    }
+    model.position = x0;
+    model.velocity = v0;
+    model.evaluate();  // the initial state's evaluation proper (breaks, powers)
     a_ = model.acceleration;
-    b_.assign(a_.size(), 0.0);
-    c_.assign(a_.size(), 0.0);
   }
   bool step(ShellModel& model, double dt) override {
     const auto count = static_cast<std::int64_t>(model.position.size());

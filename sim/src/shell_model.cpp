@@ -149,7 +149,7 @@ void ShellModel::rebuild_active() {
 // spring's force g on i and -g on j go to the two nodes' slots (node_force_), so the gather
 // sums one contiguous range per node.
 template <class Dashpot>
-void ShellModel::spring_pass(const Dashpot& dashpot) {
+void ShellModel::spring_pass(const Dashpot& dashpot, bool break_springs) {
   const std::size_t n = nodes_;
   const double* __restrict x = position.data();
   const double* __restrict v = velocity.data();
@@ -174,7 +174,7 @@ void ShellModel::spring_pass(const Dashpot& dashpot) {
       const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
       const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double rest = rest_s[s];
-      if (alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
+      if (break_springs && alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
         alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
         const std::int32_t id = active_id_[s];
         intact[static_cast<std::size_t>(id)] = 0;
@@ -276,12 +276,12 @@ void ShellModel::gather_pass() {
   }
 }
 
-void ShellModel::evaluate() {
+void ShellModel::evaluate(bool break_springs) {
   const bool dashpot = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::spring;
   if (dashpot) {
-    spring_pass(SpringDashpot{parameters_.damping});
+    spring_pass(SpringDashpot{parameters_.damping}, break_springs);
   } else {
-    spring_pass(NoDashpot{});
+    spring_pass(NoDashpot{}, break_springs);
   }
   pressure_power_ = 0.0;
   if (!triangle_force_.empty()) {
@@ -311,7 +311,7 @@ void ShellModel::evaluate() {
   dissipation_power_ = power;
   // Drop broken springs from the loop once an eighth of the active ones has broken (a
   // decision on break counts only: the same for any number of threads).
-  if (parameters_.compact_broken_springs &&
+  if (break_springs && parameters_.compact_broken_springs &&
       breaks_.size() - broken_at_rebuild_ >= std::max<std::size_t>(1, active_id_.size() / 8)) {
     rebuild_active();
   }

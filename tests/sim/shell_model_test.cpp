@@ -65,6 +65,19 @@ TEST(ShellModel, SpringBreaksAboveTheCriticalStrainForGood) {
   EXPECT_EQ(model.breaks().size(), 1u);
 }
 
+// evaluate(false) (Gear's start-up): the overstretched spring still pulls, nothing is booked.
+TEST(ShellModel, EvaluationWithoutBreakingHasNoSideEffects) {
+  ShellModel model(two_nodes(), parameters());
+  model.position[3] = 1.0 + 2.0 * 0.031;  // strain 0.031 > 0.03
+  model.evaluate(/*break_springs=*/false);
+  EXPECT_NEAR(model.acceleration[0], 2.5e5 * 0.062 / 2.0, 1e-9);
+  EXPECT_TRUE(model.breaks().empty());
+  EXPECT_EQ(model.broken_energy(), 0.0);
+  EXPECT_EQ(model.intact_count(), 1u);
+  model.evaluate();  // the ordinary evaluation still breaks it
+  EXPECT_EQ(model.breaks().size(), 1u);
+}
+
 TEST(ShellModel, SpringDashpotOpposesElongationRate) {
   auto p = parameters();
   p.damping = 0.5;

@@ -66,10 +66,10 @@ TEST(WorkPrecision, MeasuredOrdersAndBlowUpStepsMatchTheSchemesOnAnUndampedShell
   EXPECT_LT(s.reference_position_error, 0.05 * smallest);
   EXPECT_NEAR(order_of(s, "verlet", "position"), 2.0, 0.2);
   EXPECT_NEAR(order_of(s, "verlet", "energy"), 2.0, 0.2);
-  // Gear is 4th order only from exact start values: its predictor starts with b = c = 0
-  // (gear_integrator.cpp), an O(dt^2) error that nothing damps here (on x'' = -x from
-  // x = 0, v = 1 the same scheme converges at order 2 with b = 0 and ~5 with b = -1).
-  EXPECT_NEAR(order_of(s, "gear", "position"), 2.0, 0.3);
+  // Gear from start values b0, c0 by central differences (gear_integrator.cpp): measured 5.0
+  // here (levels 1-3, omega dt 0.9 .. 0.225); with b = c = 0 it was 2.0 (an O(dt^2) start error
+  // that nothing damps; on x'' = -x from x = 0, v = 1: order 2 with b0 = 0, ~5 with b0 = -1).
+  EXPECT_GE(order_of(s, "gear", "position"), 3.5);
   for (const auto& g : s.ladder) {  // still more accurate than Verlet at every stable level
     if (g.integrator != "gear" || g.observable != "position" || g.level == 0) continue;
     for (const auto& v : s.ladder) {

@@ -72,7 +72,10 @@ class ShellModel {
     time_ = time;
   }
   // acceleration = F(position, velocity) / m; breaks springs with strain > eps_c (for good).
-  void evaluate();
+  // With break_springs = false nothing is broken or booked (breaks, broken energy, compaction
+  // untouched): a side-effect-free evaluation of the current state's intact springs, for an
+  // integrator's start-up (Gear's derivatives); the powers are then those of that state.
+  void evaluate(bool break_springs = true);
 
   // Results of the last evaluate() and the history of breaks.
   [[nodiscard]] double dissipation_power() const { return dissipation_power_; }  // [W]
@@ -91,7 +94,7 @@ class ShellModel {
 
  private:
   template <class Dashpot>
-  void spring_pass(const Dashpot& dashpot);
+  void spring_pass(const Dashpot& dashpot, bool break_springs);
   void pressure_pass();
   void gather_pass();
   void rebuild_active();
