@@ -100,7 +100,6 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   double dissipated = 0.0;
   double pressure_work = 0.0;
   double dissipation_before = model.dissipation_power(), pressure_power_before = model.pressure_power();
-  const double before_weight = entry->half_step_velocity ? 0.0 : 0.5;
   double last_break_time = 0.0;
   std::size_t breaks_seen = model.breaks().size();
   double largest = result.total_mass;
@@ -194,9 +193,9 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
       fail(RunStatus::non_finite, step, time, non_finite_node());
       break;
     }
-    // Work over the step: midpoint or trapezoidal rule (IntegratorEntry::half_step_velocity).
-    dissipated += (before_weight * dissipation_before + (1.0 - before_weight) * model.dissipation_power()) * dt;
-    pressure_work += (before_weight * pressure_power_before + (1.0 - before_weight) * model.pressure_power()) * dt;
+    // Work over the step by the trapezoidal rule (second order: integrator.hpp).
+    dissipated += 0.5 * (dissipation_before + model.dissipation_power()) * dt;
+    pressure_work += 0.5 * (pressure_power_before + model.pressure_power()) * dt;
     dissipation_before = model.dissipation_power();
     pressure_power_before = model.pressure_power();
     if (model.breaks().size() != breaks_seen) {

@@ -91,40 +91,24 @@ TEST(ExtremeScenes, PoissonMeshHasAHigherOmegaMaxThanTheHardCoreMesh) {
   EXPECT_FALSE(rp.completed());
 }
 
-// 100 x the critical load: most springs break within the first steps; the energy booked at
-// each break keeps the balance (Gear: < 2% at "auto"). Verlet's pressure work is summed as
-// F(t + dt) . v(t + dt/2) dt, first order in dt where the force jumps (cracks switch triangles
-// off): at 100 P_c its residual is ~7% at "auto" (the monitor stops it) and halves with dt.
+// 100 x the critical load (E_c ~ 570 J for the paper's shell, independent of N; P_c ~ 1500
+// Pa): most springs break within the first steps, and both schemes keep the balance under the
+// default monitor (Verlet's pressure work used to be first order: 7% at "auto" here).
 TEST(ExtremeScenes, HundredTimesTheCriticalLoadBreaksAlmostEverythingEarly) {
   for (const auto& entry : integrator_table) {
-    Scene impact = small_impact(100.0 * 570.0 * 400.0 / 2000.0);
+    Scene impact = small_impact(100.0 * 570.0);
     impact.integrator = std::string(entry.name);
     Scene pressure = impact;
     pressure.loading = Loading::pressure;
     pressure.pressure = 100.0 * 1500.0;
-    pressure.energy_tolerance = std::numeric_limits<double>::infinity();
     for (const Scene* s : {&impact, &pressure}) {
       const SimulationResult r = simulate(*s);
       const std::string what = std::string(entry.name) + (s == &impact ? " impact" : " pressure");
       expect_sound(r, what);
-      if (s == &impact || entry.name == "gear") {
-        EXPECT_LT(worst_ratio(r.observables), 0.02) << what;
-      }
+      EXPECT_LT(worst_ratio(r.observables), 0.02) << what;
       ASSERT_GT(r.breaks.size(), r.mesh.springs.size() / 2) << what;
       // Half of all springs are gone within the first 10% of the run.
       EXPECT_LT(r.breaks[r.mesh.springs.size() / 2].step, r.steps / 10 + 50) << what;
-    }
-    if (entry.name == "verlet") {
-      const double at_auto = worst_ratio(simulate(pressure).observables);
-      pressure.dt = 0.5 * simulate([&] {
-                            Scene p = pressure;
-                            p.max_time = 1e-9;
-                            return p;
-                          }())
-                              .dt;
-      const double at_half = worst_ratio(simulate(pressure).observables);
-      EXPECT_GT(at_auto, 0.01);  // the first-order term is visible
-      EXPECT_NEAR(at_half / at_auto, 0.5, 0.1);
     }
   }
 }

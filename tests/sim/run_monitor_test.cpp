@@ -151,9 +151,9 @@ TEST(RunMonitor, TightToleranceStopsAnOrdinaryRunAndKeepsItsBreaksUpToTheLastGoo
                                                            static_cast<std::ptrdiff_t>(r.observables.kinetic.size())));
 }
 
-// Pressure from rest: the work is summed per step by the midpoint (Verlet) or trapezoidal
-// (Gear) rule, so the balance holds from the first step on (a one-sided sum would be off by
-// W / steps: 50% after two steps).
+// Pressure from rest: the work is summed per step by the trapezoidal rule from powers at an
+// O(dt^2) estimate of v(t + dt) (both schemes), so the balance holds from the first step on (a
+// one-sided sum would be off by W / steps: 50% after two steps).
 TEST(RunMonitor, EnergyBalanceHoldsFromTheFirstStepUnderPressure) {
   for (const auto& entry : integrator_table) {
     Scene s = small(std::string(entry.name));

@@ -92,6 +92,40 @@ TEST(WorkPrecision, MeasuredOrdersAndBlowUpStepsMatchTheSchemesOnAnUndampedShell
   EXPECT_FALSE(row_of(s, "gear").blowup_reason.empty());
 }
 
+// With the spring dashpot both schemes stay second order (or better) in positions and in the
+// energy residual: Verlet's evaluation sees the full-step velocity estimate (was v(t + dt/2):
+// positions order 1.2 and residual order 0.7-1 here) and the work is summed by the trapezoid.
+// Slopes over levels 1-3 (omega dt 0.9 .. 0.225), from the ladder's errors.
+TEST(WorkPrecision, DampedShellKeepsSecondOrderInPositionsAndResidual) {
+  Scene scene = tiny();
+  scene.damping = 1.0;  // the dashpot's term well above rounding
+  WorkPrecisionOptions o;
+  o.levels = 4;
+  o.fracture = false;
+  o.stability = false;
+  const WorkPrecisionStudy s = run_work_precision(scene, "damped", o);
+  auto error_at = [&](const std::string& integrator, const std::string& observable, int level) {
+    for (const auto& p : s.ladder) {
+      if (p.integrator == integrator && p.observable == observable && p.level == level) return p.error;
+    }
+    return std::nan("");
+  };
+  for (const std::string observable : {"position", "energy"}) {
+    for (const std::string integrator : {"verlet", "gear"}) {
+      const double e1 = error_at(integrator, observable, 1), e2 = error_at(integrator, observable, 2),
+                   e3 = error_at(integrator, observable, 3);
+      const double slope12 = std::log2(e1 / e2), slope23 = std::log2(e2 / e3);
+      const std::string what =
+          integrator + " " + observable + " " + std::to_string(slope12) + " " + std::to_string(slope23);
+      EXPECT_GT(slope12, 1.8) << what;
+      EXPECT_GT(slope23, 1.8) << what;
+      if (integrator == "verlet") {
+        EXPECT_LT(slope23, 2.2) << what;
+      }
+    }
+  }
+}
+
 // After fracture the observables come with their spread over seeds (other meshes).
 TEST(WorkPrecision, FractureObservablesComeWithTheSeedSpread) {
   Scene scene = tiny();

@@ -1,7 +1,8 @@
 #pragma once
 // Time integrators behind one interface, chosen by name from one table.
-//   velocity Verlet (velocity_verlet.hpp): second order, symplectic, stable for omega dt < 2.
-//   Gear 4th-order predictor-corrector with 5 values (gear_integrator.hpp), as the paper.
+//   velocity Verlet (velocity_verlet.cpp): second order (dashpots too), symplectic when undamped,
+//   stable for omega dt < 2 undamped.
+//   Gear 4th-order predictor-corrector with 5 values (gear_integrator.cpp), as the paper.
 // An integrator advances a ShellModel; its virtual calls happen once per step, never inside
 // the loops over nodes or springs.
 #include <array>
@@ -25,18 +26,15 @@ class Integrator {
   virtual bool step(ShellModel& model, double dt) = 0;
 };
 
+// Every scheme's evaluation sees positions and an estimate of the velocity at t + dt with an
+// error O(dt^2) (Verlet: v(t + dt/2) + a(t) dt/2; Gear: the predictor), so the run sums the
+// pressure work and dissipated energy from the powers by the trapezoidal rule (simulation.cpp).
 struct IntegratorEntry {
   std::string_view name;
   // Largest omega dt for which the scheme is stable on a harmonic oscillator.
   double stable_omega_dt;
   std::unique_ptr<Integrator> (*make)();
   std::string_view description;
-  // The velocity the step's evaluation sees: true for the half-step v(t + dt/2) (Verlet), whose
-  // power P dt is already the midpoint rule for the work over the step; false for an estimate
-  // of v(t + dt) (Gear's predictor), for which the run sums the power by the trapezoidal rule.
-  // (Pressure work and dissipated energy, simulation.cpp; a one-sided sum would be first order
-  // and overstate the work from rest by W / steps.)
-  bool half_step_velocity = false;
 };
 
 std::unique_ptr<Integrator> make_velocity_verlet();
@@ -44,7 +42,7 @@ std::unique_ptr<Integrator> make_gear_integrator();
 
 inline constexpr std::array integrator_table{
     // Central difference: |eigenvalues| = 1 for omega dt <= 2.
-    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order, symplectic)", true},
+    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)"},
     // Amplification matrix of the 5-value scheme with one corrector on x'' = -omega^2 x:
     // spectral radius > 1 + 1e-3 beyond omega dt = 1.056 (computed with Eigen; below it the
     // radius exceeds 1 by only ~ (omega dt)^6 / 30, a slow growth that damping removes).
