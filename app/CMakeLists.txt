@@ -6,6 +6,7 @@ add_executable(shellfrag
   convert_command.cpp
   fit_command.cpp
   info_command.cpp
+  numerics_command.cpp
   scan_command.cpp
   simulate_command.cpp
   render_scan_command.cpp

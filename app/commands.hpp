@@ -14,6 +14,7 @@ void add_simulate_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_render_scan_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_numerics_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -28,6 +29,7 @@ inline constexpr std::array commands{
     Command{"fit", add_fit_command},
     Command{"render-scan", add_render_scan_command},
     Command{"report", add_report_command},
+    Command{"numerics", add_numerics_command},
 };
 
 }  // namespace shellfrag::app

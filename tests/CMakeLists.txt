@@ -33,7 +33,8 @@ target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests
   SOURCES sim/sphere_points_test.cpp sim/shell_mesh_test.cpp sim/shell_model_test.cpp sim/simulation_test.cpp
-          sim/scene_test.cpp sim/stability_test.cpp
+          sim/scene_test.cpp sim/stability_test.cpp sim/run_monitor_test.cpp
+          sim/work_precision_test.cpp sim/extreme_scene_test.cpp
   LIBS shellfrag_sim)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test
@@ -48,7 +49,7 @@ target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
 target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
 # report/: gnuplot figures, HTML, report sections.
 shellfrag_test(report_tests
-  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp
+  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp
   LIBS shellfrag_report)
 # gnuplot_figure_test includes <regex>: the GCC 12 + ASan false positive of report/CMakeLists.txt.
 if(SHELLFRAG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -64,6 +65,7 @@ shellfrag_test(cli_tests
     cli/render_scan_cli_test.cpp
     cli/report_cli_test.cpp
     cli/report_browser_test.cpp
+    cli/numerics_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
