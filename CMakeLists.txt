@@ -44,6 +44,7 @@ add_subdirectory(core)
 add_subdirectory(compare)
 add_subdirectory(sim)
 add_subdirectory(imaging)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 if(SHELLFRAG_BUILD_TESTS)

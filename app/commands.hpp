@@ -12,6 +12,8 @@ void add_convert_command(CLI::App& app);
 void add_scan_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_criticality_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -24,6 +26,8 @@ inline constexpr std::array commands{
     Command{"scan", add_scan_command},
     Command{"simulate", add_simulate_command},
     Command{"fit", add_fit_command},
+    Command{"sweep", add_sweep_command},
+    Command{"criticality", add_criticality_command},
 };
 
 }  // namespace shellfrag::app

@@ -6,7 +6,11 @@ find_package(GSL REQUIRED)
 
 add_library(shellfrag_compare
   src/bounded_power_law.cpp
+  src/control_averages.cpp
+  src/critical_point.cpp
+  src/critical_point_bootstrap.cpp
   src/cutoff_power_law.cpp
+  src/data_collapse.cpp
   src/fragment_moments.cpp
   src/gsl_support.cpp
   src/h5.cpp

@@ -30,27 +30,6 @@ double sum_without_largest(std::span<const double> masses, double k) {
   return sum + c;
 }
 
-MeanWithError mean_with_error(const std::vector<double>& values) {
-  MeanWithError r;
-  double sum = 0.0;
-  for (const double v : values) {
-    if (std::isfinite(v)) sum += v, ++r.count;
-  }
-  if (r.count == 0) return {nan, nan, 0};
-  r.mean = sum / static_cast<double>(r.count);
-  if (r.count < 2) {
-    r.error = nan;
-    return r;
-  }
-  double ss = 0.0;
-  for (const double v : values) {
-    if (std::isfinite(v)) ss += (v - r.mean) * (v - r.mean);
-  }
-  const double c = static_cast<double>(r.count);
-  r.error = std::sqrt(ss / (c - 1.0) / c);
-  return r;
-}
-
 }  // namespace
 
 double event_moment(std::span<const double> masses, double k) {
@@ -78,6 +57,27 @@ EventMoments event_moments(std::span<const double> masses, double total_mass) {
   e.largest_fraction = e.largest / total_mass;
   e.second_fraction = e.second_largest / total_mass;
   return e;
+}
+
+MeanWithError mean_with_error(std::span<const double> values) {
+  MeanWithError r;
+  double sum = 0.0;
+  for (const double v : values) {
+    if (std::isfinite(v)) sum += v, ++r.count;
+  }
+  if (r.count == 0) return {nan, nan, 0};
+  r.mean = sum / static_cast<double>(r.count);
+  if (r.count < 2) {
+    r.error = nan;
+    return r;
+  }
+  double ss = 0.0;
+  for (const double v : values) {
+    if (std::isfinite(v)) ss += (v - r.mean) * (v - r.mean);
+  }
+  const double c = static_cast<double>(r.count);
+  r.error = std::sqrt(ss / (c - 1.0) / c);
+  return r;
 }
 
 MomentAverages average_moments(std::span<const EventMoments> events) {

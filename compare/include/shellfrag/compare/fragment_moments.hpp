@@ -34,6 +34,10 @@ struct MeanWithError {
   std::size_t count = 0;  // events with a finite value
 };
 
+// Mean and standard error of the finite values (NaN values, e.g. the average mass of an
+// unbroken body, are left out and not counted).
+MeanWithError mean_with_error(std::span<const double> values);
+
 struct MomentAverages {
   std::size_t events = 0;
   MeanWithError average_mass;

@@ -1,0 +1,106 @@
+// shellfrag sweep SWEEP.toml -o DIR [--jobs N] [--shard I/N] [--mpi] [--retry-failed]:
+// runs the grid of a load sweep (control values x seeds), one run file per task, skipping
+// the tasks already done; locally over N threads, one shard of a job array, or farmed out
+// over MPI ranks.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+#include "shellfrag/sweep/mpi_farm.hpp"
+#include "shellfrag/sweep/sweep_runner.hpp"
+#include "shellfrag/sweep/sweep_spec.hpp"
+#include "shellfrag/sweep/sweep_task.hpp"
+
+namespace shellfrag::app {
+namespace {
+
+struct SweepOptions {
+  std::string spec;
+  std::string output;
+  int jobs = 1;
+  std::string shard = "1/1";
+  bool mpi = false;
+  bool retry_failed = false;
+};
+
+void print_finished(const sweep::SweepTask& task, const sweep::TaskRecord& r, std::size_t finished,
+                    std::size_t to_run) {
+  std::string line = "[" + std::to_string(finished) + "/" + std::to_string(to_run) + "] " + task.name + ": ";
+  if (r.status == sweep::TaskStatus::done) {
+    line += std::to_string(r.fragments) + " fragments, Mmax/Mtot = " + significant(r.largest_fraction, 4) + ", wall " +
+            significant(r.wall_seconds, 3) + " s";
+  } else {
+    line += "FAILED: " + r.error;
+  }
+  if (r.runner > 0) line += " (rank " + std::to_string(r.runner) + ")";
+  std::cout << line << std::endl;
+}
+
+void run_sweep_command(const SweepOptions& options) {
+  if (options.jobs < 1 || options.jobs > 1024) {
+    throw UsageError("--jobs " + std::to_string(options.jobs) + ": must be in [1, 1024]");
+  }
+  if (options.mpi && options.jobs != 1) {
+    throw UsageError("--jobs with --mpi: each MPI rank runs one task at a time; start more ranks instead");
+  }
+  if (options.mpi && !sweep::mpi_available()) sweep::run_sweep_mpi({}, {}, {});  // throws the clear error
+  const sweep::SweepSpec spec = sweep::read_sweep_spec(options.spec);
+  const std::vector<sweep::SweepTask> tasks = sweep::plan_tasks(spec);
+  sweep::RunOptions run;
+  run.output_dir = options.output;
+  run.shard = sweep::parse_shard(options.shard);
+  run.jobs = options.jobs;
+  run.retry_failed = options.retry_failed;
+  run.command = command_line();
+  run.on_finished = print_finished;
+
+  sweep::SweepSummary summary;
+  if (options.mpi) {
+    const sweep::MpiSummary mpi = sweep::run_sweep_mpi(spec, tasks, run);
+    if (mpi.rank != 0) return;
+    summary = mpi.summary;
+    std::cout << "MPI: " << mpi.size << " ranks (rank 0 hands out tasks";
+    std::cout << (mpi.size > 1 ? ", " + std::to_string(mpi.size - 1) + " run them)\n" : " and runs them)\n");
+  } else {
+    summary = sweep::run_sweep(spec, tasks, run);
+  }
+  std::cout << "sweep " << options.spec << ": " << summary.tasks << " tasks ("
+            << sweep::control_values(spec.grid).size() << " " << sweep::parameter_name(spec.grid.parameter)
+            << " values x " << spec.seed_count << " seeds)";
+  if (run.shard.count > 1) std::cout << ", shard " << options.shard << ": " << summary.selected;
+  std::cout << "; ran " << summary.ran << " (" << summary.failed << " failed), skipped " << summary.skipped
+            << " already finished; wall " << significant(summary.wall_seconds, 3) << " s\n";
+  if (summary.stale_temporaries > 0) {
+    std::cout << "note: " << summary.stale_temporaries << " temporary file(s) .tmp-* in " << options.output
+              << " left by killed writers; delete them when no sweep is running there\n";
+  }
+  std::cout << "wrote " << (std::filesystem::path(options.output) / "sweep.json").string() << "\n";
+  std::size_t failed_total = 0;
+  for (const auto& r : summary.records) failed_total += r.status == sweep::TaskStatus::failed;
+  if (failed_total > 0) {
+    std::cout << "note: " << failed_total << " task(s) failed (see <name>.failed); --retry-failed runs them again\n";
+  }
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto options = std::make_shared<SweepOptions>();
+  CLI::App* sub =
+      app.add_subcommand("sweep", "Run a load sweep (P0 or E0 grid x seeds) into run files, resuming finished tasks");
+  sub->add_option("spec", options->spec, "Sweep file (TOML; see data/sweeps/)")->required();
+  sub->add_option("-o,--output", options->output, "Folder for the run files and the index sweep.json")->required();
+  sub->add_option("--jobs", options->jobs, "Tasks run at once on this machine (threads)")->capture_default_str();
+  sub->add_option("--shard", options->shard, "Run only share I of N (1-based, round robin), for job arrays")
+      ->capture_default_str();
+  sub->add_flag("--mpi", options->mpi, "Farm tasks out over MPI ranks (mpirun -np K shellfrag sweep --mpi ...)");
+  sub->add_flag("--retry-failed", options->retry_failed, "Run failed tasks again (default: they stay failed)");
+  sub->callback([options] { run_sweep_command(*options); });
+}
+
+}  // namespace shellfrag::app

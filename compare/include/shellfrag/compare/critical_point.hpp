@@ -1,0 +1,88 @@
+#pragma once
+// The critical point of the fragmentation transition and its exponents, by the method of
+// Wittel et al. (PRE 71, 016108, 2005, Sec. IV): vary the critical value c until
+// log <Mmax/Mtot> against log |x - c| is straightest, then read the exponents off the lines:
+//
+//   above c (fragmented):        <Mmax/Mtot> ~ (x - c)^-alpha,  M = <M2/M1> ~ (x - c)^-gamma
+//   below c (impact, damaged):   <Mmax/Mtot> ~ (c - x)^beta,    M ~ (c - x)^-gamma_below
+//
+// Straightness = the residual sum of squares of the least-squares line through the points of
+// the branch(es) in log10-log10 (unweighted, as the paper's fits), with a fixed set of points:
+// the bracket [lo, hi] is two neighbouring grid values (or given), c is scanned in (lo, hi), the
+// upper branch is every control value >= hi, the lower branch (impact only) every value <= lo,
+// both optionally limited to |x - m| <= window * m (m the bracket's midpoint, so the set
+// does not move with c). For impact the straightness is that of both lines (residuals summed). With a fixed point set
+// the smallest residual is the largest R^2. For a pure power law the residual is 0 at the true c.
+//
+// Automatic bracket: pressure, the largest drop of <Mmax/Mtot> between neighbouring grid values
+// (the jump); impact, the neighbours of the peak of <M2nd/Mtot> (the paper's marker of E_c).
+// The peaks of <M2nd/Mtot> and of <M2/M1> are reported as the paper's other estimates.
+//
+// Transition kind, from the data: with D the largest drop of <Mmax/Mtot> between neighbouring
+// control values and h that step relative to c, the transition is "abrupt" when D >= jump
+// (default 0.5: half of the body stops being one piece within one step) and h <= max_step
+// (default 0.1), "continuous" when D < jump, and "unresolved" when D >= jump over a step wider
+// than max_step (refine the grid there to tell).
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "shellfrag/compare/control_averages.hpp"
+
+namespace shellfrag {
+
+enum class LoadKind { pressure, impact };
+enum class TransitionKind { abrupt, continuous, unresolved };
+std::string_view transition_name(TransitionKind kind);  // "abrupt", "continuous", "unresolved"
+
+struct CriticalOptions {
+  LoadKind load = LoadKind::pressure;
+  double bracket_low = std::numeric_limits<double>::quiet_NaN();  // NaN: automatic
+  double bracket_high = std::numeric_limits<double>::quiet_NaN();
+  double window = std::numeric_limits<double>::infinity();  // max |x - m| / m of fit points, > 0
+  std::size_t scan_points = 400;                            // grid over (lo, hi) before refining
+  std::size_t min_points = 3;                               // per branch line
+  double jump = 0.5;                                        // classification, see above
+  double max_step = 0.1;
+};
+
+struct LineFit {  // log10 y = intercept + slope log10 |x - c|
+  double slope = std::numeric_limits<double>::quiet_NaN();
+  double slope_err = std::numeric_limits<double>::quiet_NaN();  // regression standard error
+  double intercept = std::numeric_limits<double>::quiet_NaN();
+  double r2 = std::numeric_limits<double>::quiet_NaN();
+  double ssr = std::numeric_limits<double>::quiet_NaN();  // residual sum of squares
+  std::size_t points = 0;
+  double x_low = 0.0, x_high = 0.0;  // control values of the points used
+};
+
+// The least-squares line through (log10 |x - c|, log10 y) of the points (x, y) with finite y > 0.
+LineFit fit_log_line(std::span<const double> x, std::span<const double> y, double c, bool above);
+
+struct CriticalPoint {
+  double critical = 0.0;  // c: P_c [Pa] or E_c [J]
+  double bracket_low = 0.0, bracket_high = 0.0;
+  bool at_bracket_edge = false;          // best c in the first or last scan cell: not bracketed
+  std::vector<double> scan_c, scan_ssr;  // the straightness scan
+  LineFit largest_above;                 // slope = -alpha
+  LineFit largest_below;                 // slope = beta (impact)
+  LineFit mass_above;                    // slope = -gamma
+  LineFit mass_below;                    // slope = -gamma_below (impact)
+  double alpha = 0.0, beta = 0.0, gamma = 0.0, gamma_below = 0.0;  // NaN where not fitted
+  double peak_second = 0.0;                                        // control value of the largest <M2nd/Mtot>
+  double peak_average_mass = 0.0;                                  // control value of the largest <M2/M1>
+  TransitionKind transition = TransitionKind::continuous;
+  double largest_drop = 0.0;      // D
+  double largest_drop_low = 0.0;  // the step [x_j, x_j+1] where it happens
+  double largest_drop_high = 0.0;
+  double largest_drop_sigma = 0.0;  // D over its standard error
+};
+
+// InputError when fewer than min_points control values lie above the bracket, the peak that
+// places an automatic impact bracket is at the end of the grid, or a given bracket is not two
+// increasing values.
+CriticalPoint find_critical_point(std::span<const ControlAverage> averages, const CriticalOptions& options);
+
+}  // namespace shellfrag

@@ -1,0 +1,74 @@
+#pragma once
+// The data collapse of the fragment-mass distributions above the critical point (Wittel et al.,
+// PRE 71, 016108, 2005, Figs. 9 and 14): F(m) M^delta plotted against m / M, with M = <M2/M1>
+// the average mass at each control value, falls on one curve for the right delta; the curve
+// goes as (m/M)^-tau below its cut-off.
+//
+// F(m) at one control value: the masses m / Mtot of all its events pooled, log-binned
+// (log_binning.hpp, `bins_per_decade`), as fragments per event per unit mass:
+// F = count / (events * width). Masses below `min_mass` (over Mtot; e.g. a few node masses, where
+// the discrete node masses dominate) are not binned. Note that delta depends on this
+// normalisation: F per fragment instead of per event shifts delta by the exponent of the
+// fragment count.
+//
+// delta: every pair of curves (j, k) is compared where their log10(m/M) ranges overlap: curve
+// k is interpolated linearly (log-log) at curve j's points, and
+//   sum over pairs and points of [log F_j - log F_k + delta (log M_j - log M_k)]^2
+// is minimised; it is quadratic in delta, so delta has a closed form (the pairwise-residual
+// collapse of Bhattacharjee and Seno, J. Phys. A 34, 6375, 2001, with one parameter). `quality`
+// is the root-mean-square residual at the optimum (decades).
+//
+// tau: the collapsed points (u = m/M, G = F M^delta) with u <= tau_max_u, fitted by least squares
+// to the paper's scaling form log10 G = a - tau log10 u - b u (power law times exp(-u / u0)).
+// Errors of both by the bootstrap over events (seeds) of each control value.
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace shellfrag {
+
+struct CollapseEvent {
+  std::vector<double> masses;  // m / Mtot, every fragment of the event
+  double average_mass = 0.0;   // (M2/M1) / Mtot of the event (NaN if unbroken: not counted)
+};
+
+struct CollapseOptions {
+  double bins_per_decade = 5.0;
+  double min_mass = 0.0;   // over Mtot; masses below are not binned (0: none)
+  double tau_max_u = 3.0;  // fit range of tau on the collapsed curve: u <= tau_max_u
+};
+
+struct CollapseCurve {
+  double control = 0.0;
+  double average_mass = 0.0;  // M = mean (M2/M1)/Mtot over the curve's events
+  std::size_t events = 0;
+  std::vector<double> u, density;  // bin centres over M, and F (per event per unit m/Mtot)
+};
+
+struct DataCollapse {
+  double delta = std::numeric_limits<double>::quiet_NaN();
+  double tau = std::numeric_limits<double>::quiet_NaN();
+  double cutoff_b = std::numeric_limits<double>::quiet_NaN();  // b of the scaling form
+  double quality = std::numeric_limits<double>::quiet_NaN();   // rms residual [decades]
+  std::size_t overlaps = 0;                                    // interpolated point pairs used
+  std::size_t tau_points = 0;
+  std::vector<CollapseCurve> curves;
+};
+
+// One curve per control value: `curves[k]` holds the events of control value `controls[k]`.
+// InputError for fewer than two curves or a curve without events.
+DataCollapse collapse_distributions(std::span<const double> controls,
+                                    std::span<const std::vector<CollapseEvent>> curves, const CollapseOptions& options);
+
+struct CollapseBootstrap {
+  double delta_sd = std::numeric_limits<double>::quiet_NaN();
+  double tau_sd = std::numeric_limits<double>::quiet_NaN();
+  std::size_t replicates = 0;  // with finite delta and tau
+};
+
+CollapseBootstrap bootstrap_collapse(std::span<const double> controls,
+                                     std::span<const std::vector<CollapseEvent>> curves, const CollapseOptions& options,
+                                     std::size_t replicates, std::uint64_t seed);
+
+}  // namespace shellfrag

@@ -1,0 +1,85 @@
+#pragma once
+// Runs the tasks of a sweep into one folder and keeps its index.
+//
+// A task is finished when its run file exists under its final name (run files are written to a
+// temporary name and renamed, so a killed run leaves no file there) and the file's
+// /parameters@scene and @seed match the task's resolved scene and seed. A finished task is
+// skipped, so a killed sweep resumes losing nothing but the tasks that were running. A file that
+// does not match (another scene under the same name) or cannot be read is run again.
+//
+// A task whose simulation throws is recorded as failed in "<name>.failed" (the error, then the
+// resolved scene) and not retried by later runs of the same sweep unless `retry_failed`.
+//
+// The index DIR/sweep.json (written atomically after every finished task) lists every task:
+// name, control value, seed, status ("done", "failed", "pending"), and for done tasks the
+// fragment count, Mmax/Mtot and wall time. It is a snapshot of what this process saw: shards
+// running at once in one folder each write their own view; rerunning the sweep (nothing left
+// to do) rewrites it from the files.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "shellfrag/sweep/sweep_spec.hpp"
+#include "shellfrag/sweep/sweep_task.hpp"
+
+namespace shellfrag::sweep {
+
+enum class TaskStatus { pending, done, failed };
+std::string_view status_name(TaskStatus status);
+
+struct TaskRecord {
+  TaskStatus status = TaskStatus::pending;
+  bool ran_now = false;  // run by this invocation
+  int runner = 0;        // MPI rank that ran it (0 for local runs)
+  std::string error;     // failed tasks
+  std::int64_t fragments = 0;
+  double largest_fraction = 0.0;  // Mmax / Mtot
+  double wall_seconds = 0.0;      // the simulation's own wall time
+};
+
+struct RunOptions {
+  std::filesystem::path output_dir;
+  Shard shard;
+  int jobs = 1;  // tasks at once (local std::thread workers)
+  bool retry_failed = false;
+  std::string command;  // stored in run files and the index
+  // Called (serialised) once per task this invocation finishes, for progress lines.
+  std::function<void(const SweepTask&, const TaskRecord&, std::size_t finished, std::size_t to_run)> on_finished;
+};
+
+struct SweepSummary {
+  std::size_t tasks = 0;     // in the spec
+  std::size_t selected = 0;  // in this shard
+  std::size_t skipped = 0;   // already done (or failed, without retry) before this run
+  std::size_t ran = 0;
+  std::size_t failed = 0;             // of those that ran now
+  std::size_t stale_temporaries = 0;  // ".tmp-*" files left by killed writers
+  double wall_seconds = 0.0;
+  std::vector<TaskRecord> records;  // one per task of the spec
+};
+
+// The state of one task on disk (done / failed / pending) with what its run file says.
+TaskRecord inspect_task(const std::filesystem::path& dir, const SweepTask& task);
+
+// Runs one task and writes its run file (or its .failed record). Never throws for a failed
+// simulation: the record says so.
+TaskRecord run_task(const std::filesystem::path& dir, const SweepTask& task, const std::string& command);
+
+// Writes DIR/sweep.json atomically.
+void write_index(const std::filesystem::path& dir, const SweepSpec& spec, const std::vector<SweepTask>& tasks,
+                 const std::vector<TaskRecord>& records, const std::string& command);
+
+// Local run over `jobs` threads.
+SweepSummary run_sweep(const SweepSpec& spec, const std::vector<SweepTask>& tasks, const RunOptions& options);
+
+// What the runner does before any task starts: creates the folder, inspects every task,
+// counts stale temporaries. Shared by the local and MPI runners.
+struct SweepStart {
+  SweepSummary summary;
+  std::vector<std::size_t> to_run;  // task indices, in order
+};
+SweepStart prepare_sweep(const std::vector<SweepTask>& tasks, const RunOptions& options);
+
+}  // namespace shellfrag::sweep

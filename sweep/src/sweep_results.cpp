@@ -1,0 +1,63 @@
+#include "shellfrag/sweep/sweep_results.hpp"
+
+#include <algorithm>
+
+#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/core/config.hpp"
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag::sweep {
+
+SweepResults read_sweep_results(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": not a folder");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const auto name = entry.path().filename().string();
+    if (entry.is_regular_file() && entry.path().extension() == ".h5" && name.rfind(".tmp-", 0) != 0) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  SweepResults out;
+  std::string first;
+  for (const auto& path : files) {
+    const h5::File file = h5::File::open_read(path);
+    if (!file.has("parameters") || !file.has("fragments")) {
+      ++out.skipped_files;
+      continue;
+    }
+    const auto scene_text = file.open_group("parameters").string_attribute("scene");
+    if (!scene_text) throw InputError(path.string() + ": /parameters has no 'scene' attribute");
+    Config config = Config::from_string(*scene_text, path.string() + ":/parameters@scene");
+    const sim::Scene scene = sim::read_scene(config);
+    SweepEvent e;
+    e.file = path;
+    e.seed = scene.seed;
+    const MassSample sample = read_mass_sample(file.open_group("fragments"));
+    e.masses = sample.masses;
+    e.total_mass = sample.total_mass;
+    e.resolution_limit = sample.resolution_limit;
+    if (scene.loading == sim::Loading::pressure) {
+      e.control = scene.pressure;
+    } else {
+      e.control = scene.energy > 0 ? scene.energy : 0.5 * e.total_mass * scene.velocity * scene.velocity;
+    }
+    if (out.events.empty()) {
+      out.loading = scene.loading;
+      out.nodes = scene.nodes;
+      first = path.string();
+    } else if (scene.loading != out.loading || scene.nodes != out.nodes) {
+      throw InputError(path.string() + ": load kind or mesh.nodes differ from " + first +
+                       " (one sweep per criticality analysis)");
+    }
+    out.events.push_back(std::move(e));
+  }
+  if (out.events.empty()) throw InputError(dir.string() + ": no run files (*.h5 with /parameters and /fragments)");
+  std::sort(out.events.begin(), out.events.end(), [](const SweepEvent& a, const SweepEvent& b) {
+    return a.control != b.control ? a.control < b.control : a.seed < b.seed;
+  });
+  return out;
+}
+
+}  // namespace shellfrag::sweep

@@ -1,0 +1,247 @@
+#include "shellfrag/sweep/sweep_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/core/version.hpp"
+#include "shellfrag/sim/run_file.hpp"
+#include "shellfrag/sim/simulation.hpp"
+
+namespace shellfrag::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+// HDF5 calls of this process go through one lock: correct also with an HDF5 built without
+// its thread-safety option (Debian's serial build has it; others may not).
+std::mutex& hdf5_lock() {
+  static std::mutex m;
+  return m;
+}
+
+constexpr std::string_view kFailedHeader = "# shellfrag sweep: this task failed; the error, then its resolved scene\n";
+
+fs::path failed_path(const fs::path& dir, const SweepTask& task) { return dir / (task.name + ".failed"); }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text_atomically(const fs::path& path, const std::string& text) {
+  AtomicFile out(path);
+  {
+    std::ofstream f(out.temp_path(), std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw InputError(path.string() + ": cannot write" + errno_reason());
+  }
+  out.commit();
+}
+
+void fill_from_run_file(TaskRecord& record, const h5::File& file) {
+  const MassSample sample = read_mass_sample(file.open_group("fragments"));
+  record.fragments = static_cast<std::int64_t>(sample.masses.size());
+  record.largest_fraction = *std::max_element(sample.masses.begin(), sample.masses.end()) / sample.total_mass;
+  record.wall_seconds = file.open_group("run").number_attribute("wall_time_s").value_or(0.0);
+}
+
+}  // namespace
+
+std::string_view status_name(TaskStatus status) {
+  switch (status) {
+    case TaskStatus::done:
+      return "done";
+    case TaskStatus::failed:
+      return "failed";
+    case TaskStatus::pending:
+      break;
+  }
+  return "pending";
+}
+
+TaskRecord inspect_task(const fs::path& dir, const SweepTask& task) {
+  TaskRecord record;
+  const fs::path run = dir / task.name;
+  if (fs::exists(run)) {
+    try {
+      const std::lock_guard lock(hdf5_lock());
+      const h5::File file = h5::File::open_read(run);
+      const h5::Group parameters = file.open_group("parameters");
+      const auto scene = parameters.string_attribute("scene");
+      const auto seed = parameters.int64_attribute_values("seed");
+      if (scene && *scene == task.resolved_scene && seed && seed->size() == 1 &&
+          static_cast<std::uint64_t>(seed->front()) == task.seed) {
+        fill_from_run_file(record, file);
+        record.status = TaskStatus::done;
+        return record;
+      }
+    } catch (const Error&) {
+      // unreadable or foreign: run again (the rename of the new file replaces it)
+    }
+  }
+  const fs::path failed = failed_path(dir, task);
+  if (fs::exists(failed)) {
+    const std::string text = read_text(failed);
+    // Layout: header line, "error: ..." line, then the scene.
+    const auto first = text.find('\n');
+    const auto second = first == std::string::npos ? first : text.find('\n', first + 1);
+    if (second != std::string::npos && text.substr(second + 1) == task.resolved_scene) {
+      record.status = TaskStatus::failed;
+      record.error = text.substr(first + 1, second - first - 1);
+      if (record.error.rfind("error: ", 0) == 0) record.error = record.error.substr(7);
+    }
+  }
+  return record;
+}
+
+TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::string& command) {
+  TaskRecord record;
+  record.ran_now = true;
+  try {
+    const sim::SimulationResult result = sim::simulate(task.scene);
+    const sim::RunInfo info{task.resolved_scene, fs::path(task.name).replace_extension(".toml").string(), command,
+                            task.seed, static_cast<int>(task.scene.threads)};
+    {
+      const std::lock_guard lock(hdf5_lock());
+      sim::write_run_file(dir / task.name, result, info);
+    }
+    record.status = TaskStatus::done;
+    record.fragments = static_cast<std::int64_t>(result.fragments.mass.size());
+    record.largest_fraction = result.fragments.mass.front() / result.total_mass;
+    record.wall_seconds = result.wall_seconds;
+    std::error_code ignored;
+    fs::remove(failed_path(dir, task), ignored);  // a retried task that now succeeded
+  } catch (const std::exception& e) {
+    record.status = TaskStatus::failed;
+    record.error = e.what();
+    std::string line = record.error;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    write_text_atomically(failed_path(dir, task),
+                          std::string(kFailedHeader) + "error: " + line + "\n" + task.resolved_scene);
+  }
+  return record;
+}
+
+void write_index(const fs::path& dir, const SweepSpec& spec, const std::vector<SweepTask>& tasks,
+                 const std::vector<TaskRecord>& records, const std::string& command) {
+  std::ostringstream text;
+  JsonWriter json(text);
+  std::size_t done = 0, failed = 0;
+  for (const auto& r : records) {
+    done += r.status == TaskStatus::done;
+    failed += r.status == TaskStatus::failed;
+  }
+  json.begin_object();
+  json.key("written_by").value(written_by());
+  json.key("command").value(command);
+  json.key("spec_file").value(spec.spec_file.string());
+  json.key("spec").value(spec.resolved);
+  json.key("base_scene").value(spec.base_scene.string());
+  json.key("parameter").value(parameter_name(spec.grid.parameter));
+  json.key("scene_key").value(parameter_scene_key(spec.grid.parameter));
+  json.key("unit").value(spec.grid.parameter == ControlParameter::pressure ? "Pa" : "J");
+  json.key("tasks_total").value(tasks.size());
+  json.key("done").value(done);
+  json.key("failed").value(failed);
+  json.key("pending").value(tasks.size() - done - failed);
+  json.key("tasks").begin_array();
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const auto& t = tasks[i];
+    const auto& r = records[i];
+    json.begin_object();
+    json.key("name").value(t.name);
+    json.key("control").value(t.control);
+    json.key("seed").value(static_cast<std::int64_t>(t.seed));
+    json.key("status").value(status_name(r.status));
+    if (r.status == TaskStatus::done) {
+      json.key("fragments").value(r.fragments);
+      json.key("largest_fraction").value(r.largest_fraction);
+      json.key("wall_time_s").value(r.wall_seconds);
+    }
+    if (r.status == TaskStatus::failed) json.key("error").value(r.error);
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object();
+  text << '\n';
+  write_text_atomically(dir / "sweep.json", text.str());
+}
+
+SweepStart prepare_sweep(const std::vector<SweepTask>& tasks, const RunOptions& options) {
+  std::error_code error;
+  fs::create_directories(options.output_dir, error);
+  if (error || !fs::is_directory(options.output_dir)) {
+    throw InputError(options.output_dir.string() + ": cannot create the output folder: " + error.message());
+  }
+  SweepStart start;
+  auto& s = start.summary;
+  s.tasks = tasks.size();
+  s.records.resize(tasks.size());
+  for (const auto& t : tasks) {
+    s.records[t.index] = inspect_task(options.output_dir, t);
+    if (!in_shard(t, options.shard)) continue;
+    ++s.selected;
+    const TaskStatus st = s.records[t.index].status;
+    if (st == TaskStatus::done || (st == TaskStatus::failed && !options.retry_failed)) {
+      ++s.skipped;
+    } else {
+      start.to_run.push_back(t.index);
+    }
+  }
+  for (const auto& entry : fs::directory_iterator(options.output_dir)) {
+    if (entry.path().filename().string().rfind(".tmp-", 0) == 0) ++s.stale_temporaries;
+  }
+  return start;
+}
+
+SweepSummary run_sweep(const SweepSpec& spec, const std::vector<SweepTask>& tasks, const RunOptions& options) {
+  if (options.jobs < 1) throw UsageError("--jobs " + std::to_string(options.jobs) + ": must be >= 1");
+  const auto wall_start = std::chrono::steady_clock::now();
+  SweepStart start = prepare_sweep(tasks, options);
+  SweepSummary& summary = start.summary;
+  write_index(options.output_dir, spec, tasks, summary.records, options.command);
+
+  std::atomic<std::size_t> next{0};
+  std::mutex results;
+  std::exception_ptr index_error;
+  const auto worker = [&] {
+    for (std::size_t k = next++; k < start.to_run.size(); k = next++) {
+      try {
+        const SweepTask& task = tasks[start.to_run[k]];
+        TaskRecord record = run_task(options.output_dir, task, options.command);
+        const std::lock_guard lock(results);
+        summary.records[task.index] = record;
+        ++summary.ran;
+        summary.failed += record.status == TaskStatus::failed;
+        write_index(options.output_dir, spec, tasks, summary.records, options.command);
+        if (options.on_finished) options.on_finished(task, record, summary.ran, start.to_run.size());
+      } catch (...) {  // an output error (disk full): stop handing out tasks, report it
+        const std::lock_guard lock(results);
+        if (!index_error) index_error = std::current_exception();
+        next = start.to_run.size();
+      }
+    }
+  };
+  const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(start.to_run.size(), 1)));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (index_error) std::rethrow_exception(index_error);
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return summary;
+}
+
+}  // namespace shellfrag::sweep
