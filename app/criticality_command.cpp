@@ -124,7 +124,6 @@ void run_criticality(const CriticalityOptions& o) {
 
   const sweep::SweepResults results = sweep::read_sweep_results(o.dir);
   const bool pressure = results.loading == sim::Loading::pressure;
-  copt.load = pressure ? LoadKind::pressure : LoadKind::impact;
   const char* unit = pressure ? "Pa" : "J";
   const char* symbol = pressure ? "P0" : "E0";
 
@@ -205,8 +204,9 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("error").value(boot.critical.sd);
   j.key("low").value(boot.critical.low);
   j.key("high").value(boot.critical.high);
-  j.key("method").value(pressure ? "straightest log <Mmax/Mtot> vs log(P0 - Pc) above Pc"
-                                 : "straightest log <Mmax/Mtot> vs log|E0 - Ec| on both sides of Ec");
+  j.key("method").value(fit.both_branches ? "straightest log <Mmax/Mtot> vs log|X0 - Xc| on both sides of Xc"
+                                          : "straightest log <Mmax/Mtot> vs log(X0 - Xc) above Xc");
+  j.key("both_branches").value(fit.both_branches);
   j.key("bracket_low").value(fit.bracket_low);
   j.key("bracket_high").value(fit.bracket_high);
   j.key("at_bracket_edge").value(fit.at_bracket_edge);
@@ -333,9 +333,9 @@ void run_criticality(const CriticalityOptions& o) {
               << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";
   };
   row("alpha", fit.alpha, boot.alpha, fit.largest_above);
-  if (!pressure) row("beta", fit.beta, boot.beta, fit.largest_below);
+  if (fit.both_branches) row("beta", fit.beta, boot.beta, fit.largest_below);
   row("gamma", fit.gamma, boot.gamma, fit.mass_above);
-  if (!pressure) {
+  if (fit.both_branches) {
     std::cout << "  gamma below = " << with_error(fit.gamma_below, boot.gamma_below.sd) << " (" << fit.mass_below.points
               << " points)\n";
   }

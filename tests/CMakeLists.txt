@@ -25,7 +25,7 @@ shellfrag_test(compare_tests
 shellfrag_test(compare_stats_tests
   SOURCES compare/log_binning_test.cpp compare/power_law_fit_test.cpp compare/power_law_bootstrap_test.cpp
           compare/bounded_cutoff_test.cpp compare/vuong_test.cpp compare/fragment_moments_test.cpp
-          compare/two_sample_test.cpp
+          compare/two_sample_test.cpp compare/criticality_test.cpp compare/data_collapse_test.cpp
   LIBS shellfrag_compare)
 target_compile_definitions(compare_stats_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
@@ -52,7 +52,15 @@ shellfrag_test(cli_tests
     cli/fit_cli_test.cpp
     cli/scan_cli_test.cpp
     cli/simulate_cli_test.cpp
+    cli/sweep_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
-                           SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                           SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
 add_dependencies(cli_tests shellfrag)
+# Load sweeps (sweep/): spec, task list, runner (serial, threads, shards, resume, failures).
+shellfrag_test(sweep_tests
+  SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp
+  LIBS shellfrag_sweep)
+target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)

@@ -20,7 +20,7 @@ Branch branch(std::span<const ControlAverage> a, bool upper, double lo, double h
   const double mid = 0.5 * (lo + hi);
   Branch b;
   for (const auto& p : a) {
-    const bool side = upper ? p.control >= hi : p.control <= lo;
+    const bool side = upper ? p.control >= hi : p.control <= lo && p.largest_fraction.mean < 1.0;
     if (!side || std::abs(p.control - mid) > window * std::abs(mid)) continue;
     b.x.push_back(p.control);
     b.largest.push_back(p.largest_fraction.mean);
@@ -120,6 +120,14 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
   r.peak_second = a[peak2].control;
   r.peak_average_mass = a[peak_m].control;
 
+  const double step = (r.largest_drop_high - r.largest_drop_low) / (0.5 * (r.largest_drop_high + r.largest_drop_low));
+  if (r.largest_drop < options.jump) {
+    r.transition = TransitionKind::continuous;
+  } else {
+    r.transition = std::abs(step) <= options.max_step ? TransitionKind::abrupt : TransitionKind::unresolved;
+  }
+  const bool continuous = r.transition == TransitionKind::continuous;
+
   const bool given = std::isfinite(options.bracket_low) || std::isfinite(options.bracket_high);
   if (given) {
     if (!(options.bracket_low < options.bracket_high)) {
@@ -128,7 +136,7 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
     }
     r.bracket_low = options.bracket_low;
     r.bracket_high = options.bracket_high;
-  } else if (options.load == LoadKind::pressure) {
+  } else if (!continuous) {
     r.bracket_low = a[jump].control;
     r.bracket_high = a[jump + 1].control;
   } else {
@@ -146,7 +154,10 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
                      shortest_decimal(r.bracket_high) + " (the bracket's upper end); at least " +
                      std::to_string(options.min_points) + " needed for the line above the critical point");
   }
-  const bool use_lower = options.load == LoadKind::impact && finite_positive(lower.largest) >= options.min_points;
+  const bool want_lower = options.branches == CriticalOptions::Branches::both ||
+                          (options.branches == CriticalOptions::Branches::automatic && continuous);
+  const bool use_lower = want_lower && finite_positive(lower.largest) >= options.min_points;
+  r.both_branches = use_lower;
 
   // Scan, then golden-section refinement inside the best cell's neighbours.
   const double lo = r.bracket_low, hi = r.bracket_high;
@@ -185,21 +196,13 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
   r.alpha = -r.largest_above.slope;
   r.gamma = r.mass_above.points >= options.min_points ? -r.mass_above.slope : nan;
   r.beta = r.gamma_below = nan;
-  if (options.load == LoadKind::impact) {
+  if (want_lower) {
     r.largest_below = fit_log_line(lower.x, lower.largest, c, false);
     r.mass_below = fit_log_line(lower.x, lower.mass, c, false);
     if (r.largest_below.points >= options.min_points) r.beta = r.largest_below.slope;
     if (r.mass_below.points >= options.min_points) r.gamma_below = -r.mass_below.slope;
   }
 
-  const double scale =
-      std::abs(c) > 0 ? std::abs(c) : std::max(std::abs(a.front().control), std::abs(a.back().control));
-  const double step = (r.largest_drop_high - r.largest_drop_low) / scale;
-  if (r.largest_drop < options.jump) {
-    r.transition = TransitionKind::continuous;
-  } else {
-    r.transition = step <= options.max_step ? TransitionKind::abrupt : TransitionKind::unresolved;
-  }
   return r;
 }
 

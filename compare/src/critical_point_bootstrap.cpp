@@ -39,6 +39,9 @@ CriticalBootstrap bootstrap_critical_point(std::span<const EventObservables> eve
   CriticalOptions fixed = options;
   fixed.bracket_low = fit.bracket_low;
   fixed.bracket_high = fit.bracket_high;
+  if (options.branches == CriticalOptions::Branches::automatic) {
+    fixed.branches = fit.both_branches ? CriticalOptions::Branches::both : CriticalOptions::Branches::upper;
+  }
   std::vector<double> c, alpha, beta, gamma, gamma_below;
   CriticalBootstrap out;
   out.replicates = replicates;

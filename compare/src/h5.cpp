@@ -15,8 +15,9 @@ namespace {
 static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is carried as std::int64_t");
 
 // HDF5 prints its error stack to stderr on every failed call; our messages replace it.
+// Thread-safe HDF5 keeps this setting per thread, so every thread that calls HDF5 sets it once.
 void silence_hdf5_errors() {
-  static const bool done = [] {
+  thread_local const bool done = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();

@@ -1,5 +1,6 @@
 #include "shellfrag/sweep/sweep_task.hpp"
 
+#include <array>
 #include <charconv>
 
 #include "shellfrag/core/config.hpp"
@@ -30,15 +31,18 @@ std::vector<SweepTask> plan_tasks(const SweepSpec& spec) {
         throw InputError(spec.spec_file.string() + ": an energy sweep needs a base scene with load.energy, but " +
                          spec.base_scene.string() + " sets load.velocity");
       }
-      config.set(key + "=" + shortest_decimal(control));
-      config.set("seed=" + std::to_string(t.seed));
-      t.scene = sim::read_scene(config);
-      const bool pressure = t.scene.loading == sim::Loading::pressure;
+      // The load kind first: a control key the base scene's kind does not read would otherwise
+      // be reported as an unknown key.
+      const std::array<std::string, 2> kinds{"pressure", "impact"};
+      const bool pressure = config.choice("load.kind", "pressure", kinds) == "pressure";
       if (pressure != (spec.grid.parameter == ControlParameter::pressure)) {
         throw InputError(spec.spec_file.string() + ": control.parameter = '" +
                          std::string(parameter_name(spec.grid.parameter)) + "' but the base scene " +
                          spec.base_scene.string() + " has load.kind = '" + (pressure ? "pressure" : "impact") + "'");
       }
+      config.set(key + "=" + shortest_decimal(control));
+      config.set("seed=" + std::to_string(t.seed));
+      t.scene = sim::read_scene(config);
       t.scene.threads = spec.threads;
       t.resolved_scene = config.resolved();
       tasks.push_back(std::move(t));

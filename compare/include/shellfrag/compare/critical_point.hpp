@@ -8,21 +8,23 @@
 //
 // Straightness = the residual sum of squares of the least-squares line through the points of
 // the branch(es) in log10-log10 (unweighted, as the paper's fits), with a fixed set of points:
-// the bracket [lo, hi] is two neighbouring grid values (or given), c is scanned in (lo, hi), the
-// upper branch is every control value >= hi, the lower branch (impact only) every value <= lo,
-// both optionally limited to |x - m| <= window * m (m the bracket's midpoint, so the set
-// does not move with c). For impact the straightness is that of both lines (residuals summed). With a fixed point set
-// the smallest residual is the largest R^2. For a pure power law the residual is 0 at the true c.
-//
-// Automatic bracket: pressure, the largest drop of <Mmax/Mtot> between neighbouring grid values
-// (the jump); impact, the neighbours of the peak of <M2nd/Mtot> (the paper's marker of E_c).
-// The peaks of <M2nd/Mtot> and of <M2/M1> are reported as the paper's other estimates.
+// the bracket [lo, hi] is two grid values (or given), c is scanned in (lo, hi), the upper
+// branch is every control value >= hi, the lower branch every value <= lo whose <Mmax/Mtot> is
+// below 1 (a body that never broke is outside the critical region), both optionally limited to
+// |x - m| <= window * m (m the bracket's midpoint, so the set does not move with c). With both
+// branches the residuals are summed. With a fixed point set the smallest residual is the
+// largest R^2; for a pure power law the residual is 0 at the true c.
 //
 // Transition kind, from the data: with D the largest drop of <Mmax/Mtot> between neighbouring
-// control values and h that step relative to c, the transition is "abrupt" when D >= jump
-// (default 0.5: half of the body stops being one piece within one step) and h <= max_step
-// (default 0.1), "continuous" when D < jump, and "unresolved" when D >= jump over a step wider
-// than max_step (refine the grid there to tell).
+// control values and h that step relative to the midpoint of the step, the transition is
+// "abrupt" when D >= jump (default 0.5: half of the body stops being one piece within one
+// step) and h <= max_step (default 0.1), "continuous" when D < jump, and "unresolved" when
+// D >= jump over a step wider than max_step (refine the grid there to tell).
+//
+// Automatic bracket and branches, from the kind: abrupt or unresolved, the step of the jump and
+// the upper branch only (the paper's explosion: below P_c the shell does not fragment);
+// continuous, the neighbours of the peak of <M2nd/Mtot> (the paper's marker of E_c) and both
+// branches. The peaks of <M2nd/Mtot> and of <M2/M1> are reported as the paper's other estimates.
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -33,12 +35,12 @@
 
 namespace shellfrag {
 
-enum class LoadKind { pressure, impact };
 enum class TransitionKind { abrupt, continuous, unresolved };
 std::string_view transition_name(TransitionKind kind);  // "abrupt", "continuous", "unresolved"
 
 struct CriticalOptions {
-  LoadKind load = LoadKind::pressure;
+  enum class Branches { automatic, upper, both };
+  Branches branches = Branches::automatic;                        // automatic: from the transition kind (above)
   double bracket_low = std::numeric_limits<double>::quiet_NaN();  // NaN: automatic
   double bracket_high = std::numeric_limits<double>::quiet_NaN();
   double window = std::numeric_limits<double>::infinity();  // max |x - m| / m of fit points, > 0
@@ -65,11 +67,12 @@ struct CriticalPoint {
   double critical = 0.0;  // c: P_c [Pa] or E_c [J]
   double bracket_low = 0.0, bracket_high = 0.0;
   bool at_bracket_edge = false;          // best c in the first or last scan cell: not bracketed
+  bool both_branches = false;            // the lower line took part in the straightness
   std::vector<double> scan_c, scan_ssr;  // the straightness scan
   LineFit largest_above;                 // slope = -alpha
-  LineFit largest_below;                 // slope = beta (impact)
+  LineFit largest_below;                 // slope = beta (continuous transitions)
   LineFit mass_above;                    // slope = -gamma
-  LineFit mass_below;                    // slope = -gamma_below (impact)
+  LineFit mass_below;                    // slope = -gamma_below
   double alpha = 0.0, beta = 0.0, gamma = 0.0, gamma_below = 0.0;  // NaN where not fitted
   double peak_second = 0.0;                                        // control value of the largest <M2nd/Mtot>
   double peak_average_mass = 0.0;                                  // control value of the largest <M2/M1>

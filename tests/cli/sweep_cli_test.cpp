@@ -1,0 +1,185 @@
+// End-to-end runs of `shellfrag sweep` (threads, shards, MPI, a killed sweep resumed) and
+// `shellfrag criticality` on tiny meshes.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "support/json_parse.hpp"
+#include "support/run_shellfrag.hpp"
+#include "support/temp_dir.hpp"
+#include "sweep/sweep_support.hpp"
+
+namespace shellfrag {
+namespace {
+
+using testing::contains;
+using testing::JsonParser;
+using testing::q;
+using testing::Result;
+using testing::run_contents;
+using testing::shellfrag;
+using testing::TempDir;
+using testing::write_file;
+
+// The names of the tasks reported as finished ("[k/n] NAME: ..."), each once.
+std::multiset<std::string> finished_names(const std::string& out) {
+  std::multiset<std::string> names;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] != '[') continue;
+    const auto start = line.find("] ") + 2;
+    names.insert(line.substr(start, line.find(':', start) - start));
+  }
+  return names;
+}
+
+TEST(SweepCli, ThreadedSweepThenRerunSkipsEverything) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  const Result r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto names = finished_names(r.out);
+  EXPECT_EQ(names.size(), 8u);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 8u) << r.out;
+  EXPECT_TRUE(contains(r.out, "8 tasks (4 energy values x 2 seeds); ran 8 (0 failed), skipped 0")) << r.out;
+  const auto index = JsonParser::parse(testing::read_file(dir / "out" / "sweep.json"));
+  EXPECT_EQ(index["tasks"].array().size(), 8u);
+  EXPECT_EQ(index["done"].number(), 8.0);
+  EXPECT_EQ(index["tasks"].array()[0]["name"].string(), "energy-200_seed-1.h5");
+  EXPECT_EQ(index["parameter"].string(), "energy");
+  const Result again = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(contains(again.out, "ran 0 (0 failed), skipped 8")) << again.out;
+  EXPECT_TRUE(finished_names(again.out).empty());
+}
+
+TEST(SweepCli, BadInputIsRefusedWithTheKeyOrValue) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml() + "[run]\nthreds = 2\n");
+  Result r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "did you mean 'run.threads'")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --shard 3/2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "--shard 3/2")) << r.err;
+  r = shellfrag("sweep " + q(dir / "missing.toml") + " -o " + q(dir / "out"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "missing.toml")) << r.err;
+}
+
+TEST(SweepCli, ShardsOfAJobArrayTogetherGiveTheWholeSweep) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "serial")).exit_code, 0);
+  for (const char* shard : {"1/3", "2/3", "3/3"}) {
+    const Result r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "sharded") + " --shard " + shard);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, std::string("shard ") + shard)) << r.out;
+  }
+  EXPECT_EQ(run_contents(dir / "sharded"), run_contents(dir / "serial"));
+}
+
+TEST(SweepCli, AKilledSweepResumesToTheSameResult) {
+  TempDir dir;
+  // Runs of ~0.1 s (N = 600 to t = 0.02 s), so that the kill lands while tasks remain.
+  const std::string toml = "[scene]\nfile = '" + std::string(SHELLFRAG_SOURCE_DIR) +
+                           "/data/scenes/impact-small.toml'\n"
+                           "set = 'mesh.nodes=600; time.max_time=0.02; time.quiet_time=0.02'\n"
+                           "[control]\nparameter = 'energy'\nmin = 300.0\nmax = 3000.0\npoints = 5\n"
+                           "[seeds]\ncount = 2\n";
+  write_file(dir / "s.toml", toml);
+  const std::string exe = SHELLFRAG_EXE;
+  const std::string script = "'" + exe + "' sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") +
+                             " >/dev/null 2>&1 & pid=$!; "
+                             "while ! ls " +
+                             q(dir / "out") +
+                             "/*.h5 >/dev/null 2>&1; do sleep 0.005; done; "
+                             "kill -9 $pid; wait $pid 2>/dev/null; exit 0";
+  ASSERT_EQ(std::system(("bash -c " + q(script)).c_str()), 0);
+  const std::size_t before = run_contents(dir / "out").size();
+  EXPECT_GE(before, 1u);
+  const Result resumed = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(finished_names(resumed.out).size(), 10u - before) << resumed.out;
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "ref") + " --jobs 2").exit_code, 0);
+  EXPECT_EQ(run_contents(dir / "out"), run_contents(dir / "ref"));
+}
+
+#ifdef SHELLFRAG_TEST_WITH_MPI
+TEST(SweepCli, MpiFarmingRunsEveryTaskOnceWithTheSameFiles) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "serial")).exit_code, 0);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  const std::string command = "mpirun -np 2 --oversubscribe '" + std::string(SHELLFRAG_EXE) + "' sweep " +
+                              q(dir / "s.toml") + " -o " + q(dir / "mpi") + " --mpi 2>" + q(dir / "mpi.err");
+  std::string out;
+  {
+    FILE* pipe = ::popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+    ASSERT_EQ(::pclose(pipe), 0) << out << testing::read_file(dir / "mpi.err");
+  }
+  const auto names = finished_names(out);
+  EXPECT_EQ(names.size(), 8u) << out;
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 8u);
+  EXPECT_TRUE(contains(out, "(rank 1)")) << out;
+  EXPECT_TRUE(contains(out, "MPI: 2 ranks")) << out;
+  EXPECT_EQ(run_contents(dir / "mpi"), run_contents(dir / "serial"));
+}
+#else
+TEST(SweepCli, MpiOptionWithoutMpiBuildIsAClearError) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  const Result r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --mpi");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.err, "built without MPI")) << r.err;
+}
+#endif
+
+TEST(CriticalityCli, AnalysesATinySweepIntoJsonAndCsv) {
+  TempDir dir;
+  write_file(dir / "s.toml", "[scene]\nfile = '" + std::string(SHELLFRAG_SOURCE_DIR) +
+                                 "/data/scenes/impact-small.toml'\n"
+                                 "set = 'mesh.nodes=200; time.max_time=0.005; time.quiet_time=0.002'\n"
+                                 "[control]\nparameter = 'energy'\nmin = 100.0\nmax = 3000.0\npoints = 6\n"
+                                 "[seeds]\ncount = 2\n");
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --jobs 2").exit_code, 0);
+  const Result r = shellfrag("criticality " + q(dir / "out") + " --bootstrap 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "impact sweep, N = 200, 12 run files, 6 control values")) << r.out;
+  EXPECT_TRUE(contains(r.out, "critical point: Ec = ")) << r.out;
+  const auto j = JsonParser::parse(testing::read_file(dir / "out" / "criticality.json"));
+  EXPECT_EQ(j["load"].string(), "impact");
+  EXPECT_EQ(j["controls"].array().size(), 6u);
+  EXPECT_EQ(j["controls"].array()[0]["events"].number(), 2.0);
+  const double ec = j["critical"]["value"].number();
+  EXPECT_GT(ec, j["critical"]["bracket_low"].number());
+  EXPECT_LT(ec, j["critical"]["bracket_high"].number());
+  EXPECT_GT(j["exponents"]["alpha"]["value"].number(), 0.0);
+  EXPECT_EQ(j["exponents"]["alpha"]["paper"].number(), 0.66);
+  EXPECT_TRUE(j["transition"].has("kind"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "criticality-controls.csv"));
+  // Every number of the table comes from the run files: the first control value is intact.
+  EXPECT_EQ(j["controls"].array()[0]["largest_fraction"]["mean"].number(), 1.0);
+}
+
+TEST(CriticalityCli, AFolderWithoutRunFilesIsAnError) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "empty");
+  const Result r = shellfrag("criticality " + q(dir / "empty"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "no run files")) << r.err;
+  EXPECT_EQ(shellfrag("criticality " + q(dir / "empty") + " --bracket 5").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace shellfrag

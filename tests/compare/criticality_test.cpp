@@ -1,0 +1,191 @@
+// Criticality analysis: per-control averages, the straightness critical point and exponents
+// (recovered from synthetic data generated with known values), their bootstrap errors, and the
+// abrupt / continuous classification.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "shellfrag/compare/control_averages.hpp"
+#include "shellfrag/compare/critical_point.hpp"
+#include "shellfrag/compare/critical_point_bootstrap.hpp"
+#include "shellfrag/compare/random_masses.hpp"
+#include "shellfrag/core/errors.hpp"
+
+namespace shellfrag {
+namespace {
+
+constexpr double kC = 1000.0, kAlpha = 0.66, kBeta = 0.5, kGamma = 0.8;
+
+// Synthetic sweep: R events per control value, each observable times exp(sigma N(0,1)).
+// Above c: Mmax/Mtot = 2 (x - c)^-alpha, M = 0.5 (x - c)^-gamma. Below c: pressure, the shell
+// stays whole (Mmax/Mtot = 1, M undefined); impact, Mmax/Mtot = 0.05 (c - x)^beta and
+// M = 0.5 (c - x)^-gamma; M2nd/Mtot peaks at c.
+enum class Load { pressure, impact };
+
+std::vector<EventObservables> synthetic(const std::vector<double>& grid, Load load, int events, double sigma,
+                                        std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<EventObservables> out;
+  for (double x : grid) {
+    for (int r = 0; r < events; ++r) {
+      const auto noise = [&] { return sigma > 0 ? std::exp(sigma * rng.normal()) : 1.0; };
+      EventObservables e;
+      e.control = x;
+      e.seed = static_cast<std::uint64_t>(r);
+      e.second_fraction = 0.3 * std::exp(-std::abs(x - kC) / 30.0) * noise();
+      if (x > kC) {
+        e.largest_fraction = 2.0 * std::pow(x - kC, -kAlpha) * noise();
+        e.average_mass = 0.5 * std::pow(x - kC, -kGamma) * noise();
+        e.fragments = 100;
+      } else if (load == Load::pressure) {
+        e.largest_fraction = 1.0;
+        e.second_fraction = 0.0;
+        e.average_mass = NAN;
+        e.fragments = 1;
+      } else {
+        e.largest_fraction = 0.05 * std::pow(kC - x, kBeta) * noise();
+        e.average_mass = 0.5 * std::pow(kC - x, -kGamma) * noise();
+        e.fragments = 10;
+      }
+      out.push_back(e);
+    }
+  }
+  return out;
+}
+
+const std::vector<double> kPressureGrid{600, 700, 800, 900, 980, 1020, 1050, 1100, 1200, 1400, 1700, 2200, 3000};
+const std::vector<double> kImpactGrid{600, 700, 800, 900, 950, 980, 1005, 1030, 1060, 1100, 1200, 1400, 1700, 2200};
+
+TEST(ControlAverages, GroupsByControlWithStandardErrors) {
+  std::vector<EventObservables> e(3);
+  e[0].control = 2, e[0].largest_fraction = 0.5, e[0].average_mass = 0.1;
+  e[1].control = 1, e[1].largest_fraction = 1.0, e[1].average_mass = NAN;
+  e[2].control = 2, e[2].largest_fraction = 0.7, e[2].average_mass = NAN;
+  const auto a = control_averages(e);
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[0].control, 1.0);
+  EXPECT_EQ(a[1].events, 2u);
+  EXPECT_DOUBLE_EQ(a[1].largest_fraction.mean, 0.6);
+  EXPECT_NEAR(a[1].largest_fraction.error, 0.1, 1e-12);  // sd 0.1414 / sqrt(2)
+  EXPECT_EQ(a[1].average_mass.count, 1u);                // the unbroken event is left out
+  EXPECT_EQ(a[0].average_mass.count, 0u);
+}
+
+TEST(ControlAverages, EventObservablesUseTheMomentsWithoutTheLargest) {
+  const std::vector<double> masses{5, 3, 1, 1};
+  const EventObservables e = event_observables(7, 2, masses, 10.0);
+  EXPECT_DOUBLE_EQ(e.largest_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(e.second_fraction, 0.3);
+  EXPECT_DOUBLE_EQ(e.average_mass, (9.0 + 1 + 1) / (3 + 1 + 1) / 10.0);
+  EXPECT_EQ(e.fragments, 4.0);
+}
+
+TEST(CriticalPoint, LogLineIsExactOnAPowerLaw) {
+  const std::vector<double> x{2, 3, 5, 9};
+  std::vector<double> y;
+  for (double v : x) y.push_back(3.0 * std::pow(v - 1.0, -0.7));
+  const LineFit f = fit_log_line(x, y, 1.0, true);
+  EXPECT_NEAR(f.slope, -0.7, 1e-12);
+  EXPECT_NEAR(f.intercept, std::log10(3.0), 1e-12);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+  EXPECT_EQ(f.points, 4u);
+}
+
+TEST(CriticalPoint, RecoversPressureCriticalPointAndExponentsWithoutNoise) {
+  const auto a = control_averages(synthetic(kPressureGrid, Load::pressure, 1, 0.0, 1));
+  CriticalOptions o;
+  const CriticalPoint p = find_critical_point(a, o);
+  EXPECT_EQ(p.bracket_low, 980.0);
+  EXPECT_EQ(p.bracket_high, 1020.0);
+  EXPECT_NEAR(p.critical, kC, 1e-4);
+  EXPECT_NEAR(p.alpha, kAlpha, 1e-5);
+  EXPECT_NEAR(p.gamma, kGamma, 1e-5);
+  EXPECT_TRUE(std::isnan(p.beta));
+  EXPECT_FALSE(p.at_bracket_edge);
+  EXPECT_EQ(p.transition, TransitionKind::abrupt);  // drop 0.72 within 4% of c
+  EXPECT_EQ(p.largest_above.points, 8u);
+}
+
+TEST(CriticalPoint, RecoversImpactCriticalPointAndBothBranchesWithoutNoise) {
+  const auto a = control_averages(synthetic(kImpactGrid, Load::impact, 1, 0.0, 1));
+  CriticalOptions o;
+  const CriticalPoint p = find_critical_point(a, o);
+  EXPECT_EQ(p.transition, TransitionKind::continuous);
+  EXPECT_TRUE(p.both_branches);
+  EXPECT_EQ(p.peak_second, 1005.0);
+  EXPECT_EQ(p.bracket_low, 980.0);  // neighbours of the M2nd peak
+  EXPECT_EQ(p.bracket_high, 1030.0);
+  EXPECT_NEAR(p.critical, kC, 1e-4);
+  EXPECT_NEAR(p.alpha, kAlpha, 1e-5);
+  EXPECT_NEAR(p.beta, kBeta, 1e-5);
+  EXPECT_NEAR(p.gamma, kGamma, 1e-5);
+  EXPECT_NEAR(p.gamma_below, kGamma, 1e-5);
+}
+
+// With noise: the estimate is within 4 bootstrap standard deviations of the truth, and the
+// bootstrap standard deviation matches the spread of the estimates over independent data sets
+// (within a factor 2: 24 data sets estimate a standard deviation to about 15%).
+TEST(CriticalPoint, BootstrapErrorsMatchTheSpreadOverIndependentSweeps) {
+  CriticalOptions o;
+  std::vector<double> c_hat, alpha_hat, c_sd, alpha_sd;
+  for (std::uint64_t s = 0; s < 24; ++s) {
+    const auto events = synthetic(kPressureGrid, Load::pressure, 8, 0.15, 100 + s);
+    const CriticalPoint p = find_critical_point(control_averages(events), o);
+    const CriticalBootstrap b = bootstrap_critical_point(events, p, o, 100, s);
+    EXPECT_EQ(b.failed, 0u);
+    EXPECT_LT(std::abs(p.critical - kC), 4 * b.critical.sd + 1e-9) << s;
+    EXPECT_LT(std::abs(p.alpha - kAlpha), 4 * b.alpha.sd) << s;
+    EXPECT_LT(std::abs(p.gamma - kGamma), 4 * b.gamma.sd) << s;
+    c_hat.push_back(p.critical), alpha_hat.push_back(p.alpha);
+    c_sd.push_back(b.critical.sd), alpha_sd.push_back(b.alpha.sd);
+  }
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  const double true_alpha_sd = spread(alpha_hat).sd, true_c_sd = spread(c_hat).sd;
+  EXPECT_GT(mean(alpha_sd), 0.5 * true_alpha_sd);
+  EXPECT_LT(mean(alpha_sd), 2.0 * true_alpha_sd);
+  EXPECT_GT(mean(c_sd), 0.5 * true_c_sd);
+  EXPECT_LT(mean(c_sd), 2.0 * true_c_sd);
+  EXPECT_LT(std::abs(mean(alpha_hat) - kAlpha), 3 * true_alpha_sd / std::sqrt(24.0) + 0.01);
+}
+
+TEST(CriticalPoint, ClassifiesAbruptContinuousAndUnresolved) {
+  CriticalOptions o;
+  // Without the two points at the jump, the drop spans 15% of c: not resolved.
+  std::vector<double> coarse;
+  for (double x : kPressureGrid)
+    if (x != 980 && x != 1020) coarse.push_back(x);
+  EXPECT_EQ(find_critical_point(control_averages(synthetic(coarse, Load::pressure, 1, 0, 1)), o).transition,
+            TransitionKind::unresolved);
+  // A smooth decrease of the largest fragment: continuous.
+  std::vector<EventObservables> smooth;
+  for (double x = 500; x <= 2500; x += 50) {
+    EventObservables e;
+    e.control = x;
+    e.largest_fraction = 1.0 / (1.0 + std::exp((x - kC) / 150.0));
+    e.second_fraction = 0.2 * std::exp(-std::abs(x - kC) / 100.0);
+    e.average_mass = 0.01;
+    smooth.push_back(e);
+  }
+  const CriticalPoint p = find_critical_point(control_averages(smooth), o);
+  EXPECT_EQ(p.transition, TransitionKind::continuous);
+  EXPECT_LT(p.largest_drop, 0.1);
+}
+
+TEST(CriticalPoint, RefusesWhatItCannotFit) {
+  CriticalOptions o;
+  // The M2nd peak at the last grid value cannot place a bracket.
+  std::vector<double> below{600, 700, 800, 900, 950};
+  EXPECT_THROW(find_critical_point(control_averages(synthetic(below, Load::impact, 1, 0, 1)), o), InputError);
+  o.bracket_low = 2000, o.bracket_high = 2500;  // only one value above
+  EXPECT_THROW(find_critical_point(control_averages(synthetic(kPressureGrid, Load::pressure, 1, 0, 1)), o), InputError);
+  o.bracket_low = 2500, o.bracket_high = 2000;
+  EXPECT_THROW(find_critical_point(control_averages(synthetic(kPressureGrid, Load::pressure, 1, 0, 1)), o), InputError);
+}
+
+}  // namespace
+}  // namespace shellfrag

@@ -1,0 +1,137 @@
+// The sweep runner: every task once, the same files serially, threaded and sharded, resume
+// after lost or broken files, failed tasks recorded once.
+#include "shellfrag/sweep/sweep_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "shellfrag/sweep/mpi_farm.hpp"
+#include "support/temp_dir.hpp"
+#include "sweep/sweep_support.hpp"
+
+namespace shellfrag::sweep {
+namespace {
+
+using testing::run_contents;
+using testing::TempDir;
+using testing::write_file;
+
+struct Planned {
+  SweepSpec spec;
+  std::vector<SweepTask> tasks;
+};
+
+Planned plan(const TempDir& dir, const std::string& toml) {
+  write_file(dir / "s.toml", toml);
+  Planned p;
+  p.spec = read_sweep_spec(dir / "s.toml");
+  p.tasks = plan_tasks(p.spec);
+  return p;
+}
+
+SweepSummary run(const Planned& p, const std::filesystem::path& out, int jobs = 1, Shard shard = {}) {
+  RunOptions o;
+  o.output_dir = out;
+  o.jobs = jobs;
+  o.shard = shard;
+  o.command = "test";
+  return run_sweep(p.spec, p.tasks, o);
+}
+
+TEST(SweepRunner, EveryTaskRunsOnceAndARerunSkipsThemAll) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml());
+  const SweepSummary first = run(p, dir / "out", 3);
+  EXPECT_EQ(first.tasks, 8u);
+  EXPECT_EQ(first.ran, 8u);
+  EXPECT_EQ(first.skipped, 0u);
+  EXPECT_EQ(first.failed, 0u);
+  for (const auto& r : first.records) {
+    EXPECT_TRUE(r.ran_now);
+    EXPECT_EQ(r.status, TaskStatus::done);
+  }
+  EXPECT_EQ(run_contents(dir / "out").size(), 8u);
+  const SweepSummary second = run(p, dir / "out", 2);
+  EXPECT_EQ(second.ran, 0u);
+  EXPECT_EQ(second.skipped, 8u);
+  for (const auto& r : second.records) EXPECT_FALSE(r.ran_now);
+  // The index lists every task as done.
+  const std::string index = testing::read_file(dir / "out" / "sweep.json");
+  EXPECT_NE(index.find("\"done\": 8"), std::string::npos) << index;
+  EXPECT_NE(index.find("\"pending\": 0"), std::string::npos);
+}
+
+TEST(SweepRunner, SerialThreadedAndShardedRunsGiveTheSameFiles) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml());
+  run(p, dir / "serial", 1);
+  run(p, dir / "threaded", 4);
+  const auto a = run(p, dir / "sharded", 1, {1, 3});
+  const auto b = run(p, dir / "sharded", 2, {2, 3});
+  const auto c = run(p, dir / "sharded", 1, {3, 3});
+  EXPECT_EQ(a.ran + b.ran + c.ran, 8u);
+  EXPECT_EQ(a.selected, 3u);
+  const auto serial = run_contents(dir / "serial");
+  ASSERT_EQ(serial.size(), 8u);
+  EXPECT_EQ(run_contents(dir / "threaded"), serial);
+  EXPECT_EQ(run_contents(dir / "sharded"), serial);
+  // A different mesh under the same names is not taken for finished.
+  EXPECT_GT(serial.begin()->second.masses.size(), 1u);
+}
+
+TEST(SweepRunner, ResumesAfterLostAndBrokenFilesToTheSameResult) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml());
+  run(p, dir / "ref");
+  run(p, dir / "out");
+  // A killed sweep: one run file never written, one truncated file under a final name (as a
+  // copy by hand could leave), one left-over temporary, and a stale file from another scene.
+  std::filesystem::remove(dir / "out" / p.tasks[1].name);
+  std::filesystem::resize_file(dir / "out" / p.tasks[4].name, 100);
+  write_file(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5", "partial");
+  std::filesystem::copy_file(dir / "out" / p.tasks[0].name, dir / "out" / p.tasks[6].name,
+                             std::filesystem::copy_options::overwrite_existing);
+  const SweepSummary s = run(p, dir / "out", 2);
+  EXPECT_EQ(s.ran, 3u);
+  EXPECT_EQ(s.skipped, 5u);
+  EXPECT_EQ(s.stale_temporaries, 1u);
+  EXPECT_TRUE(s.records[1].ran_now && s.records[4].ran_now && s.records[6].ran_now);
+  std::filesystem::remove(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5");
+  EXPECT_EQ(run_contents(dir / "out"), run_contents(dir / "ref"));
+}
+
+TEST(SweepRunner, AFailedTaskIsRecordedAndNotRetriedUnlessAsked) {
+  TempDir dir;
+  // dt far above the stable limit: the simulation refuses to start (NumericalError).
+  const Planned p = plan(dir, testing::tiny_sweep_toml("; time.dt=0.01", 2, 1));
+  const SweepSummary first = run(p, dir / "out");
+  EXPECT_EQ(first.ran, 2u);
+  EXPECT_EQ(first.failed, 2u);
+  EXPECT_EQ(first.records[0].status, TaskStatus::failed);
+  EXPECT_NE(first.records[0].error.find("exceeds the stable limit"), std::string::npos) << first.records[0].error;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / (p.tasks[0].name + ".failed")));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / p.tasks[0].name));
+  const SweepSummary second = run(p, dir / "out");
+  EXPECT_EQ(second.ran, 0u);
+  EXPECT_EQ(second.skipped, 2u);
+  EXPECT_EQ(second.records[1].status, TaskStatus::failed);
+  EXPECT_NE(second.records[1].error.find("exceeds the stable limit"), std::string::npos);
+  EXPECT_NE(testing::read_file(dir / "out" / "sweep.json").find("\"failed\": 2"), std::string::npos);
+  RunOptions retry;
+  retry.output_dir = dir / "out";
+  retry.retry_failed = true;
+  EXPECT_EQ(run_sweep(p.spec, p.tasks, retry).ran, 2u);
+}
+
+TEST(SweepRunner, MpiIsAvailableExactlyWhenBuiltWithIt) {
+#ifdef SHELLFRAG_TEST_WITH_MPI
+  EXPECT_TRUE(mpi_available());
+#else
+  EXPECT_FALSE(mpi_available());
+  EXPECT_THROW(run_sweep_mpi({}, {}, {}), UsageError);
+#endif
+}
+
+}  // namespace
+}  // namespace shellfrag::sweep
