@@ -10,7 +10,7 @@ add_executable(shellfrag
   simulate_command.cpp
   sweep_command.cpp
   criticality_command.cpp)
-target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_sweep shellfrag_imaging shellfrag_core
+target_link_libraries(shellfrag PRIVATE shellfrag_compare shellfrag_sim shellfrag_sweep shellfrag_report shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)
 # build/shellfrag is the command (README): put it at the top of the build tree.
 set_target_properties(shellfrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -21,9 +21,12 @@
 #include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/report/criticality_section.hpp"
+#include "shellfrag/report/gnuplot_figure.hpp"
 #include "shellfrag/sweep/sweep_results.hpp"
 
 namespace shellfrag::app {
@@ -38,6 +41,7 @@ struct CriticalityOptions {
   double bins_per_decade = 5.0;
   double min_nodes = 3.0;
   double tau_max_u = 3.0;
+  bool plots = true;
 };
 
 // Paper values (PRE 71, 016108) printed beside ours; never used in the analysis.
@@ -307,6 +311,19 @@ void run_criticality(const CriticalityOptions& o) {
       ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << '\n';
   write_atomically(dir / "criticality-collapse.csv", ccsv.str());
 
+  // --- figures (the report section's), drawn by gnuplot
+  std::size_t figures = 0;
+  std::string figure_note;
+  if (o.plots && report::gnuplot_available()) {
+    const JsonValue doc = parse_json(text.str(), (dir / "criticality.json").string());
+    for (const auto& f : report::criticality_figures(doc, (dir / "criticality.json").string())) {
+      report::write_svg_file(f.figure, dir / ("criticality-" + f.stem + ".svg"));
+      ++figures;
+    }
+  } else if (o.plots) {
+    figure_note = "note: gnuplot not found (Debian: gnuplot-nox): no figures drawn\n";
+  }
+
   // --- summary
   std::cout << "criticality of " << o.dir << ": " << (pressure ? "pressure" : "impact")
             << " sweep, N = " << results.nodes << ", " << results.events.size() << " run files, " << averages.size()
@@ -349,8 +366,10 @@ void run_criticality(const CriticalityOptions& o) {
               << " masses) = " << with_error(mle->tau, mle->tau_err) << "\n";
   }
   std::cout << "  bootstrap over seeds: " << o.bootstrap << " replicates (" << boot.failed << " failed)\n";
-  std::cout << "wrote " << (dir / "criticality.json").string()
-            << ", criticality-controls.csv, criticality-collapse.csv\n";
+  std::cout << figure_note << "wrote " << (dir / "criticality.json").string()
+            << ", criticality-controls.csv, criticality-collapse.csv";
+  if (figures > 0) std::cout << " and " << figures << " figures criticality-*.svg";
+  std::cout << "\n";
 }
 
 }  // namespace
@@ -369,6 +388,7 @@ void add_criticality_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--tau-max-u", o->tau_max_u, "Fit tau on the collapsed curve for m/M up to this")
       ->capture_default_str();
+  sub->add_flag("!--no-plots", o->plots, "Do not draw the figures (criticality-*.svg)");
   sub->callback([o] { run_criticality(*o); });
 }
 

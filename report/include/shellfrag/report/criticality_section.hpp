@@ -1,0 +1,34 @@
+#pragma once
+// The criticality section of the report, from the criticality.json that `shellfrag criticality
+// DIR` writes: the analogues of Figs. 7-14 of Wittel et al. (PRE 71, 016108, 2005) drawn by
+// gnuplot, and the table of the critical point and exponents beside the paper's values.
+//
+// Figures (criticality_figures, in this order, each with a file-name stem):
+//   order-parameter   <Mmax/Mtot> and <M2nd/Mtot> against the control value (Figs. 7, 10)
+//   average-mass      <M2/M1>/Mtot against the control value (Fig. 11)
+//   fragments         the mean fragment count against the control value
+//   largest-loglog    <Mmax/Mtot> against |X0 - Xc| with the fitted lines (alpha, beta; Fig. 12)
+//   mass-loglog       <M2/M1>/Mtot against |X0 - Xc| with the lines (gamma; Fig. 13)
+//   straightness      residual of the lines against the trial Xc (the paper's method)
+//   collapse          F(m) M^delta against m/M above the critical point (Figs. 9, 14)
+#include <string>
+#include <vector>
+
+#include "shellfrag/core/json_value.hpp"
+#include "shellfrag/report/gnuplot_figure.hpp"
+#include "shellfrag/report/report_section.hpp"
+
+namespace shellfrag::report {
+
+struct NamedFigure {
+  std::string stem;  // "order-parameter", ... (criticality-<stem>.svg)
+  GnuplotFigure figure;
+};
+
+// InputError (naming `source`) when a field the figures need is missing or of the wrong kind.
+std::vector<NamedFigure> criticality_figures(const JsonValue& criticality, const std::string& source);
+
+// id "criticality"; html = summary paragraph, results table, the figures inline.
+ReportSection criticality_section(const JsonValue& criticality, const std::string& source);
+
+}  // namespace shellfrag::report
