@@ -327,7 +327,12 @@ void run_criticality(const CriticalityOptions& o) {
   // --- summary
   std::cout << "criticality of " << o.dir << ": " << (pressure ? "pressure" : "impact")
             << " sweep, N = " << results.nodes << ", " << results.events.size() << " run files, " << averages.size()
-            << " control values\n";
+            << " control values";
+  if (results.skipped_files > 0) {
+    std::cout << " (" << results.skipped_files << " other .h5 file(s) "
+              << (results.from_index ? "not listed as done in sweep.json" : "not run files") << " left out)";
+  }
+  std::cout << "\n";
   std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol, "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
               "fragments");
   for (const auto& a : averages) {

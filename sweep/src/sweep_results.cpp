@@ -1,11 +1,14 @@
 #include "shellfrag/sweep/sweep_results.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_value.hpp"
 
 namespace shellfrag::sweep {
 
@@ -20,6 +23,23 @@ SweepResults read_sweep_results(const std::filesystem::path& dir) {
   }
   std::sort(files.begin(), files.end());
   SweepResults out;
+  const auto index_path = dir / "sweep.json";
+  if (std::filesystem::exists(index_path)) {
+    std::ifstream in(index_path, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const JsonValue index = parse_json(text, index_path.string());
+    std::vector<std::filesystem::path> listed;
+    for (const auto& task : index["tasks"].array()) {
+      if (task["status"].string() == "done") listed.push_back(dir / task["name"].string());
+    }
+    std::sort(listed.begin(), listed.end());
+    out.skipped_files =
+        files.size() - static_cast<std::size_t>(std::count_if(files.begin(), files.end(), [&](const auto& f) {
+          return std::binary_search(listed.begin(), listed.end(), f);
+        }));
+    files = std::move(listed);
+    out.from_index = true;
+  }
   std::string first;
   for (const auto& path : files) {
     const h5::File file = h5::File::open_read(path);
