@@ -74,7 +74,8 @@ std::string_view status_name(TaskStatus status) {
 TaskRecord inspect_task(const fs::path& dir, const SweepTask& task) {
   TaskRecord record;
   const fs::path run = dir / task.name;
-  if (fs::exists(run)) {
+  // The sidecar is renamed into place after the run file: both, or the task runs again.
+  if (fs::exists(run) && fs::exists(sim::xdmf_path(run))) {
     try {
       const std::lock_guard lock(hdf5_lock());
       const h5::File file = h5::File::open_read(run);

@@ -88,15 +88,19 @@ TEST(SweepRunner, ResumesAfterLostAndBrokenFilesToTheSameResult) {
   // A killed sweep: one run file never written, one truncated file under a final name (as a
   // copy by hand could leave), one left-over temporary, and a stale file from another scene.
   std::filesystem::remove(dir / "out" / p.tasks[1].name);
+  // Killed between the two renames: the run file without its sidecar.
+  std::filesystem::remove(dir / "out" / std::filesystem::path(p.tasks[2].name).replace_extension(".xdmf"));
   std::filesystem::resize_file(dir / "out" / p.tasks[4].name, 100);
   write_file(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5", "partial");
   std::filesystem::copy_file(dir / "out" / p.tasks[0].name, dir / "out" / p.tasks[6].name,
                              std::filesystem::copy_options::overwrite_existing);
   const SweepSummary s = run(p, dir / "out", 2);
-  EXPECT_EQ(s.ran, 3u);
-  EXPECT_EQ(s.skipped, 5u);
+  EXPECT_EQ(s.ran, 4u);
+  EXPECT_EQ(s.skipped, 4u);
   EXPECT_EQ(s.stale_temporaries, 1u);
-  EXPECT_TRUE(s.records[1].ran_now && s.records[4].ran_now && s.records[6].ran_now);
+  EXPECT_TRUE(s.records[1].ran_now && s.records[2].ran_now && s.records[4].ran_now && s.records[6].ran_now);
+  EXPECT_FALSE(s.records[0].ran_now);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / std::filesystem::path(p.tasks[2].name).replace_extension(".xdmf")));
   std::filesystem::remove(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5");
   EXPECT_EQ(run_contents(dir / "out"), run_contents(dir / "ref"));
 }

@@ -34,7 +34,8 @@ struct RunContent {
 inline std::map<std::string, RunContent> run_contents(const std::filesystem::path& dir) {
   std::map<std::string, RunContent> out;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".h5") continue;
+    // Run files only: not the temporaries a killed writer leaves (".tmp-<pid>-<n>-<name>").
+    if (entry.path().extension() != ".h5" || entry.path().filename().string().rfind(".tmp-", 0) == 0) continue;
     const h5::File file = h5::File::open_read(entry.path());
     RunContent c;
     const auto parameters = file.open_group("parameters");

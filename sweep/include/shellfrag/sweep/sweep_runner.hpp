@@ -1,8 +1,8 @@
 #pragma once
 // Runs the tasks of a sweep into one folder and keeps its index.
 //
-// A task is finished when its run file exists under its final name (run files are written to a
-// temporary name and renamed, so a killed run leaves no file there) and the file's
+// A task is finished when its run file and its XDMF sidecar exist under their final names (both
+// are written to temporary names and renamed, so a killed run leaves no file there) and the file's
 // /parameters@scene and @seed match the task's resolved scene and seed. A finished task is
 // skipped, so a killed sweep resumes losing nothing but the tasks that were running. A file that
 // does not match (another scene under the same name) or cannot be read is run again.
