@@ -112,8 +112,8 @@ TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::strin
   record.ran_now = true;
   try {
     const sim::SimulationResult result = sim::simulate(task.scene);
-    const sim::RunInfo info{task.resolved_scene, fs::path(task.name).replace_extension(".toml").string(), command,
-                            task.seed, static_cast<int>(task.scene.threads)};
+    const sim::RunInfo info{task.resolved_scene, task.scene_file, command, task.seed,
+                            static_cast<int>(task.scene.threads)};
     {
       const std::lock_guard lock(hdf5_lock());
       sim::write_run_file(dir / task.name, result, info);

@@ -45,6 +45,7 @@ std::vector<SweepTask> plan_tasks(const SweepSpec& spec) {
       t.scene = sim::read_scene(config);
       t.scene.threads = spec.threads;
       t.resolved_scene = config.resolved();
+      t.scene_file = spec.base_scene.string();
       tasks.push_back(std::move(t));
     }
   }

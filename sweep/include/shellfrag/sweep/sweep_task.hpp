@@ -18,6 +18,7 @@ struct SweepTask {
   std::uint64_t seed = 0;
   std::string name;            // run file name, "<parameter>-<value>_seed-<seed>.h5"
   std::string resolved_scene;  // TOML stored in the run file's /parameters@scene
+  std::string scene_file;      // the base scene (stored as /parameters@scene_file)
   sim::Scene scene;
 };
 
