@@ -239,13 +239,16 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("kind").value(transition_name(fit.transition));
   j.key("criterion")
       .value("abrupt if <Mmax/Mtot> drops by >= " + shortest_decimal(copt.jump) +
-             " between neighbouring control values " + "less than " + shortest_decimal(copt.max_step) +
-             " Xc apart; continuous if the largest drop is smaller; " +
-             "unresolved if it is larger but over a wider step");
+             " between two control values at most " + shortest_decimal(copt.max_step) +
+             " x their midpoint apart; unresolved if only a wider step between neighbours drops that much; "
+             "continuous otherwise");
   j.key("largest_drop").value(fit.largest_drop);
   j.key("drop_low").value(fit.largest_drop_low);
   j.key("drop_high").value(fit.largest_drop_high);
   j.key("drop_sigma").value(fit.largest_drop_sigma);
+  j.key("window_drop").value(fit.window_drop);
+  j.key("window_drop_low").value(fit.window_drop_low);
+  j.key("window_drop_high").value(fit.window_drop_high);
   j.end_object();
   j.key("collapse").begin_object();
   j.key("delta").value(collapse.delta);
@@ -347,9 +350,10 @@ void run_criticality(const CriticalityOptions& o) {
             << significant(fit.bracket_high, 5) << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed" : "")
             << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
             << significant(fit.peak_average_mass, 5) << "\n";
-  std::cout << "  transition: " << transition_name(fit.transition) << " (largest drop of <Mmax/Mtot> "
-            << significant(fit.largest_drop, 3) << " between " << significant(fit.largest_drop_low, 5) << " and "
-            << significant(fit.largest_drop_high, 5) << ")\n";
+  std::cout << "  transition: " << transition_name(fit.transition) << " (<Mmax/Mtot> drops by "
+            << significant(fit.window_drop, 3) << " from " << significant(fit.window_drop_low, 5) << " to "
+            << significant(fit.window_drop_high, 5) << "; largest step " << significant(fit.largest_drop, 3) << " from "
+            << significant(fit.largest_drop_low, 5) << " to " << significant(fit.largest_drop_high, 5) << ")\n";
   const auto row = [&](const char* name, double v, const BootstrapSpread& s, const LineFit& line) {
     std::cout << "  " << name << " = " << with_error(v, s.sd) << "  (paper " << with_error(paper(name), NAN) << "; "
               << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";

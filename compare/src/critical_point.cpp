@@ -120,11 +120,21 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
   r.peak_second = a[peak2].control;
   r.peak_average_mass = a[peak_m].control;
 
-  const double step = (r.largest_drop_high - r.largest_drop_low) / (0.5 * (r.largest_drop_high + r.largest_drop_low));
-  if (r.largest_drop < options.jump) {
-    r.transition = TransitionKind::continuous;
+  // The largest drop between any two control values at most max_step apart (relative to their
+  // midpoint): a jump that finite size or the seed average rounds over several fine steps.
+  r.window_drop = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t k = i + 1; k < a.size(); ++k) {
+      const double mid = 0.5 * (a[i].control + a[k].control);
+      if (a[k].control - a[i].control > options.max_step * std::abs(mid)) break;
+      const double d = a[i].largest_fraction.mean - a[k].largest_fraction.mean;
+      if (d > r.window_drop) r.window_drop = d, r.window_drop_low = a[i].control, r.window_drop_high = a[k].control;
+    }
+  }
+  if (r.window_drop >= options.jump) {
+    r.transition = TransitionKind::abrupt;
   } else {
-    r.transition = std::abs(step) <= options.max_step ? TransitionKind::abrupt : TransitionKind::unresolved;
+    r.transition = r.largest_drop >= options.jump ? TransitionKind::unresolved : TransitionKind::continuous;
   }
   const bool continuous = r.transition == TransitionKind::continuous;
 

@@ -18,7 +18,7 @@ namespace {
 constexpr double kC = 1000.0, kAlpha = 0.66, kBeta = 0.5, kGamma = 0.8;
 
 // Synthetic sweep: R events per control value, each observable times exp(sigma N(0,1)).
-// Above c: Mmax/Mtot = 2 (x - c)^-alpha, M = 0.5 (x - c)^-gamma. Below c: pressure, the shell
+// Above c: Mmax/Mtot = 2 (x - c)^-alpha (impact: 0.5, so that no jump of 0.5 occurs), M = 0.5 (x - c)^-gamma. Below c: pressure, the shell
 // stays whole (Mmax/Mtot = 1, M undefined); impact, Mmax/Mtot = 0.05 (c - x)^beta and
 // M = 0.5 (c - x)^-gamma; M2nd/Mtot peaks at c.
 enum class Load { pressure, impact };
@@ -35,7 +35,7 @@ std::vector<EventObservables> synthetic(const std::vector<double>& grid, Load lo
       e.seed = static_cast<std::uint64_t>(r);
       e.second_fraction = 0.3 * std::exp(-std::abs(x - kC) / 30.0) * noise();
       if (x > kC) {
-        e.largest_fraction = 2.0 * std::pow(x - kC, -kAlpha) * noise();
+        e.largest_fraction = (load == Load::pressure ? 2.0 : 0.5) * std::pow(x - kC, -kAlpha) * noise();
         e.average_mass = 0.5 * std::pow(x - kC, -kGamma) * noise();
         e.fragments = 100;
       } else if (load == Load::pressure) {
@@ -161,6 +161,18 @@ TEST(CriticalPoint, ClassifiesAbruptContinuousAndUnresolved) {
     if (x != 980 && x != 1020) coarse.push_back(x);
   EXPECT_EQ(find_critical_point(control_averages(synthetic(coarse, Load::pressure, 1, 0, 1)), o).transition,
             TransitionKind::unresolved);
+  // A jump rounded over two fine steps (half of the seeds broke at c): still abrupt.
+  std::vector<EventObservables> rounded = synthetic(kPressureGrid, Load::pressure, 1, 0, 1);
+  EventObservables half;
+  half.control = kC;
+  half.largest_fraction = 0.6;
+  half.second_fraction = 0.1;
+  half.average_mass = 0.01;
+  rounded.push_back(half);
+  const CriticalPoint r = find_critical_point(control_averages(rounded), o);
+  EXPECT_LT(r.largest_drop, 0.5);
+  EXPECT_GE(r.window_drop, 0.5);
+  EXPECT_EQ(r.transition, TransitionKind::abrupt);
   // A smooth decrease of the largest fragment: continuous.
   std::vector<EventObservables> smooth;
   for (double x = 500; x <= 2500; x += 50) {

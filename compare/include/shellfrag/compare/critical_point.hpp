@@ -15,11 +15,12 @@
 // branches the residuals are summed. With a fixed point set the smallest residual is the
 // largest R^2; for a pure power law the residual is 0 at the true c.
 //
-// Transition kind, from the data: with D the largest drop of <Mmax/Mtot> between neighbouring
-// control values and h that step relative to the midpoint of the step, the transition is
-// "abrupt" when D >= jump (default 0.5: half of the body stops being one piece within one
-// step) and h <= max_step (default 0.1), "continuous" when D < jump, and "unresolved" when
-// D >= jump over a step wider than max_step (refine the grid there to tell).
+// Transition kind, from the data: with W the largest drop of <Mmax/Mtot> between two control
+// values at most max_step apart (relative to their midpoint; default 0.1) and D the largest drop
+// between neighbouring values, the transition is "abrupt" when W >= jump (default 0.5: half of
+// the body stops being one piece within 10% of the load, also when finite size or the seed
+// average rounds the jump over several fine steps), "unresolved" when only D >= jump (a jump
+// over a step wider than max_step: refine the grid there to tell), and "continuous" otherwise.
 //
 // Automatic bracket and branches, from the kind: abrupt or unresolved, the step of the jump and
 // the upper branch only (the paper's explosion: below P_c the shell does not fragment);
@@ -81,6 +82,8 @@ struct CriticalPoint {
   double largest_drop_low = 0.0;  // the step [x_j, x_j+1] where it happens
   double largest_drop_high = 0.0;
   double largest_drop_sigma = 0.0;  // D over its standard error
+  double window_drop = 0.0;         // W: the largest drop within max_step (see above)
+  double window_drop_low = 0.0, window_drop_high = 0.0;
 };
 
 // InputError when fewer than min_points control values lie above the bracket, the peak that
