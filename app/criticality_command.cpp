@@ -345,9 +345,11 @@ void run_criticality(const CriticalityOptions& o) {
                 with_error(a.average_mass.mean, a.average_mass.error).c_str(),
                 with_error(a.fragments.mean, a.fragments.error).c_str());
   }
-  std::cout << "  critical point: " << (pressure ? "Pc" : "Ec") << " = " << with_error(fit.critical, boot.critical.sd)
-            << " " << unit << " (bracket " << significant(fit.bracket_low, 5) << ".."
-            << significant(fit.bracket_high, 5) << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed" : "")
+  // At the bracket's edge every replicate lands on the edge too: no error to show.
+  std::cout << "  critical point: " << (pressure ? "Pc" : "Ec") << " = "
+            << (fit.at_bracket_edge ? significant(fit.critical, 4) : with_error(fit.critical, boot.critical.sd)) << " "
+            << unit << " (bracket " << significant(fit.bracket_low, 5) << ".." << significant(fit.bracket_high, 5)
+            << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed, no error; try --bracket" : "")
             << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
             << significant(fit.peak_average_mass, 5) << "\n";
   std::cout << "  transition: " << transition_name(fit.transition) << " (<Mmax/Mtot> drops by "
