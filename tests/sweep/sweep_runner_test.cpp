@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "support/temp_dir.hpp"
 #include "sweep/sweep_support.hpp"
