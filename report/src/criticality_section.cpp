@@ -76,7 +76,10 @@ std::vector<NamedFigure> criticality_figures(const JsonValue& doc, const std::st
   try {
     const Controls c = read_controls(doc);
     const std::string symbol = doc["control"].string(), unit = doc["unit"].string();
-    const std::string xlabel = "set xlabel " + quoted(symbol + " [" + unit + "]") + "\n";
+    // Log grids span decades: a log x axis when the values do (and are positive).
+    const bool log_x = !c.x.empty() && c.x.front() > 0 && c.x.back() >= 5 * c.x.front();
+    const std::string xlabel = "set xlabel " + quoted(symbol + " [" + unit + "]") + "\n" +
+                               (log_x ? "set logscale x\n" : "") + "set format y '10^{%L}'\n";
     const double xc = doc["critical"]["value"].number_or_nan();
     const std::string crit = std::isfinite(xc) ? "set arrow from " + num(xc) + ", graph 0 to " + num(xc) +
                                                      ", graph 1 nohead dashtype 2 lc rgb 'gray40'\n"
@@ -130,8 +133,9 @@ std::vector<NamedFigure> criticality_figures(const JsonValue& doc, const std::st
         }
       }
       if (f.figure.data[1].columns[0].empty()) f.figure.data.pop_back();
-      f.figure.script = "set logscale xy\nset xlabel " + quoted("|" + symbol + " - " + symbol + "_c| [" + unit + "]") +
-                        "\nset ylabel " + quoted(ylabel) + "\nset key bottom left\n" + plot;
+      f.figure.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel " +
+                        quoted("|" + symbol + " - " + symbol + "_c| [" + unit + "]") + "\nset ylabel " +
+                        quoted(ylabel) + "\nset key bottom left\n" + plot;
       out.push_back(std::move(f));
     };
     const auto& ex = doc["exponents"];
@@ -177,7 +181,7 @@ std::vector<NamedFigure> criticality_figures(const JsonValue& doc, const std::st
               quoted(symbol + " = " + significant(curve["control"].number(), 4));
     }
     if (!plot.empty()) {
-      collapse.figure.script = "set logscale xy\nset xlabel 'm/M'\nset ylabel " +
+      collapse.figure.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'm/M'\nset ylabel " +
                                quoted("F(m) M^{" + significant(delta, 3) + "}") + "\nset key outside right\n" + plot;
       collapse.figure.width_px = 820;
       out.push_back(std::move(collapse));
