@@ -149,6 +149,7 @@ void run_criticality(const CriticalityOptions& o) {
     CollapseEvent ce;
     for (double m : e.masses) ce.masses.push_back(m / e.total_mass);
     ce.average_mass = events[i].average_mass;
+    ce.seed = e.seed;
     curves.back().push_back(std::move(ce));
   }
   CollapseOptions col;
@@ -191,6 +192,8 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("run_files").value(results.events.size());
   j.key("bootstrap_replicates").value(o.bootstrap);
   j.key("seed").value(static_cast<std::int64_t>(o.seed));
+  j.key("bootstrap_note").value(boot.no_error_reason);
+  j.key("collapse_bootstrap_note").value(collapse_boot.no_error_reason);
   j.key("controls").begin_array();
   for (const auto& a : averages) {
     j.begin_object();
@@ -376,7 +379,12 @@ void run_criticality(const CriticalityOptions& o) {
               << ", m >= xmin = " << significant(mle->xmin, 3) << " Mtot, " << mle->n_tail
               << " masses) = " << with_error(mle->tau, mle->tau_err) << "\n";
   }
-  std::cout << "  bootstrap over seeds: " << o.bootstrap << " replicates (" << boot.failed << " failed)\n";
+  std::cout << "  bootstrap over seeds (whole realizations): " << o.bootstrap << " replicates (" << boot.failed
+            << " failed)";
+  if (!boot.no_error_reason.empty() || !collapse_boot.no_error_reason.empty()) {
+    std::cout << "; " << (boot.no_error_reason.empty() ? collapse_boot.no_error_reason : boot.no_error_reason);
+  }
+  std::cout << "\n";
   std::cout << figure_note << "wrote " << (dir / "criticality.json").string()
             << ", criticality-controls.csv, criticality-collapse.csv";
   if (figures > 0) std::cout << " and " << figures << " figures criticality-*.svg";

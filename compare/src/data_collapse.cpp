@@ -124,13 +124,24 @@ DataCollapse collapse_distributions(std::span<const double> controls,
 CollapseBootstrap bootstrap_collapse(std::span<const double> controls,
                                      std::span<const std::vector<CollapseEvent>> curves, const CollapseOptions& options,
                                      std::size_t replicates, std::uint64_t seed) {
+  CollapseBootstrap out;
+  std::vector<std::vector<std::uint64_t>> seeds;
+  for (const auto& c : curves) {
+    if (c.size() < 2) out.no_error_reason = kOneSeedReason;
+    seeds.emplace_back();
+    for (const auto& e : c) seeds.back().push_back(e.seed);
+  }
+  if (!out.no_error_reason.empty()) return out;
+  const RealizationResampler resampler(seeds);
+  std::vector<std::vector<std::size_t>> picks;
   std::vector<double> delta, tau;
   std::vector<std::vector<CollapseEvent>> drawn(curves.size());
   for (std::size_t r = 0; r < replicates; ++r) {
     Rng rng = Rng::stream(seed, r);
+    resampler.draw(rng, picks);
     for (std::size_t k = 0; k < curves.size(); ++k) {
       drawn[k].clear();
-      for (std::size_t i = 0; i < curves[k].size(); ++i) drawn[k].push_back(curves[k][rng.below(curves[k].size())]);
+      for (std::size_t i : picks[k]) drawn[k].push_back(curves[k][i]);
     }
     try {
       const DataCollapse d = collapse_distributions(controls, drawn, options);
@@ -138,7 +149,6 @@ CollapseBootstrap bootstrap_collapse(std::span<const double> controls,
     } catch (const Error&) {
     }
   }
-  CollapseBootstrap out;
   out.replicates = delta.size();
   out.delta_sd = spread(delta).sd;
   out.tau_sd = spread(tau).sd;

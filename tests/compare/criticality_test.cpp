@@ -18,9 +18,9 @@ namespace {
 constexpr double kC = 1000.0, kAlpha = 0.66, kBeta = 0.5, kGamma = 0.8;
 
 // Synthetic sweep: R events per control value, each observable times exp(sigma N(0,1)).
-// Above c: Mmax/Mtot = 2 (x - c)^-alpha (impact: 0.5, so that no jump of 0.5 occurs), M = 0.5 (x - c)^-gamma. Below c: pressure, the shell
-// stays whole (Mmax/Mtot = 1, M undefined); impact, Mmax/Mtot = 0.05 (c - x)^beta and
-// M = 0.5 (c - x)^-gamma; M2nd/Mtot peaks at c.
+// Above c: Mmax/Mtot = 2 (x - c)^-alpha (impact: 0.5, so that no jump of 0.5 occurs), M = 0.5 (x - c)^-gamma. Below c:
+// pressure, the shell stays whole (Mmax/Mtot = 1, M undefined); impact, Mmax/Mtot = 0.05 (c - x)^beta and M = 0.5 (c -
+// x)^-gamma; M2nd/Mtot peaks at c.
 enum class Load { pressure, impact };
 
 std::vector<EventObservables> synthetic(const std::vector<double>& grid, Load load, int events, double sigma,
@@ -151,6 +151,71 @@ TEST(CriticalPoint, BootstrapErrorsMatchTheSpreadOverIndependentSweeps) {
   EXPECT_GT(mean(c_sd), 0.5 * true_c_sd);
   EXPECT_LT(mean(c_sd), 2.0 * true_c_sd);
   EXPECT_LT(std::abs(mean(alpha_hat) - kAlpha), 3 * true_alpha_sd / std::sqrt(24.0) + 0.01);
+}
+
+// Seed s is the same mesh at every control value, so one realization's events are correlated
+// across the grid. Here each seed carries a factor exp(0.4 z_s) on <Mmax/Mtot> and M, shared by
+// all control values, plus a small independent noise: the factor cancels in the slopes and in
+// c (the seed average of f_s (x - c)^-alpha is still a pure power law), so the spread of alpha
+// and c over independent sweeps is small. Resampling whole seeds keeps the factor shared and
+// matches that spread; drawing events independently per control value (the old scheme) turns
+// it into noise and gives errors several times too large.
+TEST(CriticalPoint, BootstrapResamplesWholeSeedsAcrossControlValues) {
+  CriticalOptions o;
+  std::vector<double> c_hat, alpha_hat, c_sd, alpha_sd;
+  for (std::uint64_t s = 0; s < 16; ++s) {
+    auto events = synthetic(kPressureGrid, Load::pressure, 8, 0.03, 300 + s);
+    Rng rng(900 + s);
+    std::vector<double> factor(8);
+    for (double& f : factor) f = std::exp(0.4 * rng.normal());
+    for (auto& e : events) {
+      if (e.control <= kC) continue;
+      e.largest_fraction *= factor[e.seed];
+      e.average_mass *= factor[e.seed];
+    }
+    const CriticalPoint p = find_critical_point(control_averages(events), o);
+    const CriticalBootstrap b = bootstrap_critical_point(events, p, o, 100, s);
+    EXPECT_EQ(b.failed, 0u);
+    c_hat.push_back(p.critical), alpha_hat.push_back(p.alpha);
+    c_sd.push_back(b.critical.sd), alpha_sd.push_back(b.alpha.sd);
+  }
+  const auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  const double true_alpha_sd = spread(alpha_hat).sd, true_c_sd = spread(c_hat).sd;
+  EXPECT_GT(mean(alpha_sd), 0.4 * true_alpha_sd);
+  EXPECT_LT(mean(alpha_sd), 2.5 * true_alpha_sd);
+  EXPECT_GT(mean(c_sd), 0.4 * true_c_sd);
+  EXPECT_LT(mean(c_sd), 2.5 * true_c_sd);
+}
+
+// A grid with seeds missing at some control values still bootstraps (those values fall back to
+// drawing their own events) and gives finite errors.
+TEST(CriticalPoint, BootstrapFallsBackWhereSeedsAreMissing) {
+  CriticalOptions o;
+  auto events = synthetic(kPressureGrid, Load::pressure, 6, 0.1, 77);
+  std::erase_if(events, [](const EventObservables& e) { return e.control == 1400 && e.seed == 2; });
+  const CriticalPoint p = find_critical_point(control_averages(events), o);
+  const CriticalBootstrap b = bootstrap_critical_point(events, p, o, 50, 1);
+  EXPECT_EQ(b.failed, 0u);
+  EXPECT_GT(b.alpha.sd, 0.0);
+  EXPECT_GT(b.critical.sd, 0.0);
+  EXPECT_TRUE(b.no_error_reason.empty());
+}
+
+// One seed per control value: every replicate is the data itself, so there is no error to give
+// (NaN, with the reason), not an error of 0.
+TEST(CriticalPoint, OneSeedPerControlValueGivesNoBootstrapError) {
+  CriticalOptions o;
+  const auto events = synthetic(kPressureGrid, Load::pressure, 1, 0.1, 5);
+  const CriticalPoint p = find_critical_point(control_averages(events), o);
+  const CriticalBootstrap b = bootstrap_critical_point(events, p, o, 20, 1);
+  EXPECT_TRUE(std::isnan(b.alpha.sd));
+  EXPECT_TRUE(std::isnan(b.critical.sd));
+  EXPECT_TRUE(std::isnan(b.gamma.sd));
+  EXPECT_EQ(b.no_error_reason, "no bootstrap error: 1 seed per control value");
 }
 
 TEST(CriticalPoint, ClassifiesAbruptContinuousAndUnresolved) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shellfrag/compare/control_averages.hpp"
+#include "shellfrag/compare/critical_point_bootstrap.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
 
@@ -37,6 +38,7 @@ std::vector<std::vector<CollapseEvent>> synthetic(int curves, int events, std::u
     for (int r = 0; r < events; ++r) {
       Rng rng = Rng::stream(seed, static_cast<std::uint64_t>(k * 1000 + r));
       CollapseEvent e;
+      e.seed = static_cast<std::uint64_t>(r);
       e.masses = draw_sample(static_cast<std::size_t>(std::lround(n)),
                              [&] { return draw_cutoff_power_law(rng, kTau, m0, kXmin); });
       e.average_mass = event_observables(0, 0, e.masses, 1.0).average_mass;
@@ -74,6 +76,15 @@ TEST(DataCollapse, AWrongScalingGivesAnotherDelta) {
   o.min_mass = 10 * kXmin;
   const DataCollapse d = collapse_distributions(controls, curves, o);
   EXPECT_LT(d.delta, kDelta - 0.1);
+}
+
+TEST(DataCollapse, OneEventPerCurveGivesNoBootstrapError) {
+  std::vector<double> controls;
+  const auto curves = synthetic(4, 1, 5, controls);
+  const CollapseBootstrap b = bootstrap_collapse(controls, curves, {}, 20, 1);
+  EXPECT_TRUE(std::isnan(b.delta_sd));
+  EXPECT_TRUE(std::isnan(b.tau_sd));
+  EXPECT_EQ(b.no_error_reason, kOneSeedReason);
 }
 
 TEST(DataCollapse, NeedsTwoCurves) {

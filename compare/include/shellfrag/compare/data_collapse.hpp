@@ -20,10 +20,13 @@
 //
 // tau: the collapsed points (u = m/M, G = F M^delta) with u <= tau_max_u, fitted by least squares
 // to the paper's scaling form log10 G = a - tau log10 u - b u (power law times exp(-u / u0)).
-// Errors of both by the bootstrap over events (seeds) of each control value.
+// Errors of both by the bootstrap over realizations (whole seeds across the curves, falling back
+// per curve where seeds are missing; critical_point_bootstrap.hpp); NaN with the reason when a
+// curve has a single event.
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace shellfrag {
@@ -31,6 +34,7 @@ namespace shellfrag {
 struct CollapseEvent {
   std::vector<double> masses;  // m / Mtot, every fragment of the event
   double average_mass = 0.0;   // (M2/M1) / Mtot of the event (NaN if unbroken: not counted)
+  std::uint64_t seed = 0;      // realization: the bootstrap draws whole seeds across curves
 };
 
 struct CollapseOptions {
@@ -65,6 +69,7 @@ struct CollapseBootstrap {
   double delta_sd = std::numeric_limits<double>::quiet_NaN();
   double tau_sd = std::numeric_limits<double>::quiet_NaN();
   std::size_t replicates = 0;  // with finite delta and tau
+  std::string no_error_reason;
 };
 
 CollapseBootstrap bootstrap_collapse(std::span<const double> controls,
