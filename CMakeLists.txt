@@ -45,6 +45,7 @@ add_subdirectory(compare)
 add_subdirectory(sim)
 add_subdirectory(imaging)
 add_subdirectory(report)
+add_subdirectory(sweep)
 add_subdirectory(app)
 
 if(SHELLFRAG_BUILD_TESTS)

@@ -15,6 +15,8 @@ void add_fit_command(CLI::App& app);
 void add_render_scan_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_numerics_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_criticality_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -30,6 +32,8 @@ inline constexpr std::array commands{
     Command{"render-scan", add_render_scan_command},
     Command{"report", add_report_command},
     Command{"numerics", add_numerics_command},
+    Command{"sweep", add_sweep_command},
+    Command{"criticality", add_criticality_command},
 };
 
 }  // namespace shellfrag::app

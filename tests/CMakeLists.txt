@@ -25,7 +25,7 @@ shellfrag_test(compare_tests
 shellfrag_test(compare_stats_tests
   SOURCES compare/log_binning_test.cpp compare/power_law_fit_test.cpp compare/power_law_bootstrap_test.cpp
           compare/bounded_cutoff_test.cpp compare/vuong_test.cpp compare/fragment_moments_test.cpp
-          compare/two_sample_test.cpp
+          compare/two_sample_test.cpp compare/criticality_test.cpp compare/data_collapse_test.cpp
   LIBS shellfrag_compare)
 target_compile_definitions(compare_stats_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
@@ -49,7 +49,7 @@ target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
 target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
 # report/: gnuplot figures, HTML, report sections.
 shellfrag_test(report_tests
-  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp
+  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp
   LIBS shellfrag_report)
 # gnuplot_figure_test includes <regex>: the GCC 12 + ASan false positive of report/CMakeLists.txt.
 if(SHELLFRAG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -71,4 +71,12 @@ target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellf
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The browser test keeps its screenshot and DOM here (build/test-output/report_browser/).
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+    cli/sweep_cli_test.cpp
+                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
 add_dependencies(cli_tests shellfrag)
+# Load sweeps (sweep/): spec, task list, runner (serial, threads, shards, resume, failures).
+shellfrag_test(sweep_tests
+  SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp
+  LIBS shellfrag_sweep)
+target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
