@@ -10,10 +10,10 @@ add_executable(shellfrag
   scan_command.cpp
   simulate_command.cpp
   render_scan_command.cpp
-  report_command.cpp)
-target_link_libraries(shellfrag PRIVATE shellfrag_report shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core shellfrag_sweep
+  report_command.cpp
   sweep_command.cpp
   criticality_command.cpp)
+target_link_libraries(shellfrag PRIVATE shellfrag_report shellfrag_sweep shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)
 # build/shellfrag is the command (README): put it at the top of the build tree.
 set_target_properties(shellfrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

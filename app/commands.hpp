@@ -27,13 +27,13 @@ inline constexpr std::array commands{
     Command{"info", add_info_command},
     Command{"convert", add_convert_command},
     Command{"scan", add_scan_command},
-    Command{"simulate", add_simulate_command},
-    Command{"fit", add_fit_command},
     Command{"render-scan", add_render_scan_command},
-    Command{"report", add_report_command},
+    Command{"simulate", add_simulate_command},
     Command{"numerics", add_numerics_command},
     Command{"sweep", add_sweep_command},
     Command{"criticality", add_criticality_command},
+    Command{"fit", add_fit_command},
+    Command{"report", add_report_command},
 };
 
 }  // namespace shellfrag::app
