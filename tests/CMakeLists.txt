@@ -66,13 +66,13 @@ shellfrag_test(cli_tests
     cli/report_cli_test.cpp
     cli/report_browser_test.cpp
     cli/numerics_cli_test.cpp
-  LIBS shellfrag_compare shellfrag_imaging)
+    cli/sweep_cli_test.cpp
+  LIBS shellfrag_compare shellfrag_imaging shellfrag_sweep)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
-                           SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                           SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
 # The browser test keeps its screenshot and DOM here (build/test-output/report_browser/).
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-    cli/sweep_cli_test.cpp
-                           $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
 add_dependencies(cli_tests shellfrag)
 # Load sweeps (sweep/): spec, task list, runner (serial, threads, shards, resume, failures).
 shellfrag_test(sweep_tests
