@@ -23,9 +23,3 @@ target_sources(shellfrag_report PRIVATE
   src/provenance_section.cpp)
 # The overlay thumbnails are shrunk by imaging/ (report never sees OpenCV).
 target_link_libraries(shellfrag_report PUBLIC shellfrag_imaging)
-# GCC 12 with -fsanitize=address reports -Wmaybe-uninitialized inside libstdc++'s <regex>
-# (the std::function of a regex _State moved from a temporary): a false positive that breaks
-# the ASan build with -Werror. Only for the files that include <regex>.
-if(SHELLFRAG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  set_source_files_properties(src/gnuplot_figure.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()

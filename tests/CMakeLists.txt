@@ -51,10 +51,6 @@ target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_
 shellfrag_test(report_tests
   SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp
   LIBS shellfrag_report)
-# gnuplot_figure_test includes <regex>: the GCC 12 + ASan false positive of report/CMakeLists.txt.
-if(SHELLFRAG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  set_source_files_properties(report/gnuplot_figure_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
   SOURCES

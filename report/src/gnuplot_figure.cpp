@@ -11,10 +11,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -50,9 +51,15 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+bool is_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool is_name_char(char c) { return is_letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.'; }
+
 bool valid_block_name(const std::string& name) {
-  static const std::regex pattern("[A-Za-z][A-Za-z0-9_]*");
-  return std::regex_match(name, pattern);
+  if (name.empty() || !is_letter(name.front())) return false;
+  for (const char c : name) {
+    if (!is_letter(c) && !(c >= '0' && c <= '9') && c != '_') return false;
+  }
+  return true;
 }
 
 // "sans,11" -> sans,11 inside a gnuplot string: only the quote needs care.
@@ -153,24 +160,53 @@ std::string run_gnuplot(const std::string& script, std::string& err) {
   return read_file(out_path);
 }
 
-// Gives every id in `svg` (and every reference to one) the prefix `prefix`.
+// Every id="NAME" (or id='NAME') in `svg`, in order. (A scan, not <regex>: GCC 12's <regex>
+// trips -Wmaybe-uninitialized under the sanitizers.)
+std::vector<std::pair<std::size_t, std::size_t>> id_values(const std::string& svg) {
+  std::vector<std::pair<std::size_t, std::size_t>> spans;  // (start, length) of NAME
+  for (std::size_t at = svg.find("id="); at != std::string::npos; at = svg.find("id=", at + 3)) {
+    const bool attribute_start = at > 0 && (svg[at - 1] == ' ' || svg[at - 1] == '\t' || svg[at - 1] == '\n');
+    if (!attribute_start || at + 3 >= svg.size() || (svg[at + 3] != '\'' && svg[at + 3] != '"')) continue;
+    const char quote = svg[at + 3];
+    const std::size_t close = svg.find(quote, at + 4);
+    if (close == std::string::npos) break;
+    spans.emplace_back(at + 4, close - at - 4);
+  }
+  return spans;
+}
+
+// Gives every id in `svg` (and every local reference to one, "#NAME" followed by a quote or a
+// closing parenthesis) the prefix `prefix`.
 std::string prefix_ids(const std::string& svg, const std::string& prefix) {
-  static const std::regex id_attribute(R"((\bid=)(['"])([A-Za-z_][-\w.]*)(['"]))");
   std::set<std::string> ids;
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id_attribute); it != std::sregex_iterator(); ++it) {
-    ids.insert((*it)[3].str());
-  }
-  std::string renamed = std::regex_replace(svg, id_attribute, "$1$2" + prefix + "$3$4");
-  static const std::regex reference(R"(#([A-Za-z_][-\w.]*)(?=['")]))");
+  for (const auto& [start, length] : id_values(svg)) ids.insert(svg.substr(start, length));
   std::string out;
-  auto last = renamed.cbegin();
-  for (auto it = std::sregex_iterator(renamed.begin(), renamed.end(), reference); it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    out.append(last, m[0].first);
-    out += ids.count(m[1].str()) ? "#" + prefix + m[1].str() : m[0].str();
-    last = m[0].second;
+  out.reserve(svg.size() + 64 * ids.size());
+  std::size_t i = 0;
+  while (i < svg.size()) {
+    const bool id_attribute = svg.compare(i, 3, "id=") == 0 && i > 0 &&
+                              (svg[i - 1] == ' ' || svg[i - 1] == '\t' || svg[i - 1] == '\n') && i + 3 < svg.size() &&
+                              (svg[i + 3] == '\'' || svg[i + 3] == '"');
+    if (id_attribute) {
+      out.append(svg, i, 4);
+      out += prefix;
+      i += 4;
+      continue;
+    }
+    if (svg[i] == '#') {
+      std::size_t end = i + 1;
+      while (end < svg.size() && is_name_char(svg[end])) ++end;
+      const bool closes = end < svg.size() && (svg[end] == '\'' || svg[end] == '"' || svg[end] == ')');
+      if (closes && end > i + 1 && ids.count(svg.substr(i + 1, end - i - 1))) {
+        out += '#';
+        out += prefix;
+        out.append(svg, i + 1, end - i - 1);
+        i = end;
+        continue;
+      }
+    }
+    out += svg[i++];
   }
-  out.append(last, renamed.cend());
   return out;
 }
 

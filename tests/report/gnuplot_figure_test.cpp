@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "shellfrag/core/errors.hpp"
 #include "support/temp_dir.hpp"
@@ -52,20 +52,27 @@ TEST(GnuplotFigure, IdsAreUniquePerFigureAndReferencesFollow) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   const std::string a = render_svg(power_law_figure());
   const std::string b = render_svg(power_law_figure());
-  const std::regex id(R"(\bid=['"]([^'"]+)['"])");
+  // quoted values after `key` ("id=" or "href=#"), a plain scan like the one under test
+  const auto values_after = [](const std::string& svg, const std::string& key) {
+    std::vector<std::string> values;
+    for (std::size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+      std::size_t start = at + key.size();
+      if (start < svg.size() && (svg[start] == '\'' || svg[start] == '"')) ++start;
+      if (key == "href=" && (start >= svg.size() || svg[start++] != '#')) continue;
+      const std::size_t end = svg.find_first_of("'\"", start);
+      values.push_back(svg.substr(start, end - start));
+    }
+    return values;
+  };
   std::set<std::string> ids_a;
-  for (auto it = std::sregex_iterator(a.begin(), a.end(), id); it != std::sregex_iterator(); ++it) {
-    ids_a.insert((*it)[1].str());
-  }
+  for (const auto& v : values_after(a, " id=")) ids_a.insert(v);
   ASSERT_FALSE(ids_a.empty());
-  for (auto it = std::sregex_iterator(b.begin(), b.end(), id); it != std::sregex_iterator(); ++it) {
-    EXPECT_EQ(ids_a.count((*it)[1].str()), 0u) << (*it)[1].str();
-  }
+  for (const auto& v : values_after(b, " id=")) EXPECT_EQ(ids_a.count(v), 0u) << v;
   // Every local reference names an id of the same figure.
-  const std::regex ref(R"(href=['"]#([^'"]+)['"])");
   std::size_t refs = 0;
-  for (auto it = std::sregex_iterator(a.begin(), a.end(), ref); it != std::sregex_iterator(); ++it, ++refs) {
-    EXPECT_EQ(ids_a.count((*it)[1].str()), 1u) << (*it)[1].str();
+  for (const auto& v : values_after(a, "href=")) {
+    EXPECT_EQ(ids_a.count(v), 1u) << v;
+    ++refs;
   }
   EXPECT_GT(refs, 0u);
 }
