@@ -18,9 +18,40 @@ void check(bool ok, const std::string& option, double value, const std::string& 
   if (!ok) throw UsageError(option + " " + shortest_decimal(value) + ": out of range, allowed " + range);
 }
 
-// Sub-pixel vertex precision of OpenCV's polygon drawing: coordinates in 1/256 px.
-constexpr int shift_bits = 8;
-constexpr double shift_scale = 1 << shift_bits;
+// Centre-sampling fill of one polygon (vertices in px, pixel (x, y) covers [x, x+1) x [y, y+1)):
+// a pixel gets `value` when its centre (x + 1/2, y + 1/2) lies inside, by the half-open rule
+// (an edge crosses row centre yc when y_lo <= yc < y_hi; a centre exactly on a crossing at xc
+// belongs to the span that starts there). Each edge's crossing is computed from its endpoints
+// in one canonical order, so the two cells that share an edge get the bit-identical crossing:
+// every centre on it goes to exactly one of them (no gap, no double pixel), and the expected
+// pixel count is the polygon's area (unbiased, unlike a fill plus outline).
+void fill_by_centres(const std::vector<Point2>& poly, std::int32_t value, std::vector<std::int32_t>& labels, int w,
+                     int h) {
+  double y_lo = 1e300, y_hi = -1e300;
+  for (const auto& p : poly) {
+    y_lo = std::min(y_lo, p[1]);
+    y_hi = std::max(y_hi, p[1]);
+  }
+  const int first = std::max(0, static_cast<int>(std::ceil(y_lo - 0.5)));
+  const int last = std::min(h - 1, static_cast<int>(std::ceil(y_hi - 0.5)) - 1);
+  std::vector<double> xs;
+  for (int y = first; y <= last; ++y) {
+    const double yc = y + 0.5;
+    xs.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      Point2 a = poly[k], b = poly[(k + 1) % poly.size()];
+      if (b[1] < a[1] || (b[1] == a[1] && b[0] < a[0])) std::swap(a, b);
+      if (a[1] <= yc && yc < b[1]) xs.push_back(a[0] + (yc - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+    }
+    std::sort(xs.begin(), xs.end());
+    std::int32_t* row = labels.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int x0 = std::max(0, static_cast<int>(std::ceil(xs[k] - 0.5)));
+      const int x1 = std::min(w, static_cast<int>(std::ceil(xs[k + 1] - 0.5)));
+      for (int x = x0; x < x1; ++x) row[x] = value;
+    }
+  }
+}
 
 // Places `count` specks of 1 .. max_px pixels grown at random on free background
 // (label 0 within 3 px of every speck pixel), labelling them -1.
@@ -81,7 +112,10 @@ void measure(RenderedScan& out, int w, int h) {
   }
   for (std::size_t i = 0; i < out.pieces.size(); ++i) {
     auto& p = out.pieces[i];
-    if (p.area_px == 0) throw std::logic_error("render_scan: a piece was drawn with no pixel");
+    if (p.area_px == 0) {
+      throw InputError("render-scan: fragment " + std::to_string(p.flat.fragment) +
+                       " covers no pixel centre at this resolution; raise --dpi");
+    }
     p.cx = sx[i] / static_cast<double>(p.area_px);
     p.cy = sy[i] / static_cast<double>(p.area_px);
     p.bbox = {box[i][0], box[i][1], box[i][2] - box[i][0] + 1, box[i][3] - box[i][1] + 1};
@@ -176,25 +210,23 @@ RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& setti
   out.page_height_mm = h / px_per_mm;
   out.page_grown = layout.grown;
 
-  // Rasterise into a label image: piece i + 1. Each cell is filled and its outline drawn with
-  // the same vertices, so cells that share an edge share its pixels.
+  // Rasterise into a label image (piece i + 1) by pixel centres: each pixel belongs to the cell
+  // that contains its centre (fill_by_centres), so cells that share an edge split its pixels.
   out.labels.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
-  cv::Mat labels(h, w, CV_32S, out.labels.data());
+  // Each piece sits at a seeded random sub-pixel offset in its box (which has a pixel to spare
+  // each side): with the pixel grid in random phase, the pixel count's expectation is the area
+  // exactly, also for a set of near-identical cells. Own stream, so the noise draws stay as they were.
+  std::mt19937_64 phase(settings.seed ^ 0x9e3779b97f4a7c15ULL);
   double planar = 0, sphere = 0;
   for (std::size_t i = 0; i < flat.size(); ++i) {
     const PixelBox& box = layout.boxes[i];
-    const cv::Scalar value(static_cast<double>(i + 1));
+    const auto value = static_cast<std::int32_t>(i + 1);
+    const double ox = box.x + 1.0 + unit_uniform(phase), oy = box.y + 1.0 + unit_uniform(phase);
+    std::vector<Point2> poly;
     for (const auto& cell : flat[i].cells) {
-      std::vector<cv::Point> poly;
-      poly.reserve(cell.size());
-      for (const auto& p : cell) {
-        poly.emplace_back(static_cast<int>(std::lround((box.x + 1.0 + p[0] * px_per_mm) * shift_scale)),
-                          static_cast<int>(std::lround((box.y + 1.0 + p[1] * px_per_mm) * shift_scale)));
-      }
-      const cv::Point* pts = poly.data();
-      const int npts = static_cast<int>(poly.size());
-      cv::fillPoly(labels, &pts, &npts, 1, value, cv::LINE_8, shift_bits);
-      cv::polylines(labels, &pts, &npts, 1, true, value, 1, cv::LINE_8, shift_bits);
+      poly.clear();
+      for (const auto& p : cell) poly.push_back({ox + p[0] * px_per_mm, oy + p[1] * px_per_mm});
+      fill_by_centres(poly, value, out.labels, w, h);
     }
     planar += flat[i].planar_area_mm2;
     sphere += flat[i].sphere_area_mm2;

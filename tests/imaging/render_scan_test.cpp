@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
-#include <map>
 #include <set>
 
 #include "imaging/shell_run_fixture.hpp"
@@ -166,10 +166,12 @@ TEST(RenderScan, EveryPieceIsOneSolidObjectOfItsTrueAreaAndTheScanGivesItBackExa
   const auto flat = lay_flat(g, s.shell_diameter_mm);
   for (std::size_t i = 0; i < r.pieces.size(); ++i) {
     const TruePiece& p = r.pieces[i];
-    // Pixel mass = polygon area in px^2 plus the boundary layer OpenCV's fill draws: about half a
-    // pixel along the outline (the cell edges that are not shared with another cell of the piece).
+    // Pixel mass = polygon area in px^2 up to a boundary error of order the outline length (the
+    // cell edges that are not shared with another cell of the piece), of either sign.
     std::map<std::array<long, 4>, int> edges;
-    const auto key = [](const Point2& a) { return std::array<long, 2>{std::lround(a[0] * 1e6), std::lround(a[1] * 1e6)}; };
+    const auto key = [](const Point2& a) {
+      return std::array<long, 2>{std::lround(a[0] * 1e6), std::lround(a[1] * 1e6)};
+    };
     for (const auto& cell : flat[i].cells) {
       for (std::size_t k = 0; k < cell.size(); ++k) {
         auto a = key(cell[k]), b = key(cell[(k + 1) % cell.size()]);
@@ -182,9 +184,8 @@ TEST(RenderScan, EveryPieceIsOneSolidObjectOfItsTrueAreaAndTheScanGivesItBackExa
       if (count == 1) outline += std::hypot(static_cast<double>(e[2] - e[0]), static_cast<double>(e[3] - e[1])) * 1e-6;
     }
     outline *= px_per_mm;
-    const double excess = static_cast<double>(p.area_px) - p.flat.planar_area_mm2 * px_per_mm * px_per_mm;
-    EXPECT_GT(excess, 0.3 * outline) << "piece " << i;
-    EXPECT_LT(excess, 0.8 * outline) << "piece " << i;
+    const double error = static_cast<double>(p.area_px) - p.flat.planar_area_mm2 * px_per_mm * px_per_mm;
+    EXPECT_LT(std::abs(error), 0.3 * outline) << "piece " << i;
     EXPECT_EQ(p.hole_px, 0) << "piece " << i;  // octants and cells have no holes: adjacent cells leave no gap
   }
   // One 8-connected object per piece (the label image), and the scan finds exactly those.
@@ -207,6 +208,41 @@ TEST(RenderScan, EveryPieceIsOneSolidObjectOfItsTrueAreaAndTheScanGivesItBackExa
     EXPECT_EQ(it->area_px, o.area_px);
     EXPECT_NEAR(it->cx, o.cx, 1e-9);
   }
+}
+
+// Centre sampling is unbiased: pixel mass / (planar area in px^2) averages 1 for one-node
+// pieces and for large ones (a fill plus outline gave +18% for one node at 200 dpi, +7% for
+// large pieces). Level 4 (2562 nodes), single nodes above z = 0.5 (~640), octants below, with
+// three seeds (each piece at a seeded sub-pixel offset).
+TEST(RenderScan, PixelMassOverPlanarAreaAveragesOneForSmallAndLargePieces) {
+  const ShellGeometry g = run(4, testing::octants_with_singles(0.5));
+  RenderSettings s = low_res();
+  s.dpi = 200;
+  std::vector<double> single, large;
+  for (const std::uint64_t seed : {1U, 2U, 3U}) {
+    s.seed = seed;
+    const RenderedScan r = render_scan(g, s);
+    const double px2 = std::pow(s.dpi / 25.4, 2);
+    for (const auto& p : r.pieces) {
+      const double ratio = static_cast<double>(p.area_px) / (p.flat.planar_area_mm2 * px2);
+      (p.flat.node_count == 1 ? single : large).push_back(ratio);
+    }
+  }
+  ASSERT_GT(single.size(), 1000U);
+  ASSERT_GE(large.size(), 12U);
+  const auto mean_sd = [](const std::vector<double>& v) {
+    double m = 0, q = 0;
+    for (const double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (const double x : v) q += (x - m) * (x - m);
+    return std::pair{m, std::sqrt(q / static_cast<double>(v.size() - 1))};
+  };
+  const auto [m1, sd1] = mean_sd(single);
+  const auto [ml, sdl] = mean_sd(large);
+  // One cell is ~180 px at 200 dpi: per-piece error a few per cent, mean within 4 standard errors of 1.
+  EXPECT_NEAR(m1, 1.0, 4 * sd1 / std::sqrt(static_cast<double>(single.size()))) << "sd " << sd1;
+  EXPECT_LT(sd1, 0.08);
+  EXPECT_NEAR(ml, 1.0, 2e-3) << "sd " << sdl;  // octants: tens of thousands of px
 }
 
 TEST(RenderScan, PiecesBelowTheDustCutOffAreFlaggedAndCountedInTheTotal) {

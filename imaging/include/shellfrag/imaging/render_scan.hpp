@@ -2,9 +2,11 @@
 // `shellfrag render-scan`: a simulated run as the scan of its pieces, with ground truth for the
 // imaging module. Every fragment is laid flat (flat_pieces.hpp: Voronoi cells unrolled by an
 // equal-area map, scaled to a shell of the given diameter), the pieces are packed on a page
-// (page_layout.hpp) and rasterised: each cell filled and its outline drawn (so that adjacent
-// cells of one piece leave no gap), dark pieces (grey 70) on a light page (grey 230). The
-// true pixel mass of a piece is its exact pixel count after rasterising, before any noise.
+// (page_layout.hpp) and rasterised by pixel centres: a pixel belongs to the cell that contains
+// its centre, with a half-open rule on shared edges (adjacent cells of one piece leave no gap
+// and share no pixel; the pixel count is an unbiased estimate of the planar area in px^2, error
+// of order the outline length in px, mean zero), dark pieces (grey 70) on a light page (grey
+// 230). The true pixel mass of a piece is its exact pixel count after rasterising, before noise.
 //
 // Scanner noise, all optional and seeded, applied in this order to the two-level image:
 //   blur          Gaussian point-spread of the optics, sigma in px;
