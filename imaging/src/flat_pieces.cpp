@@ -29,14 +29,15 @@ std::pair<Vec3, Vec3> tangent_basis(const Vec3& c) {
   return {e1, cross(c, e1)};
 }
 
-double shoelace(const std::vector<Point2>& p) {
+// Signed area: positive for counter-clockwise vertices (x right, y up).
+double signed_area(const std::vector<Point2>& p) {
   double twice = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Point2& a = p[i];
     const Point2& b = p[(i + 1) % p.size()];
     twice += a[0] * b[1] - b[0] * a[1];
   }
-  return std::abs(twice) / 2;
+  return twice / 2;
 }
 
 }  // namespace
@@ -121,7 +122,18 @@ std::vector<FlatPiece> lay_flat(const ShellGeometry& shell, double shell_diamete
         const Point2 p = lambert_equal_area(v, c, e1, e2);
         poly.push_back({p[0] * scale, p[1] * scale});
       }
-      piece.planar_area_mm2 += shoelace(poly);
+      // Cells are in counter-clockwise order about their node seen from outside, and the map
+      // keeps orientation where it is one-to-one: a cell that comes out clockwise has folded over
+      // its neighbours (a piece reaching round to near the map's singular point, such as a shell
+      // with one node knocked out), and its planar area would be counted twice.
+      const double a = signed_area(poly);
+      if (!(a > 0)) {
+        throw InputError(shell.source + ": fragment " + std::to_string(f) + " (" + std::to_string(nodes[f].size()) +
+                         " of " + std::to_string(n) + " nodes) folds over itself when laid flat (the cell of node " +
+                         std::to_string(i) +
+                         " flips orientation): it wraps too far round the shell to be pressed flat");
+      }
+      piece.planar_area_mm2 += a;
       piece.cells.push_back(std::move(poly));
     }
     piece.angular_radius_deg = std::acos(std::clamp(min_cos, -1.0, 1.0)) * 180.0 / std::numbers::pi;

@@ -114,6 +114,23 @@ TEST(LayFlat, AFragmentCoveringTheWholeShellCannotBeLaidFlat) {
   }
 }
 
+// A shell with one node knocked out passes the antipode check (the point opposite the big
+// fragment's centre lies in the missing node's cell), but the ring of cells around it folds
+// over the cells further in (15 cells flip at level 3: +17% planar area if left unnoticed).
+TEST(LayFlat, AShellWithOneNodeKnockedOutFoldsAndIsRefusedNamingTheFragment) {
+  std::int64_t node = 0;
+  const ShellGeometry g = run(3, [&](const Vec3&) { return std::int64_t{node++ == 100 ? 1 : 0}; });
+  try {
+    (void)lay_flat(g, 45);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fragment 0 (641 of 642 nodes) folds over itself"), std::string::npos)
+        << e.what();
+  }
+  // Every cell of a proper piece keeps its orientation: the octants lay flat.
+  EXPECT_NO_THROW((void)lay_flat(run(3, testing::octants_with_singles(0.97)), 45));
+}
+
 TEST(PackBoxes, BoxesNeverOverlapKeepGapAndMarginAndThePageGrowsWhenNeeded) {
   std::vector<std::pair<int, int>> sizes;
   for (int i = 0; i < 60; ++i) sizes.emplace_back(10 + (i * 37) % 50, 5 + (i * 53) % 40);

@@ -18,6 +18,9 @@
 // theta = 30 deg, 41% at 90 deg; a real shell piece that large would crack when pressed flat).
 // The cells' straight edges between projected vertices differ from the projected arcs by
 // O((cell size / R)^2); planar_area_mm2 / sphere_area_mm2 measures the net effect.
+// planar_area_mm2 sums signed cell areas: a cell that comes out clockwise (the map folded it
+// over its neighbours, e.g. a shell with one node knocked out) is an InputError naming the
+// fragment, like a piece that covers the point opposite its centre.
 //
 // Every piece is then turned so that its principal axis (of its cell vertices) lies along x or
 // y, whichever makes the box wider than tall, and shifted so that its box starts at (0, 0).
