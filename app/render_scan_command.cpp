@@ -99,9 +99,11 @@ void run_render_scan(const RenderOptions& o) {
     if (scan.specks_not_placed > 0) std::cout << " (" << scan.specks_not_placed << " found no free place)";
     std::cout << "; seed " << s.seed << '\n';
   } else {
-    std::cout << "noise: none (two grey levels: scan gives back the true masses exactly)\n";
+    std::cout << "noise: none (two grey levels: scan --no-fill-holes gives back the true masses exactly)\n";
   }
-  std::cout << "scan it with: shellfrag scan " << o.output << " --dust " << s.dust_px << '\n';
+  // The truth is each piece's own pixels (area_px): scan must not fill holes, or an enclosed
+  // hole, often where another piece was cut out, is counted as mass.
+  std::cout << "scan it with: shellfrag scan " << o.output << " --no-fill-holes --dust " << s.dust_px << '\n';
 }
 
 }  // namespace

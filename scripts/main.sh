@@ -19,7 +19,8 @@ mkdir -p "$out"
 
 echo "== scan data/scans (synthetic sample scans)"
 t=$(now)
-"$exe" scan data/scans --dust 20 -o "$out/experiment.h5" --csv "$out/fragments.csv" --overlay "$out/overlays"
+# --no-fill-holes: the truth (and a shell piece's mass) excludes enclosed holes (render_scan.hpp).
+"$exe" scan data/scans --no-fill-holes --dust 20 -o "$out/experiment.h5" --csv "$out/fragments.csv" --overlay "$out/overlays"
 t_scan=$(elapsed "$t")
 
 models=()

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -116,6 +117,63 @@ TEST(RenderScanCli, WithScannerNoiseTheScannedMassesStayWithinAFewPerCent) {
     total_want += want[i];
   }
   EXPECT_NEAR(total_got / total_want, 1.0, 0.01);
+}
+
+// The bundled sample scans (data/scans, SYNTHETIC) against their truth: every piece above the
+// dust cut-off is found as one object at its centroid with its true pixel count within 1% (the
+// light noise of these pages: blur 0.6 px, sigma 1 grey level, 3% illumination), no speck or
+// split piece adds an object, and the total agrees within 0.05%. Scanned like the main job.
+TEST(RenderScanCli, TheBundledSampleScansGiveBackEveryPieceOfTheirTruth) {
+  testing::TempDir dir;
+  const std::string scans = std::string(SHELLFRAG_SOURCE_DIR) + "/data/scans";
+  int pages = 0;
+  for (const int egg : {1, 2, 3}) {
+    const std::string name = "egg-" + std::to_string(egg);
+    const std::filesystem::path csv = dir / (name + ".csv");
+    const Result s = shellfrag("scan " + q(scans + "/" + name + ".png") + " --no-fill-holes --dust 20 --csv " + q(csv));
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const h5::File truth = h5::File::open_read(scans + "/" + name + ".truth.h5");
+    EXPECT_EQ(truth.string_attribute("synthetic"), "true");
+    const auto area = truth.read_doubles("pieces/area_px");
+    const auto below = truth.read_int64("pieces/below_dust");
+    const auto cx = truth.read_doubles("pieces/cx"), cy = truth.read_doubles("pieces/cy");
+    struct Object {
+      double area, cx, cy;
+    };
+    std::vector<Object> found;
+    std::istringstream in(testing::read_file(csv));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::istringstream fields(line);
+      std::vector<std::string> f;
+      for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
+      ASSERT_GE(f.size(), 6U) << line;
+      found.push_back({std::stod(f[2]), std::stod(f[4]), std::stod(f[5])});
+    }
+    double want_total = 0, got_total = 0, worst = 0;
+    std::size_t expected = 0;
+    for (std::size_t i = 0; i < area.size(); ++i) {
+      if (below[i] != 0) continue;
+      ++expected;
+      const auto it = std::min_element(found.begin(), found.end(), [&](const Object& a, const Object& b) {
+        return std::hypot(a.cx - cx[i], a.cy - cy[i]) < std::hypot(b.cx - cx[i], b.cy - cy[i]);
+      });
+      ASSERT_NE(it, found.end());
+      EXPECT_LT(std::hypot(it->cx - cx[i], it->cy - cy[i]), 1.0) << name << " piece " << i;
+      const double error = std::abs(it->area - area[i]) / area[i];
+      worst = std::max(worst, error);
+      EXPECT_LT(error, 0.01) << name << " piece " << i << ": " << it->area << " px, truth " << area[i];
+      want_total += area[i];
+      got_total += it->area;
+    }
+    EXPECT_EQ(found.size(), expected) << name;
+    EXPECT_NEAR(got_total, want_total, 5e-4 * want_total) << name;
+    std::cout << name << ": " << expected << " pieces, largest error " << worst * 100 << "%, total "
+              << (got_total / want_total - 1) * 100 << "%\n";
+    ++pages;
+  }
+  EXPECT_EQ(pages, 3);
 }
 
 TEST(RenderScanCli, BadInputLeavesNothingBehind) {

@@ -17,8 +17,11 @@
 //                 cut-off, so that blur and noise do not lift one over it), on the
 //                 background at least 3 px from any piece and each other (dust on a dark
 //                 piece is invisible; dust touching one would merge with it: not modelled).
-// Without noise the image has two grey levels and `shellfrag scan --dust D` gives back the
-// true masses exactly (tests/cli/render_scan_cli_test.cpp).
+// Without noise the image has two grey levels and `shellfrag scan --no-fill-holes --dust D`
+// gives back the true masses exactly (tests/cli/render_scan_cli_test.cpp). The truth is a
+// piece's own pixels, holes excluded: a hole in a shell piece is no mass (and here it is
+// usually where another fragment was, which lies elsewhere on the page and is counted there);
+// scan's default fills holes and then measures area_px + hole_px.
 #include <cstdint>
 #include <string>
 #include <vector>
