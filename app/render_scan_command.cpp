@@ -12,6 +12,8 @@
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/sha256.hpp"
+#include "shellfrag/core/version.hpp"
 #include "shellfrag/imaging/render_scan.hpp"
 #include "shellfrag/imaging/scan_truth.hpp"
 #include "shellfrag/imaging/shell_geometry.hpp"
@@ -62,8 +64,12 @@ void run_render_scan(const RenderOptions& o) {
   const ShellGeometry shell = read_shell_geometry(o.run);
   AtomicFile png(o.output), truth_file(truth);  // fail now on a missing folder
   const RenderedScan scan = render_scan(shell, o.settings);
-  write_grey_image(scan.image, png.temp_path(), o.compression);
-  write_scan_truth(scan, o.settings, shell, {command_line(), settings_toml(o.settings), o.output},
+  const std::string run_sha256 = sha256_file(o.run);
+  // Marked in the image itself (PNG tEXt Comment), so that scan and report can say so.
+  const std::string comment = "synthetic: rendered by shellfrag render-scan from a simulated run (not a real scan); " +
+                              written_by() + "; run sha256 " + run_sha256 + "; " + command_line();
+  write_grey_image(scan.image, png.temp_path(), o.compression, comment);
+  write_scan_truth(scan, o.settings, shell, {command_line(), settings_toml(o.settings), o.output, run_sha256},
                    truth_file.temp_path(), truth);
   png.commit();
   truth_file.commit();

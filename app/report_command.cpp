@@ -72,7 +72,7 @@ void run_report(const ReportOptions& o) {
   std::vector<InputFile> inputs;
   std::vector<std::pair<std::string, std::int64_t>> seeds;
   for (const auto& e : experiments) {
-    samples.push_back({e.label, "experiment", e.sample, std::max<std::size_t>(1, e.images.size())});
+    samples.push_back({e.label, "experiment", e.sample, std::max<std::size_t>(1, e.images.size()), e.synthetic});
     inputs.push_back(e.file);
   }
   for (const auto& m : models) {

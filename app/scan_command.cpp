@@ -172,6 +172,7 @@ void run_scan(const ScanOptions& o) {
       // A stated --dpi replaces the file's resolution, even an absurd one (the error says so).
       const GreyImage image = read_grey_image(file, settings.dpi ? FileResolution::ignore : FileResolution::read);
       ImageScan scan = scan_image(image, settings, flat ? &*flat : nullptr, file.string());
+      scan.comment = read_image_comment(file);  // "synthetic: ..." on render-scan's pages
       experiment.add(file.string(), std::move(scan));
       ScannedImage& added = experiment.images.back();
       if (!o.overlay.empty()) {

@@ -52,6 +52,8 @@ void write_image_group(h5::Group& images, const Experiment& e, std::size_t index
     g.set_attribute("pixel_area_mm2", s.resolution->pixel_area_mm2());
   }
   g.set_attribute("resolution_source", std::string_view(s.resolution ? s.resolution->source : "none"));
+  if (!s.comment.empty()) g.set_attribute("comment", std::string_view(s.comment));
+  g.set_attribute("synthetic", std::string_view(is_synthetic_comment(s.comment) ? "true" : "false"));
   g.set_attribute("foreground", name_of(e.settings.foreground));
   g.set_attribute("illumination", name_of(s.illumination));
   g.set_attribute("threshold_method", name_of(s.threshold_method));
@@ -132,8 +134,14 @@ MassSample pooled_sample(const Experiment& e, bool in_mm2) {
   }
   // The sum of the masses, computed like validate() does, may exceed `total` by rounding.
   sample.total_mass = std::max(total, sum_of_masses(sample.masses));
+  const auto synthetic = static_cast<std::size_t>(std::count_if(
+      e.images.begin(), e.images.end(), [](const auto& i) { return is_synthetic_comment(i.scan.comment); }));
   sample.provenance = {
       {"origin", "shellfrag scan of " + std::to_string(e.images.size()) + " image(s)"},
+      // "true" when every image says in its file that it is synthetic (render-scan's PNG comment).
+      {"synthetic", synthetic == e.images.size() ? "true"
+                    : synthetic == 0             ? "false"
+                                                 : "mixed"},
       {"dust", std::to_string(dust_count) + " objects under the " + std::to_string(e.settings.dust_px) +
                    " px cut-off, " + std::to_string(dust_px) + " px, counted in total_mass only"},
       {"border_excluded", std::to_string(border_count) + " objects touching the image edge, " +

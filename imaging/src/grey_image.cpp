@@ -95,6 +95,20 @@ void insert_png_resolution(std::vector<unsigned char>& png, const Resolution& r)
   png.insert(png.begin() + after_ihdr, chunk.begin(), chunk.end());
 }
 
+// Inserts a tEXt chunk "Comment\0text" right after IHDR (PNG 1.2 section 11.3.4.3).
+void insert_png_comment(std::vector<unsigned char>& png, const std::string& text) {
+  std::vector<unsigned char> chunk;
+  const std::string keyword = "Comment";
+  put_u32(chunk, static_cast<std::uint32_t>(keyword.size() + 1 + text.size()));
+  for (const char c : {'t', 'E', 'X', 't'}) chunk.push_back(static_cast<unsigned char>(c));
+  chunk.insert(chunk.end(), keyword.begin(), keyword.end());
+  chunk.push_back(0);
+  chunk.insert(chunk.end(), text.begin(), text.end());
+  put_u32(chunk, png_crc(chunk.data() + 4, chunk.size() - 4));
+  constexpr std::size_t after_ihdr = 8 + 25;
+  png.insert(png.begin() + after_ihdr, chunk.begin(), chunk.end());
+}
+
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -108,7 +122,7 @@ cv::Mat as_mat(const GreyImage& image) {
 }
 
 void write_png(const cv::Mat& image, const std::filesystem::path& path, const std::optional<Resolution>& resolution,
-               int compression) {
+               int compression, const std::string& comment) {
   const std::string name = path.string();
   std::vector<unsigned char> bytes;
   std::vector<int> params;
@@ -118,6 +132,7 @@ void write_png(const cv::Mat& image, const std::filesystem::path& path, const st
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot encode PNG (" + e.msg + ")");
   }
+  if (!comment.empty()) insert_png_comment(bytes, comment);
   if (resolution) insert_png_resolution(bytes, *resolution);
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
@@ -194,7 +209,28 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
   return image;
 }
 
-void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression) {
+std::string read_image_comment(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open image file" + errno_reason());
+  static constexpr unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), 8) || !std::equal(signature, signature + 8, head)) return {};
+  // Chunks: length (big-endian), type, data, CRC; text chunks come before IDAT.
+  while (in.read(reinterpret_cast<char*>(head), 8)) {
+    const std::uint32_t length = (std::uint32_t{head[0]} << 24) | (std::uint32_t{head[1]} << 16) |
+                                 (std::uint32_t{head[2]} << 8) | std::uint32_t{head[3]};
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (type == "IDAT" || type == "IEND" || length > (1U << 24)) break;
+    std::string data(length, '\0');
+    if (!in.read(data.data(), static_cast<std::streamsize>(length))) break;
+    in.ignore(4);  // CRC
+    if (type == "tEXt" && data.rfind(std::string("Comment\0", 8), 0) == 0) return data.substr(8);
+  }
+  return {};
+}
+
+void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression,
+                      const std::string& comment) {
   const std::string name = path.string();
   const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   if (image.width <= 0 || image.height <= 0 || image.values.size() != expected) {
@@ -214,7 +250,7 @@ void write_grey_image(const GreyImage& image, const std::filesystem::path& path,
   const std::string ext = lower_extension(path);
   if (ext == ".png") {
     AtomicFile file(path);
-    write_png(out, file.temp_path(), image.resolution, png_compression);
+    write_png(out, file.temp_path(), image.resolution, png_compression, comment);
     file.commit();
     return;
   }

@@ -54,6 +54,11 @@ void write_scan_truth(const RenderedScan& scan, const RenderSettings& settings, 
   file.set_attribute("run_file", shell.source);
   file.set_attribute("run_written_by", shell.written_by);
   file.set_attribute("run_seed", shell.seed);
+  // What remakes the run, since the run file itself is often temporary: its command, resolved
+  // scene and checksum.
+  file.set_attribute("run_command", shell.run_command);
+  file.set_attribute("run_scene", shell.scene);
+  file.set_attribute("run_sha256", info.run_sha256);
   file.set_attribute("width", I{scan.image.width});
   file.set_attribute("height", I{scan.image.height});
   file.set_attribute("dpi", settings.dpi);

@@ -24,8 +24,11 @@ ShellGeometry read_shell_geometry(const std::filesystem::path& run_file) {
   g.source = name;
   g.written_by = file.string_attribute("written_by").value_or("");
   if (file.has("parameters")) {
-    const auto seed = file.open_group("parameters").int64_attribute_values("seed");
+    const h5::Group parameters = file.open_group("parameters");
+    const auto seed = parameters.int64_attribute_values("seed");
     if (seed && seed->size() == 1) g.seed = seed->front();
+    g.run_command = parameters.string_attribute("command").value_or("");
+    g.scene = parameters.string_attribute("scene").value_or("");
   }
   const auto pos_shape = file.shape("particles/shell/initial_position");
   if (pos_shape.size() != 2 || pos_shape[1] != 3 || pos_shape[0] < 4) {

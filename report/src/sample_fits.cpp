@@ -41,6 +41,7 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
     SampleFit f;
     f.label = s.label;
     f.role = s.role;
+    f.synthetic = s.synthetic;
     f.unit = s.sample.unit;
     f.n = s.sample.masses.size();
     f.total_mass = s.sample.total_mass;

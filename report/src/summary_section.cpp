@@ -12,7 +12,8 @@ std::optional<ReportSection> summary_section(const FitResults& fits, std::vector
   std::ostringstream h;
   h << "<ul>\n";
   for (const SampleFit& f : fits.samples) {
-    std::string line = f.role + " " + f.label + ": tau = " + num(f.mle.tau, 4) + " +- " + num(f.mle.tau_err, 2);
+    std::string line = f.role + " " + f.label + (f.synthetic ? " (synthetic scans)" : "") +
+                       ": tau = " + num(f.mle.tau, 4) + " +- " + num(f.mle.tau_err, 2);
     if (f.interval.replicates > 0) {
       line += " (bootstrap " + num(f.interval.tau_low) + " .. " + num(f.interval.tau_high) + ")";
     }

@@ -81,7 +81,17 @@ TEST(RenderScanCli, ScanGivesBackTheTrueMassesExactlyWithoutNoise) {
   std::vector<double> want = sample.sample.masses;
   std::sort(want.begin(), want.end());
   EXPECT_EQ(csv_areas(dir / "f.csv"), want);
+  // Synthetic in the image itself (PNG tEXt Comment), recorded by scan per image and in the sample.
+  EXPECT_TRUE(contains(testing::read_file(dir / "scan.png"), "synthetic: rendered by shellfrag render-scan"));
+  const h5::File exp = h5::File::open_read(dir / "exp.h5");
+  EXPECT_EQ(exp.open_group("images/scan.png").string_attribute("synthetic"), "true");
+  EXPECT_TRUE(contains(*exp.open_group("images/scan.png").string_attribute("comment"), "run sha256 "));
+  EXPECT_EQ(truth.string_attribute("run_sha256")->size(), 64U);
+  EXPECT_TRUE(contains(*truth.string_attribute("run_command"), "simulate"));
+  EXPECT_TRUE(contains(*truth.string_attribute("run_scene"), "energy"));
   const SampleFile scanned = read_mass_sample(dir / "exp.h5");
+  EXPECT_TRUE(std::any_of(scanned.sample.provenance.begin(), scanned.sample.provenance.end(),
+                          [](const auto& kv) { return kv.first == "synthetic" && kv.second == "true"; }));
   EXPECT_EQ(scanned.sample.total_mass, sample.sample.total_mass);  // no dust specks: total = the shell
   // With holes filled (scan's default), each piece measures area_px + hole_px.
   const Result filled = shellfrag("scan " + q(dir / "scan.png") + " --dust 20 --csv " + q(dir / "g.csv"));

@@ -25,7 +25,7 @@ TEST(ReportCli, EverySectionWithItsDataAndEveryNumberInTheJson) {
   const Result r = shellfrag(testing::report_args(in, dir / "rep"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "wrote " + (dir / "rep" / "report.html").string())) << r.out;
-  EXPECT_TRUE(contains(r.out, "experiment exp: tau = ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "experiment exp (synthetic scans): tau = ")) << r.out;
   EXPECT_TRUE(contains(r.out, "exp vs run-650")) << r.out;
   const std::string html = testing::read_file(dir / "rep" / "report.html");
   const JsonValue j = parse_json(testing::read_file(dir / "rep" / "report.json"), "report.json");
@@ -51,6 +51,9 @@ TEST(ReportCli, EverySectionWithItsDataAndEveryNumberInTheJson) {
   EXPECT_TRUE(contains(html, sha256_file(in.experiment)));
   // Self-contained: images inline, no script, nothing fetched (the only URLs are XML namespaces).
   EXPECT_TRUE(contains(html, "src=\"data:image/png;base64,"));
+  // The fixture's scans come from render-scan: the PNG says so, scan records it, the report shows it.
+  EXPECT_TRUE(contains(html, "(synthetic scans): tau = ")) << "summary";
+  EXPECT_TRUE(contains(html, "<span class=\"note\">(synthetic scans)</span>")) << "overlays";
   EXPECT_FALSE(contains(html, "<script"));
   EXPECT_FALSE(contains(html, "<link"));
   EXPECT_FALSE(contains(html, "src=\"http"));

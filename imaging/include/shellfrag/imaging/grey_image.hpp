@@ -18,6 +18,16 @@ struct GreyImage {
   std::optional<Resolution> resolution = std::nullopt;  // from the file's metadata (image_resolution.hpp)
 };
 
+// The text of a PNG's tEXt chunk with keyword "Comment" (before IDAT), empty if none or not a
+// PNG; reads only the chunks before the image data. InputError naming a missing file.
+// render-scan writes "synthetic: ..." there (write_grey_image's `comment`).
+std::string read_image_comment(const std::filesystem::path& path);
+
+// Whether a file comment marks the image as synthetic (starts with "synthetic").
+[[nodiscard]] inline bool is_synthetic_comment(const std::string& comment) {
+  return comment.rfind("synthetic", 0) == 0;
+}
+
 // Whether read_grey_image takes the resolution from the file's metadata. `ignore` when the
 // user states it (--dpi), so that a file claiming an absurd one can still be used, and for a
 // flat, whose resolution plays no part.
@@ -35,8 +45,10 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
 // through a temporary name and rename. A resolution is written into PNG (pHYs, whole pixels
 // per metre, so 600 dpi reads back as 599.9988) and TIFF (whole dots per inch); BMP and
 // JPEG get none. `png_compression` 0..9 is the zlib level of a PNG (9: smallest file, slowest);
-// -1 OpenCV's fast default. Throws InputError naming the file on failure.
-void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression = -1);
+// -1 OpenCV's fast default. A non-empty `comment` goes into a PNG's tEXt "Comment" chunk
+// (ignored for other formats). Throws InputError naming the file on failure.
+void write_grey_image(const GreyImage& image, const std::filesystem::path& path, int png_compression = -1,
+                      const std::string& comment = {});
 
 // True when OpenCV recognises the file's bytes as an image format it can decode.
 bool looks_like_image(const std::filesystem::path& path);

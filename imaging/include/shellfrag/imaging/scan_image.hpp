@@ -49,6 +49,7 @@ struct ImageObject {
 struct ImageScan {
   int width = 0, height = 0, bit_depth = 8;
   std::optional<Resolution> resolution;  // used for mm^2 (settings.dpi, else the file's)
+  std::string comment;                   // the image file's comment (read_image_comment; set by the caller)
   ThresholdMethod threshold_method = ThresholdMethod::otsu;
   // The value used, with the meaning of threshold.value (dark: grey < T is foreground;
   // bright: grey > T), on the corrected grey values when an illumination correction is on;

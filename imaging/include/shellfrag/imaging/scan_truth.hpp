@@ -29,6 +29,7 @@ struct TruthInfo {
   std::string command;        // shell-quoted command line
   std::string settings_toml;  // the options used
   std::string image_file;     // the PNG written
+  std::string run_sha256;     // SHA-256 of the run file read (it may be a temporary file)
 };
 
 // The mass sample of /fragments described above.

@@ -21,6 +21,8 @@ struct ShellGeometry {
   std::string source;                                  // the file it came from
   std::string written_by;                              // the version that wrote the run
   std::int64_t seed = 0;                               // the run's seed (/parameters/@seed)
+  std::string run_command;                             // the command that made the run (/parameters/@command)
+  std::string scene;                                   // its resolved scene TOML (/parameters/@scene)
 
   [[nodiscard]] std::int64_t fragment_count() const;  // K = max id + 1
 };

@@ -38,10 +38,12 @@ struct LabelledSample {
   // run. Masses are compared as fractions of one event's mass, total_mass / events (the
   // paper's F(m / M_tot) of one egg, averaged over eggs).
   std::size_t events = 1;
+  bool synthetic = false;  // every image says in its file that it is synthetic (render-scan)
 };
 
 struct SampleFit {
   std::string label, role, unit;
+  bool synthetic = false;  // LabelledSample::synthetic
   MassKind kind = MassKind::continuous;
   std::size_t n = 0;
   double total_mass = 0;
