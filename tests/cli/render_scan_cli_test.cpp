@@ -130,8 +130,9 @@ TEST(RenderScanCli, WithScannerNoiseTheScannedMassesStayWithinAFewPerCent) {
 }
 
 // The bundled sample scans (data/scans, SYNTHETIC) against their truth: every piece above the
-// dust cut-off is found as one object at its centroid with its true pixel count within 1% (the
-// light noise of these pages: blur 0.6 px, sigma 1 grey level, 3% illumination), no speck or
+// dust cut-off is found as one object at its centroid with its true pixel count within 1% or
+// 2 px, whichever is larger (the light noise of these pages, blur 0.6 px, sigma 1 grey level,
+// 3% illumination, flips a boundary pixel now and then), no speck or
 // split piece adds an object, and the total agrees within 0.05%. Scanned like the main job.
 TEST(RenderScanCli, TheBundledSampleScansGiveBackEveryPieceOfTheirTruth) {
   testing::TempDir dir;
@@ -173,7 +174,8 @@ TEST(RenderScanCli, TheBundledSampleScansGiveBackEveryPieceOfTheirTruth) {
       EXPECT_LT(std::hypot(it->cx - cx[i], it->cy - cy[i]), 1.0) << name << " piece " << i;
       const double error = std::abs(it->area - area[i]) / area[i];
       worst = std::max(worst, error);
-      EXPECT_LT(error, 0.01) << name << " piece " << i << ": " << it->area << " px, truth " << area[i];
+      EXPECT_LE(std::abs(it->area - area[i]), std::max(0.01 * area[i], 2.0))
+          << name << " piece " << i << ": " << it->area << " px, truth " << area[i];
       want_total += area[i];
       got_total += it->area;
     }
