@@ -72,11 +72,18 @@ void run_report(const ReportOptions& o) {
   std::vector<InputFile> inputs;
   std::vector<std::pair<std::string, std::int64_t>> seeds;
   for (const auto& e : experiments) {
-    samples.push_back({e.label, "experiment", e.sample, std::max<std::size_t>(1, e.images.size()), e.synthetic});
+    LabelledSample s{e.label,     "experiment", e.sample, std::max<std::size_t>(1, e.images.size()),
+                     e.synthetic, e.file.path,  {}};
+    // Per-image tables give per-event moments; a pooled file of several images without them has none.
+    if (std::all_of(e.images.begin(), e.images.end(), [](const auto& i) { return i.total_px > 0; })) {
+      for (const auto& i : e.images) s.per_event.emplace_back(i.masses, i.total_px);
+    }
+    if (e.images.empty()) s.per_event.emplace_back(e.sample.masses, e.sample.total_mass);
+    samples.push_back(std::move(s));
     inputs.push_back(e.file);
   }
   for (const auto& m : models) {
-    samples.push_back({m.label, "model", m.sample, 1});
+    samples.push_back({m.label, "model", m.sample, 1, false, m.file.path, {{m.sample.masses, m.sample.total_mass}}});
     inputs.push_back(m.file);
     seeds.emplace_back(m.label, m.seed);
     stages.push_back({"simulate " + m.label, m.wall_time_s, m.file.path + ": /run/@wall_time_s"});

@@ -45,11 +45,24 @@ void write_fit(JsonWriter& w, const SampleFit& f) {
     w.key("error").value(f.ls_error);
     w.end_object();
   }
-  w.key("moments").begin_object();
-  w.key("average_mass").value(f.moments.average_mass);
-  w.key("largest_fraction").value(f.moments.largest_fraction);
-  w.key("second_fraction").value(f.moments.second_fraction);
-  w.end_object();
+  w.key("moments");
+  if (f.moments) {
+    const auto mean = [&](const char* key, const MeanWithError& v) {
+      w.key(key).begin_object();
+      w.key("mean").value(v.mean);
+      w.key("error").value(v.error);
+      w.key("events").value(static_cast<std::int64_t>(v.count));
+      w.end_object();
+    };
+    w.begin_object();
+    w.key("events").value(static_cast<std::int64_t>(f.moments->events));
+    mean("average_mass", f.moments->average_mass);
+    mean("largest_fraction", f.moments->largest_fraction);
+    mean("second_fraction", f.moments->second_fraction);
+    w.end_object();
+  } else {
+    w.null();
+  }
   w.end_object();
 }
 
@@ -114,13 +127,17 @@ std::string p_text(const GoodnessOfFit& g) {
 }  // namespace
 
 std::optional<ReportSection> fit_table_section(const FitResults& fits) {
-  if (fits.samples.empty()) return std::nullopt;
+  if (fits.samples.empty() && fits.failed.empty()) return std::nullopt;
   const int pct = static_cast<int>(std::lround(fits.options.confidence * 100));
   std::ostringstream h;
   h << "<table>\n<tr><th class=\"text\">sample</th><th class=\"text\">method</th><th>n</th><th>n<sub>tail</sub></th>"
        "<th>&tau;</th><th>error</th><th>"
     << pct << "% interval</th><th>x<sub>min</sub></th><th>x<sub>max</sub></th><th>KS</th><th>p</th>"
     << "<th class=\"text\">unit</th></tr>\n";
+  for (const FailedFit& f : fits.failed) {
+    h << "<tr><td class=\"text\">" << html_escape(f.label) << " <span class=\"note\">(" << f.role
+      << ")</span></td><td colspan=\"11\" class=\"text\">no fit: " << html_escape(f.error) << "</td></tr>\n";
+  }
   for (const SampleFit& f : fits.samples) {
     const std::string name = html_escape(f.label) + " <span class=\"note\">(" + f.role + ")</span>";
     h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">mle (" << kind_name(f.kind) << ")</td><td>"
@@ -146,8 +163,9 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
   h << "</table>\n<p class=\"note\">mle: maximum likelihood above x<sub>min</sub> chosen by the smallest "
        "Kolmogorov-Smirnov distance (Clauset, Shalizi, Newman 2009), exact discrete likelihood for integer masses; "
        "error: analytic; interval: bootstrap percentile over "
-    << (fits.samples.front().interval.replicates) << " replicates (x<sub>min</sub> re-estimated); p: "
-    << "goodness of fit by " << fits.samples.front().gof.replicates
+    << (fits.samples.empty() ? 0 : fits.samples.front().interval.replicates)
+    << " replicates (x<sub>min</sub> re-estimated); p: "
+    << "goodness of fit by " << (fits.samples.empty() ? 0 : fits.samples.front().gof.replicates)
     << " semi-parametric bootstrap replicates (p &lt; 0.1 rules the power law out). ls_logbin: least-squares line "
        "through the log-binned F(m) from x<sub>min</sub> up; its error is the regression error, not a standard "
        "error of &tau;. x<sub>min</sub>, x<sub>max</sub> in the sample's unit.</p>\n";
@@ -155,12 +173,21 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
   h << "<table>\n<tr><th "
        "class=\"text\">moments</th><th>M<sub>2</sub>/M<sub>1</sub></th><th>M<sub>max</sub>/M<sub>tot</sub>"
        "</th><th>M<sub>2nd</sub>/M<sub>tot</sub></th><th class=\"text\">unit</th></tr>\n";
+  const auto pm = [](const MeanWithError& v) {
+    return num(v.mean) + (std::isfinite(v.error) ? " &plusmn; " + num(v.error, 2) : std::string());
+  };
   for (const SampleFit& f : fits.samples) {
-    h << "<tr><td class=\"text\">" << html_escape(f.label) << "</td><td>" << num(f.moments.average_mass) << "</td><td>"
-      << num(f.moments.largest_fraction) << "</td><td>" << num(f.moments.second_fraction) << "</td><td class=\"text\">"
-      << html_escape(f.unit) << "</td></tr>\n";
+    h << "<tr><td class=\"text\">" << html_escape(f.label) << "</td>";
+    if (f.moments) {
+      h << "<td>" << pm(f.moments->average_mass) << "</td><td>" << pm(f.moments->largest_fraction) << "</td><td>"
+        << pm(f.moments->second_fraction) << "</td><td class=\"text\">" << html_escape(f.unit) << ", "
+        << f.moments->events << (f.moments->events == 1 ? " event" : " events") << "</td></tr>\n";
+    } else {
+      h << "<td colspan=\"4\" class=\"text\">no per-event tables: moments of a pooled sample left out</td></tr>\n";
+    }
   }
-  h << "</table>\n";
+  h << "</table>\n<p class=\"note\">Moments per event (each image, each run: M<sub>k</sub> = &sum; m<sup>k</sup> "
+       "- M<sub>max</sub><sup>k</sup>), averaged over the events &plusmn; standard error.</p>\n";
 
   if (!fits.comparisons.empty()) {
     h << "<h3>Comparisons</h3>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>cut</th>"
@@ -222,6 +249,15 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
     w.key("confidence").value(copy.options.confidence);
     w.key("fits").begin_array();
     for (const SampleFit& f : copy.samples) write_fit(w, f);
+    w.end_array();
+    w.key("no_fit").begin_array();
+    for (const FailedFit& f : copy.failed) {
+      w.begin_object();
+      w.key("label").value(f.label);
+      w.key("role").value(f.role);
+      w.key("error").value(f.error);
+      w.end_object();
+    }
     w.end_array();
     w.key("comparisons").begin_array();
     for (const PairComparison& c : copy.comparisons) write_comparison(w, c);

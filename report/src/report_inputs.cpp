@@ -67,6 +67,8 @@ ExperimentInput read_experiment(const std::string& path) {
         info.fragments = static_cast<std::int64_t>(g.number_attribute("fragments").value_or(0));
         info.dust_count = static_cast<std::int64_t>(g.number_attribute("dust_count").value_or(0));
         info.dpi = g.number_attribute("dpi_x").value_or(0);
+        if (g.has("area_px")) info.masses = g.read_doubles("area_px");
+        info.total_px = g.number_attribute("total_px").value_or(0);
         ordered.emplace_back(static_cast<std::int64_t>(g.number_attribute("index").value_or(0)), info);
       }
       std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -33,10 +33,11 @@ std::optional<ReportSection> rescaled_section(const std::vector<ModelInput>& mod
   s << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid lc rgb '#dddddd'\n"
     << "set xlabel 'm / M'\nset ylabel 'F(m) M^{" << num(delta, 3) << "}'\nset key top right font ',9'\n";
   plot << "plot ";
-  std::size_t model_index = 0;
+  // Inputs are the experiments, then the models (run_report): a fit's model is input - experiments.
+  const std::size_t experiments = fits.inputs - models.size();
   for (std::size_t i = 0; i < fits.samples.size(); ++i) {
     if (fits.samples[i].role != "model") continue;
-    const ModelInput& m = models.at(model_index++);
+    const ModelInput& m = models.at(fits.samples[i].input - experiments);
     const EventMoments em = event_moments(m.sample.masses, m.sample.total_mass);
     if (!std::isfinite(em.average_mass) || em.average_mass <= 0) continue;
     Curve c{m.label, m.load_text, em.average_mass, fits.samples[i].own_bins};

@@ -36,9 +36,12 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
       lower = std::min(lower, m * static_cast<double>(s.events) / s.sample.total_mass);
   }
   out.common_lower = lower;
-  for (const auto& s : samples) {
+  out.inputs = samples.size();
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    const LabelledSample& s = samples[index];
     const auto t0 = std::chrono::steady_clock::now();
     SampleFit f;
+    f.input = index;
     f.label = s.label;
     f.role = s.role;
     f.synthetic = s.synthetic;
@@ -52,7 +55,13 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
     f.kind = is_integer_valued(m) ? MassKind::discrete : MassKind::continuous;
     PowerLawOptions plo;
     plo.kind = f.kind;
-    f.mle = fit_power_law(m, plo, s.label);
+    const std::string name = s.source.empty() ? s.label : s.source;
+    try {
+      f.mle = fit_power_law(m, plo, name);
+    } catch (const Error& e) {
+      out.failed.push_back({s.label, s.role, e.what(), index});
+      continue;
+    }
     BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
     if (o.bootstrap > 0) f.interval = bootstrap_tau(m, plo, bo);
     bo.replicates = o.gof;
@@ -72,7 +81,17 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
     common.bins_per_decade = o.bins_per_decade;
     common.lower = lower;
     f.bins = log_binned_density(x, common);
-    f.moments = event_moments(m, f.event_mass);
+    if (!s.per_event.empty()) {
+      std::vector<EventMoments> events;
+      try {
+        for (const auto& [masses, total] : s.per_event) {
+          if (!masses.empty() && total > 0) events.push_back(event_moments(masses, total));
+        }
+        if (!events.empty()) f.moments = average_moments(events);
+      } catch (const Error&) {
+        f.moments.reset();  // an event with bad masses: no moments rather than wrong ones
+      }
+    }
     f.seconds = seconds_since(t0);
     out.samples.push_back(std::move(f));
   }
@@ -89,6 +108,10 @@ FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOpti
   for (std::size_t i = 0; i < samples.size(); ++i) {
     for (std::size_t j = both ? 0 : i + 1; j < samples.size(); ++j) {
       if (both && (samples[i].role != "experiment" || samples[j].role != "model")) continue;
+      const auto failed = [&](std::size_t k) {
+        return std::any_of(out.failed.begin(), out.failed.end(), [&](const FailedFit& f) { return f.input == k; });
+      };
+      if (failed(i) || failed(j)) continue;
       PairComparison c{samples[i].label, samples[j].label, std::nullopt, {}, {}};
       // Normalised by one event's mass (compare divides by total_mass).
       MassSample a = samples[i].sample, b = samples[j].sample;

@@ -7,7 +7,7 @@
 namespace shellfrag::report {
 
 std::optional<ReportSection> summary_section(const FitResults& fits, std::vector<std::string>* lines) {
-  if (fits.samples.empty()) return std::nullopt;
+  if (fits.samples.empty() && fits.failed.empty()) return std::nullopt;
   std::vector<std::string> text;
   std::ostringstream h;
   h << "<ul>\n";
@@ -19,6 +19,11 @@ std::optional<ReportSection> summary_section(const FitResults& fits, std::vector
     }
     line += ", " + std::to_string(f.mle.n_tail) + " of " + std::to_string(f.n) +
             " fragments above xmin = " + num(f.mle.xmin) + " " + f.unit;
+    text.push_back(line);
+    h << "<li>" << html_escape(line) << "</li>\n";
+  }
+  for (const FailedFit& f : fits.failed) {
+    const std::string line = f.role + " " + f.label + ": no fit (" + f.error + ")";
     text.push_back(line);
     h << "<li>" << html_escape(line) << "</li>\n";
   }

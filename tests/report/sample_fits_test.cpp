@@ -16,7 +16,7 @@ namespace {
 LabelledSample power_law(const std::string& label, const std::string& role, double tau, std::uint64_t seed,
                          double scale, std::size_t events = 1) {
   Rng rng(seed);
-  LabelledSample s{label, role, {}, events};
+  LabelledSample s{label, role, {}, events, false, label + ".h5", {}};
   s.sample.masses = draw_sample(1500, [&] { return scale * draw_power_law(rng, tau, 1.0); });
   s.sample.unit = role == "model" ? "kg" : "px";
   double sum = 0;
@@ -70,6 +70,51 @@ TEST(FitSamples, RecoversTauAndComparesExperimentWithModelOnOneEventsMass) {
   EXPECT_NEAR(t.difference, t.a.tau - t.b.tau, 1e-12);
   EXPECT_NEAR(t.high - t.low, 2 * 1.959964 * t.error, 1e-5);
   EXPECT_TRUE(r.comparisons[0].tau_agree());
+}
+
+// The paper's moments are per event: each event's M2/M1 and Mmax/Mtot, then mean +- standard
+// error (compare's average_moments), not the moments of the pooled sample.
+TEST(FitSamples, MomentsArePerEventAveragesAndAPooledSampleWithoutTablesHasNone) {
+  LabelledSample s = power_law("egg", "experiment", 1.8, 5, 1.0, 2);
+  // Two events: {1, 2, 5} of total 10 and {3, 4} of total 8 (Mmax/Mtot 0.5 and 0.5, M2/M1 5/3 and 3).
+  s.per_event = {{{1, 2, 5}, 10}, {{3, 4}, 8}};
+  LabelledSample pooled = power_law("pool", "experiment", 1.8, 6, 1.0, 3);
+  const FitResults r = fit_samples({s, pooled}, quick());
+  ASSERT_EQ(r.samples.size(), 2U);
+  ASSERT_TRUE(r.samples[0].moments.has_value());
+  const MomentAverages& m = *r.samples[0].moments;
+  EXPECT_EQ(m.events, 2U);
+  EXPECT_DOUBLE_EQ(m.largest_fraction.mean, 0.5);
+  EXPECT_NEAR(m.average_mass.mean, (5.0 / 3 + 3.0) / 2, 1e-12);
+  EXPECT_NEAR(m.second_fraction.mean, (0.2 + 0.375) / 2, 1e-12);
+  EXPECT_NEAR(m.second_fraction.error, std::abs(0.375 - 0.2) / 2, 1e-12);  // SE of two values: |a - b| / 2
+  EXPECT_FALSE(r.samples[1].moments.has_value());                          // pooled, no per-event tables
+}
+
+// A sample that cannot be fitted is a "no fit" entry naming its file; the others are fitted,
+// compared and shown.
+TEST(FitSamples, ASampleThatCannotBeFittedIsANoFitRowNotAnAbort) {
+  LabelledSample tiny{"tiny", "experiment", {}, 1, false, "some/dir/tiny.txt", {}};
+  tiny.sample.masses = {1, 2, 3};
+  tiny.sample.total_mass = 6;
+  tiny.sample.unit = "px";
+  const FitResults r = fit_samples(
+      {power_law("egg", "experiment", 1.8, 1, 1.0, 3), tiny, power_law("run", "model", 1.8, 2, 1e-3)}, quick());
+  ASSERT_EQ(r.failed.size(), 1U);
+  EXPECT_EQ(r.failed[0].label, "tiny");
+  EXPECT_EQ(r.failed[0].input, 1U);
+  EXPECT_NE(r.failed[0].error.find("some/dir/tiny.txt"), std::string::npos) << r.failed[0].error;
+  ASSERT_EQ(r.samples.size(), 2U);
+  EXPECT_EQ(r.samples[1].input, 2U);
+  ASSERT_EQ(r.comparisons.size(), 1U);  // egg vs run only
+  EXPECT_EQ(r.comparisons[0].a, "egg");
+  if (!gnuplot_available()) return;
+  const auto table = fit_table_section(r);
+  ASSERT_TRUE(table.has_value());
+  EXPECT_NE(table->html.find("no fit: "), std::string::npos);
+  const auto summary = summary_section(r, nullptr);
+  ASSERT_TRUE(summary.has_value());
+  EXPECT_NE(summary->html.find("tiny: no fit ("), std::string::npos);
 }
 
 TEST(FitSamples, ADifferentLawIsSeenAsDifferent) {

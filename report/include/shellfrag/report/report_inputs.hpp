@@ -27,7 +27,9 @@ struct ScannedImageInfo {
   std::string name;  // the image's unique name in the experiment (its overlay is NAME.overlay.png)
   std::string file;  // as scan was given it
   std::int64_t fragments = 0, dust_count = 0;
-  double dpi = 0;  // 0 when the image had none
+  double dpi = 0;              // 0 when the image had none
+  std::vector<double> masses;  // its fragments' pixel masses (/images/NAME/area_px), empty if not stored
+  double total_px = 0;         // its total mass, dust included (@total_px); 0 if not stored
 };
 
 struct ExperimentInput {

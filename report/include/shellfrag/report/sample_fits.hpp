@@ -39,6 +39,11 @@ struct LabelledSample {
   // paper's F(m / M_tot) of one egg, averaged over eggs).
   std::size_t events = 1;
   bool synthetic = false;  // every image says in its file that it is synthetic (render-scan)
+  std::string source;      // the file it came from, for messages
+  // The break-up events one by one (masses, total mass), for the paper's per-event moments:
+  // an experiment's images (/images/NAME/area_px, @total_px), a run's one sample. Empty:
+  // moments are left out (a pooled sample of several events has no per-event Mmax).
+  std::vector<std::pair<std::vector<double>, double>> per_event;
 };
 
 struct SampleFit {
@@ -57,8 +62,11 @@ struct SampleFit {
   std::string ls_error;          // why there is no least-squares line
   std::vector<LogBin> own_bins;  // F(m) in the sample's unit
   std::vector<LogBin> bins;      // F(x) of x = m / total_mass on the common edges
-  EventMoments moments;          // of the pooled sample, Mmax and M2nd as fractions of event_mass
-  double seconds = 0;            // time the fits took
+  // Per-event moments (M2/M1, Mmax/Mtot, M2nd/Mtot of each event) averaged over the events
+  // with standard errors (compare's average_moments); nullopt without per-event tables.
+  std::optional<MomentAverages> moments;
+  std::size_t input = 0;  // index of its LabelledSample
+  double seconds = 0;     // time the fits took
 };
 
 // tau of both samples above one common xmin (of m / event mass): the larger of the two xmins
@@ -82,8 +90,17 @@ struct PairComparison {
   }
 };
 
+// A sample that could not be fitted (too few masses, ...): shown as a "no fit" row and left
+// out of the figures and comparisons, instead of aborting the report.
+struct FailedFit {
+  std::string label, role, error;  // error names the file
+  std::size_t input = 0;
+};
+
 struct FitResults {
-  std::vector<SampleFit> samples;
+  std::vector<SampleFit> samples;  // the fitted ones, in input order
+  std::vector<FailedFit> failed;
+  std::size_t inputs = 0;  // LabelledSamples given
   std::vector<PairComparison> comparisons;
   double common_lower = 0;  // lowest common edge of x = m / event_mass
   FitOptions options;
