@@ -1,9 +1,10 @@
 // report.html in a real browser: Debian's chromium, headless, no network, a fresh profile.
 // Checks that the page loaded (its last section is in the DOM Chromium built), that every
 // plot is an <svg> with drawn path data, and keeps a screenshot of the page with the test
-// output: build/test-output/report_browser/report.png (and dom.html beside it). Skipped, with
-// a message, only when chromium is not installed (scripts/setup.sh and scripts/test.sh
-// install it, so CI never skips).
+// output: build/test-output/report_browser/report.png (and dom.html beside it). A missing
+// chromium FAILS the test (scripts/setup.sh installs Debian's chromium); set
+// SHELLFRAG_SKIP_BROWSER=1 to skip it explicitly. Network: every host resolves to nothing
+// (--host-resolver-rules), and every src/href in the DOM must be '#...' or 'data:'.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -29,6 +30,9 @@ std::string chromium_path() {
   return {};
 }
 
+// Tall enough for the whole report of the fixture (2 runs: about 9000 px at 1200 px wide).
+constexpr int window_height = 12000;
+
 // Runs chromium headless on `page` with `mode` (--dump-dom or --screenshot=...), stdout to `out`.
 int run_chromium(const std::string& chromium, const std::string& mode, const std::filesystem::path& page,
                  const std::filesystem::path& out) {
@@ -36,9 +40,10 @@ int run_chromium(const std::string& chromium, const std::string& mode, const std
   const std::string command = "timeout 120 " + q(chromium) +
                               " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                               " --disable-background-networking --disable-component-update --disable-sync"
-                              " --disable-dev-shm-usage --hide-scrollbars --user-data-dir=" +
-                              q(profile.path()) + " --window-size=1200,5200 " + mode + " " +
-                              q("file://" + page.string()) + " >" + q(out) + " 2>" + q(profile / "stderr");
+                              " --disable-dev-shm-usage --hide-scrollbars --host-resolver-rules=\"MAP * ~NOTFOUND\""
+                              " --user-data-dir=" +
+                              q(profile.path()) + " --window-size=1200," + std::to_string(window_height) + " " + mode +
+                              " " + q("file://" + page.string()) + " >" + q(out) + " 2>" + q(profile / "stderr");
   return std::system(command.c_str());
 }
 
@@ -56,7 +61,11 @@ std::pair<int, int> png_size(const std::filesystem::path& png) {
 
 TEST(ReportBrowser, PageLoadsAndEveryPlotIsDrawnInChromium) {
   const std::string chromium = chromium_path();
-  if (chromium.empty()) GTEST_SKIP() << "chromium is not installed (scripts/setup.sh installs Debian's chromium)";
+  if (chromium.empty()) {
+    const char* skip = std::getenv("SHELLFRAG_SKIP_BROWSER");
+    if (skip && std::string(skip) == "1") GTEST_SKIP() << "SHELLFRAG_SKIP_BROWSER=1: browser test skipped on request";
+    FAIL() << "chromium is not installed (scripts/setup.sh installs Debian's chromium; SHELLFRAG_SKIP_BROWSER=1 skips)";
+  }
   testing::TempDir dir;
   const auto in = testing::make_report_inputs(dir);
   const Result r = testing::shellfrag(testing::report_args(in, dir / "rep"));
@@ -95,12 +104,22 @@ TEST(ReportBrowser, PageLoadsAndEveryPlotIsDrawnInChromium) {
   }
   EXPECT_EQ(svgs, svgs_in_file);
   EXPECT_TRUE(contains(dom, "<img src=\"data:image/png;base64,"));
+  // Nothing that could fetch: every src= and href= (xlink:href too) is a fragment or data: URI.
+  std::size_t links = 0;
+  for (const std::string attr : {"src=\"", "href=\""}) {
+    for (auto at = dom.find(attr); at != std::string::npos; at = dom.find(attr, at + 1)) {
+      ++links;
+      const std::string value = dom.substr(at + attr.size(), 40);
+      EXPECT_TRUE(value.rfind('#', 0) == 0 || value.rfind("data:", 0) == 0) << attr << value;
+    }
+  }
+  EXPECT_GT(links, 0U);
 
   const auto shot = out / "report.png";
   std::filesystem::remove(shot);
   ASSERT_EQ(run_chromium(chromium, "--screenshot=" + shot.string(), page, out / "screenshot.log"), 0);
   ASSERT_TRUE(std::filesystem::exists(shot));
-  EXPECT_EQ(png_size(shot), (std::pair<int, int>{1200, 5200}));
+  EXPECT_EQ(png_size(shot), (std::pair<int, int>{1200, window_height}));
   EXPECT_GT(std::filesystem::file_size(shot), 100000U);  // a drawn page, not a blank one
   std::cout << "screenshot: " << shot.string() << '\n';
 }
