@@ -4,6 +4,8 @@
 // every number shown. Sections appear only when their data exists
 // (report/experiment_model_sections.hpp); report_document() assembles them.
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -56,6 +58,14 @@ Stage parse_stage(const std::string& text) {
 void run_report(const ReportOptions& o) {
   if (o.experiments.empty() && o.models.empty()) {
     throw UsageError("report: give at least one --experiment or --model file");
+  }
+  // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
+  if (!(std::isfinite(o.delta) && o.delta > 0 && o.delta <= 5)) {
+    throw UsageError("--delta " + shortest_decimal(o.delta) + ": out of range, allowed (0, 5]");
+  }
+  for (const auto& dir : o.overlays) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw InputError("--overlays " + dir + ": no such folder");
   }
   std::vector<Stage> stages;
   for (const auto& s : o.stages) stages.push_back(parse_stage(s));

@@ -71,6 +71,16 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   for (const auto& s : j["sections"].array()) ids.insert(s.string());
   EXPECT_EQ(ids, (std::set<std::string>{"summary", "mass-distribution", "fits", "provenance"}));
 
+  // Options out of range or naming nothing: one-line errors, no report.
+  for (const std::string bad : {"--delta -3", "--delta nan", "--delta 0"}) {
+    r = shellfrag("report --experiment " + q(sample) + " " + bad + " -o " + q(dir / "d"));
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_TRUE(contains(r.err, "--delta")) << r.err;
+  }
+  r = shellfrag("report --experiment " + q(sample) + " --overlays " + q(dir / "nowhere") + " -o " + q(dir / "d"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "--overlays " + (dir / "nowhere").string() + ": no such folder")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "d"));
   r = shellfrag("report -o " + q(dir / "b"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(contains(r.err, "give at least one --experiment or --model")) << r.err;
