@@ -4,6 +4,8 @@
 // every number shown. Sections appear only when their data exists
 // (report/experiment_model_sections.hpp); report_document() assembles them.
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -57,6 +59,14 @@ void run_report(const ReportOptions& o) {
   if (o.experiments.empty() && o.models.empty()) {
     throw UsageError("report: give at least one --experiment or --model file");
   }
+  // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
+  if (!(std::isfinite(o.delta) && o.delta > 0 && o.delta <= 5)) {
+    throw UsageError("--delta " + shortest_decimal(o.delta) + ": out of range, allowed (0, 5]");
+  }
+  for (const auto& dir : o.overlays) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw InputError("--overlays " + dir + ": no such folder");
+  }
   std::vector<Stage> stages;
   for (const auto& s : o.stages) stages.push_back(parse_stage(s));
   const auto t_total = std::chrono::steady_clock::now();
@@ -72,11 +82,18 @@ void run_report(const ReportOptions& o) {
   std::vector<InputFile> inputs;
   std::vector<std::pair<std::string, std::int64_t>> seeds;
   for (const auto& e : experiments) {
-    samples.push_back({e.label, "experiment", e.sample, std::max<std::size_t>(1, e.images.size())});
+    LabelledSample s{e.label,     "experiment", e.sample, std::max<std::size_t>(1, e.images.size()),
+                     e.synthetic, e.file.path,  {}};
+    // Per-image tables give per-event moments; a pooled file of several images without them has none.
+    if (std::all_of(e.images.begin(), e.images.end(), [](const auto& i) { return i.total_px > 0; })) {
+      for (const auto& i : e.images) s.per_event.emplace_back(i.masses, i.total_px);
+    }
+    if (e.images.empty()) s.per_event.emplace_back(e.sample.masses, e.sample.total_mass);
+    samples.push_back(std::move(s));
     inputs.push_back(e.file);
   }
   for (const auto& m : models) {
-    samples.push_back({m.label, "model", m.sample, 1});
+    samples.push_back({m.label, "model", m.sample, 1, false, m.file.path, {{m.sample.masses, m.sample.total_mass}}});
     inputs.push_back(m.file);
     seeds.emplace_back(m.label, m.seed);
     stages.push_back({"simulate " + m.label, m.wall_time_s, m.file.path + ": /run/@wall_time_s"});

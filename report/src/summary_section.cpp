@@ -7,17 +7,23 @@
 namespace shellfrag::report {
 
 std::optional<ReportSection> summary_section(const FitResults& fits, std::vector<std::string>* lines) {
-  if (fits.samples.empty()) return std::nullopt;
+  if (fits.samples.empty() && fits.failed.empty()) return std::nullopt;
   std::vector<std::string> text;
   std::ostringstream h;
   h << "<ul>\n";
   for (const SampleFit& f : fits.samples) {
-    std::string line = f.role + " " + f.label + ": tau = " + num(f.mle.tau, 4) + " +- " + num(f.mle.tau_err, 2);
+    std::string line = f.role + " " + f.label + (f.synthetic ? " (synthetic scans)" : "") +
+                       ": tau = " + num(f.mle.tau, 4) + " +- " + num(f.mle.tau_err, 2);
     if (f.interval.replicates > 0) {
       line += " (bootstrap " + num(f.interval.tau_low) + " .. " + num(f.interval.tau_high) + ")";
     }
     line += ", " + std::to_string(f.mle.n_tail) + " of " + std::to_string(f.n) +
             " fragments above xmin = " + num(f.mle.xmin) + " " + f.unit;
+    text.push_back(line);
+    h << "<li>" << html_escape(line) << "</li>\n";
+  }
+  for (const FailedFit& f : fits.failed) {
+    const std::string line = f.role + " " + f.label + ": no fit (" + f.error + ")";
     text.push_back(line);
     h << "<li>" << html_escape(line) << "</li>\n";
   }

@@ -2,9 +2,11 @@
 // `shellfrag render-scan`: a simulated run as the scan of its pieces, with ground truth for the
 // imaging module. Every fragment is laid flat (flat_pieces.hpp: Voronoi cells unrolled by an
 // equal-area map, scaled to a shell of the given diameter), the pieces are packed on a page
-// (page_layout.hpp) and rasterised: each cell filled and its outline drawn (so that adjacent
-// cells of one piece leave no gap), dark pieces (grey 70) on a light page (grey 230). The
-// true pixel mass of a piece is its exact pixel count after rasterising, before any noise.
+// (page_layout.hpp) and rasterised by pixel centres: a pixel belongs to the cell that contains
+// its centre, with a half-open rule on shared edges (adjacent cells of one piece leave no gap
+// and share no pixel; the pixel count is an unbiased estimate of the planar area in px^2, error
+// of order the outline length in px, mean zero), dark pieces (grey 70) on a light page (grey
+// 230). The true pixel mass of a piece is its exact pixel count after rasterising, before noise.
 //
 // Scanner noise, all optional and seeded, applied in this order to the two-level image:
 //   blur          Gaussian point-spread of the optics, sigma in px;
@@ -15,8 +17,11 @@
 //                 cut-off, so that blur and noise do not lift one over it), on the
 //                 background at least 3 px from any piece and each other (dust on a dark
 //                 piece is invisible; dust touching one would merge with it: not modelled).
-// Without noise the image has two grey levels and `shellfrag scan --dust D` gives back the
-// true masses exactly (tests/cli/render_scan_cli_test.cpp).
+// Without noise the image has two grey levels and `shellfrag scan --no-fill-holes --dust D`
+// gives back the true masses exactly (tests/cli/render_scan_cli_test.cpp). The truth is a
+// piece's own pixels, holes excluded: a hole in a shell piece is no mass (and here it is
+// usually where another fragment was, which lies elsewhere on the page and is counted there);
+// scan's default fills holes and then measures area_px + hole_px.
 #include <cstdint>
 #include <string>
 #include <vector>
