@@ -100,6 +100,11 @@ void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
     j.key("observable").value(o.observable);
     j.key("order").value(o.order);
     j.key("points").value(o.points);
+    j.key("at_floor").value(o.at_floor);
+    j.key("curved").value(o.curved);
+    j.key("local_slopes").begin_array();
+    for (const double slope : o.local_slopes) j.value(slope);
+    j.end_array();
     j.end_object();
   }
   j.end_array();
@@ -188,8 +193,12 @@ void run_numerics(const NumericsOptions& o) {
                 << g(s.reference_position_error) << "\n";
       std::cout << "convergence orders (slope of ln error vs ln dt):\n";
       for (const auto& order : s.orders) {
-        std::printf("  %-8s %-17s %8s  (%d levels)\n", order.integrator.c_str(), order.observable.c_str(),
-                    std::isfinite(order.order) ? significant(order.order, 3).c_str() : "-", order.points);
+        std::string slopes;
+        for (const double slope : order.local_slopes) slopes += (slopes.empty() ? "" : " ") + significant(slope, 3);
+        std::printf(
+            "  %-8s %-17s %8s  (%d levels; local slopes %s)%s\n", order.integrator.c_str(), order.observable.c_str(),
+            order.at_floor ? "at floor" : (std::isfinite(order.order) ? significant(order.order, 3).c_str() : "-"),
+            order.points, slopes.empty() ? "-" : slopes.c_str(), order.curved ? " curved: not one power law" : "");
       }
       std::cout << "work-precision (error, wall s of the time loop):\n";
       std::printf("  %-8s %5s %10s %8s  %-17s %-15s %11s %11s %9s\n", "integr.", "level", "dt", "omega_dt",
@@ -220,7 +229,7 @@ void run_numerics(const NumericsOptions& o) {
   // Tables.
   std::ostringstream ladder, orders, stability, json_text;
   ladder << "scene,integrator,level,dt,omega_dt,observable,status,error,noise_floor,wall_seconds,steps\n";
-  orders << "scene,integrator,observable,order,points\n";
+  orders << "scene,integrator,observable,order,points,at_floor,local_slopes\n";
   stability << "scene,nodes,omega_max_power_iteration,omega_max_gershgorin_bound,integrator,theory_omega_dt,"
                "accepted_dt,auto_dt,stable_dt,blowup_dt,blowup_omega_dt,blowup_gershgorin_omega_dt,blowup_reason,"
                "auto_status,auto_energy_error,auto_broken_fraction,auto_fragments,auto_wall_seconds,auto_steps\n";
@@ -232,7 +241,9 @@ void run_numerics(const NumericsOptions& o) {
     }
     for (const auto& r : s.orders) {
       orders << csv_text(s.scene_name) << ',' << r.integrator << ',' << r.observable << ',' << csv_number(r.order)
-             << ',' << r.points << '\n';
+             << ',' << r.points << ',' << (r.at_floor ? "true" : "false") << ',';
+      for (std::size_t k = 0; k < r.local_slopes.size(); ++k) orders << (k ? ";" : "") << csv_number(r.local_slopes[k]);
+      orders << '\n';
     }
     for (const auto& r : s.stability) {
       stability << csv_text(s.scene_name) << ',' << s.nodes << ',' << csv_number(s.omega_power) << ','

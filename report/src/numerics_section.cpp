@@ -124,8 +124,10 @@ ReportSection numerics_section(const JsonValue& numerics, std::string_view sourc
               "</caption>\n<tr><th>integrator</th><th>observable</th><th>order</th><th>levels used</th></tr>\n";
       for (const JsonValue& o : orders) {
         html << "<tr><td>" << html_escape(o["integrator"].string()) << "</td><td>"
-             << html_escape(o["observable"].string()) << "</td><td>" << num(o["order"].number_or_nan()) << "</td><td>"
-             << num(o["points"].number(), 3) << "</td></tr>\n";
+             << html_escape(o["observable"].string()) << "</td><td>"
+             << (o.has("at_floor") && o["at_floor"].boolean() ? std::string("at floor")
+                                                              : num(o["order"].number_or_nan()))
+             << "</td><td>" << num(o["points"].number(), 3) << "</td></tr>\n";
       }
       html << "</table>\n";
     }

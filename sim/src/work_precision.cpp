@@ -351,10 +351,13 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
       }
     }
 
-    // Convergence orders over the usable levels.
+    // Convergence orders over the asymptotic range (work_precision.hpp).
+    const int near_reference = finest + opt.fracture_reference_levels - 3;  // finest usable fracture level
     for (const auto& entry : integrator_table) {
-      for (const char* observable : {"position", "energy", "breathing", "fragments", "largest_fraction", "tau",
-                                     "broken_curve", "energy_fracture"}) {
+      for (const std::string observable :
+           {"position", "energy", "fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"}) {
+        const bool against_fracture_reference =
+            observable != "position" && observable != "energy" && observable != "energy_fracture";
         std::vector<double> dts, errs;
         bool any = false;
         for (const auto& p : study.ladder) {
@@ -363,15 +366,25 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
           double floor = 1e-13;  // round-off
           if (p.observable == "position") floor = 10.0 * study.reference_position_error;
           if (std::isfinite(p.noise_floor)) floor = std::max(floor, p.noise_floor);
-          // Levels beyond the scheme's oscillator limit are unstable, not "coarse".
-          if (p.status == "completed" && p.error > floor && p.omega_dt <= entry.stable_omega_dt) {
+          // Levels beyond half the oscillator limit are not in the asymptotic range.
+          if (p.status == "completed" && p.error > floor && p.omega_dt <= 0.5 * entry.oscillator_omega_dt &&
+              (!against_fracture_reference || p.level <= near_reference)) {
             dts.push_back(p.dt);
             errs.push_back(p.error);
           }
         }
         if (!any) continue;
-        study.orders.push_back(
-            {std::string(entry.name), observable, log_log_slope(dts, errs), static_cast<int>(dts.size())});
+        ConvergenceOrder o{std::string(entry.name), observable, kNaN, static_cast<int>(dts.size()), false, {}, false};
+        for (std::size_t k = 1; k < dts.size(); ++k) {
+          o.local_slopes.push_back(std::log(errs[k - 1] / errs[k]) / std::log(dts[k - 1] / dts[k]));
+        }
+        o.at_floor = dts.size() < 3;
+        if (!o.local_slopes.empty()) {
+          const auto [lo, hi] = std::minmax_element(o.local_slopes.begin(), o.local_slopes.end());
+          o.curved = *hi - *lo > 0.3;
+        }
+        if (!o.at_floor) o.order = log_log_slope(dts, errs);
+        study.orders.push_back(std::move(o));
       }
     }
   }

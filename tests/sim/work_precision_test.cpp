@@ -36,6 +36,13 @@ double order_of(const WorkPrecisionStudy& s, const std::string& integrator, cons
   return std::nan("");
 }
 
+double error_of(const WorkPrecisionStudy& s, const std::string& integrator, const std::string& observable, int level) {
+  for (const auto& p : s.ladder) {
+    if (p.integrator == integrator && p.observable == observable && p.level == level) return p.error;
+  }
+  return std::nan("");
+}
+
 const StabilityRow& row_of(const WorkPrecisionStudy& s, const std::string& integrator) {
   for (const auto& r : s.stability) {
     if (r.integrator == integrator) return r;
@@ -66,10 +73,26 @@ TEST(WorkPrecision, MeasuredOrdersAndBlowUpStepsMatchTheSchemesOnAnUndampedShell
   EXPECT_LT(s.reference_position_error, 0.05 * smallest);
   EXPECT_NEAR(order_of(s, "verlet", "position"), 2.0, 0.2);
   EXPECT_NEAR(order_of(s, "verlet", "energy"), 2.0, 0.2);
+  for (const auto& o : s.orders) {  // the asymptotic range: Verlet's level 0 (omega dt 1.8) is left out
+    if (o.integrator == "verlet" && o.observable == "position") {
+      EXPECT_EQ(o.points, 3);
+      ASSERT_EQ(o.local_slopes.size(), 2u);
+      for (const double slope : o.local_slopes) EXPECT_NEAR(slope, 2.0, 0.2);
+      EXPECT_FALSE(o.curved);
+    }
+    EXPECT_EQ(o.at_floor, o.points < 3) << o.integrator << " " << o.observable;
+    if (o.at_floor) {
+      EXPECT_TRUE(std::isnan(o.order));
+    }
+  }
   // Gear from start values b0, c0 by central differences (gear_integrator.cpp): measured 5.0
   // here (levels 1-3, omega dt 0.9 .. 0.225); with b = c = 0 it was 2.0 (an O(dt^2) start error
   // that nothing damps; on x'' = -x from x = 0, v = 1: order 2 with b0 = 0, ~5 with b0 = -1).
-  EXPECT_GE(order_of(s, "gear", "position"), 3.5);
+  // Only levels 2-3 are in Gear's asymptotic range (omega dt <= 0.528) and above the floor:
+  // fewer than 3, so no fitted order; the slope from level 1 (omega dt 0.9) to 2 instead.
+  EXPECT_TRUE(std::isnan(order_of(s, "gear", "position")));
+  EXPECT_GE(std::log2(error_of(s, "gear", "position", 1) / error_of(s, "gear", "position", 2)), 3.5);
+  for (const auto& o : s.orders) EXPECT_NE(o.observable, "breathing");  // a model floor, no order
   for (const auto& g : s.ladder) {  // still more accurate than Verlet at every stable level
     if (g.integrator != "gear" || g.observable != "position" || g.level == 0) continue;
     for (const auto& v : s.ladder) {
@@ -152,6 +175,19 @@ TEST(WorkPrecision, FractureObservablesComeWithTheSeedSpread) {
     }
   }
   EXPECT_EQ(count["fragments"], 2 * 2);
+  for (const auto& p : s.ladder) {  // the finest level completes with both schemes
+    if (p.level == 1) {
+      EXPECT_EQ(p.status, "completed") << p.integrator << " " << p.observable;
+    }
+  }
+  // Levels within 2 halvings of the fracture reference (here level 1 of 0-1) are not fitted;
+  // one level left: no order, "at floor".
+  for (const auto& o : s.orders) {
+    if (o.observable == "fragments" || o.observable == "broken_curve") {
+      EXPECT_TRUE(o.at_floor) << o.integrator << " " << o.observable;
+      EXPECT_LE(o.points, 1);
+    }
+  }
   EXPECT_EQ(count["energy_fracture"], 2 * 2);
   bool spread = false;
   for (const auto& r : s.reference_spread) {

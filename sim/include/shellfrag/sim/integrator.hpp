@@ -35,6 +35,9 @@ struct IntegratorEntry {
   double stable_omega_dt;
   std::unique_ptr<Integrator> (*make)();
   std::string_view description;
+  // Largest omega dt for which the undamped oscillator is stable (theory; the accepted
+  // stable_omega_dt may be smaller where damped meshes were measured to blow up earlier).
+  double oscillator_omega_dt = 0.0;
 };
 
 std::unique_ptr<Integrator> make_velocity_verlet();
@@ -42,11 +45,12 @@ std::unique_ptr<Integrator> make_gear_integrator();
 
 inline constexpr std::array integrator_table{
     // Central difference: |eigenvalues| = 1 for omega dt <= 2.
-    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)"},
+    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)", 2.0},
     // Amplification matrix of the 5-value scheme with one corrector on x'' = -omega^2 x:
     // spectral radius > 1 + 1e-3 beyond omega dt = 1.056 (computed with Eigen; below it the
     // radius exceeds 1 by only ~ (omega dt)^6 / 30, a slow growth that damping removes).
-    IntegratorEntry{"gear", 1.0, make_gear_integrator, "Gear predictor-corrector, 5 values (4th order), as the paper"},
+    IntegratorEntry{"gear", 1.0, make_gear_integrator, "Gear predictor-corrector, 5 values (4th order), as the paper",
+                    1.056},
 };
 
 // The entry named `name`; nullptr when there is none.

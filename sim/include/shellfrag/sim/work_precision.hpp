@@ -23,10 +23,15 @@
 //   energy_fracture   max over the whole run of |residual| / energy scale (no reference).
 // The noise floor of a fracture observable is its standard deviation over the seeds'
 // reference runs: another mesh of the same scene, so no smaller step can beat it.
-// Convergence orders: least-squares slope of ln(error) against ln(dt) over the completed
-// levels with omega_max dt within the scheme's oscillator limit whose error is above the
-// floor: 10 x the reference's own error for positions (the reference against the reference
-// at half its step), the noise floor after fracture, 1e-13 otherwise.
+// Convergence orders: least-squares slope of ln(error) against ln(dt) over the asymptotic
+// range only: completed levels with omega_max dt <= half the scheme's oscillator limit
+// (integrator.hpp; Verlet 1.0, Gear 0.528), whose error is above the floor (10 x the
+// reference's own error for positions, the noise floor after fracture, 1e-13 otherwise),
+// and, for the observables measured against the fracture reference, at least 3 halvings
+// above that reference (e_k = C (dt_k^p - dt_ref^p) would bias the slope up). Fewer than 3
+// such levels: order NaN, `at_floor`. `breathing` is a model floor and gets no order.
+// The local slopes between neighbouring used levels come with each order (`curved` when they
+// differ by more than 0.3).
 // Stability: omega_max (power iteration) and the Gershgorin bound against the step where each
 // integrator is observed to blow up (bisection in ln dt, `bisections` times, on the scene
 // with breaking off and its load at 1% (the linear regime omega_max describes),
@@ -45,7 +50,7 @@ namespace shellfrag::sim {
 struct WorkPrecisionOptions {
   int levels = 5;                     // ladder dt_0 2^-k, k = 0 .. levels-1; [1, 12]
   int reference_levels = 3;           // position reference at dt_0 2^-(levels-1+reference_levels); [1, 8]
-  int fracture_reference_levels = 1;  // fracture reference at dt_0 2^-(levels-1+this); [0, 6]
+  int fracture_reference_levels = 2;  // fracture reference at dt_0 2^-(levels-1+this); [0, 6]
   std::string reference_integrator = "gear";
   int seeds = 3;  // fracture runs on seeds scene.seed, scene.seed + 1, ...; [1, 100]
   int threads = 1;
@@ -74,8 +79,11 @@ struct LadderPoint {
 struct ConvergenceOrder {
   std::string integrator;
   std::string observable;
-  double order = 0.0;  // slope of ln error vs ln dt; NaN with fewer than 2 usable levels
-  int points = 0;      // levels used
+  double order = 0.0;                // slope of ln error vs ln dt; NaN with fewer than 3 usable levels
+  int points = 0;                    // levels used
+  bool at_floor = false;             // fewer than 3 usable levels (at a floor or unstable)
+  std::vector<double> local_slopes;  // between neighbouring used levels, coarse to fine
+  bool curved = false;               // the local slopes differ by more than 0.3: not (yet) one power law
 };
 
 struct StabilityRow {
