@@ -4,7 +4,9 @@
 // the force is evaluated once at the predicted x and v, and with
 // delta = (a_evaluated - a_predicted) dt^2 / 2 each scaled value r_n = x^(n) dt^n / n!
 // is corrected by alpha_n delta, alpha = (19/120, 3/4, 1, 1/2, 1/12).
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -93,6 +95,35 @@ class GearIntegrator final : public Integrator {
 };
 
 }  // namespace
+
+// The same predictor-corrector on x'' = -x - 2 zeta x' with dt = omega_dt (omega = 1): growth
+// per step of the state norm after a transient.
+double gear_oscillator_growth(double omega_dt, double zeta) {
+  const double dt = omega_dt, dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0, dt4 = dt * dt * dt * dt / 24.0;
+  double x = 1.0, v = 0.37, a = -0.5, b = 0.2, c = 0.1, log_growth = 0.0;
+  constexpr int kSteps = 4000, kCounted = 3000;
+  for (int k = 0; k < kSteps; ++k) {
+    x += dt * v + dt2 * a + dt3 * b + dt4 * c;
+    v += dt * a + dt2 * b + dt3 * c;
+    a += dt * b + dt2 * c;
+    b += dt * c;
+    const double delta = -x - 2.0 * zeta * v - a;
+    x += kAlpha0 * dt * dt / 2.0 * delta;
+    v += kAlpha1 * dt / 2.0 * delta;
+    a += delta;
+    b += kAlpha3 * 3.0 / dt * delta;
+    c += kAlpha4 * 12.0 / (dt * dt) * delta;
+    const double norm = std::sqrt(x * x + v * v + a * a + b * b + c * c);
+    if (!(norm > 0.0) || !std::isfinite(norm)) return std::numeric_limits<double>::infinity();
+    if (k >= kSteps - kCounted) log_growth += std::log(norm);
+    x /= norm;
+    v /= norm;
+    a /= norm;
+    b /= norm;
+    c /= norm;
+  }
+  return std::exp(log_growth / kCounted);
+}
 
 std::unique_ptr<Integrator> make_gear_integrator() { return std::make_unique<GearIntegrator>(); }
 

@@ -70,15 +70,17 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   const IntegratorEntry* entry = find_integrator(scene.integrator);
   if (entry == nullptr) throw InputError("unknown integrator '" + scene.integrator + "'");
   result.stability = estimate_stability(model);
-  result.stable_dt = kSafety * entry->stable_omega_dt / result.stability.power_omega;
+  // The scheme's limit on the damped oscillator with the mesh's damping ratio (integrator.hpp).
+  const double limit_omega_dt = damped_omega_dt_limit(*entry, result.stability.damping_ratio());
+  result.stable_dt = kSafety * limit_omega_dt / result.stability.power_omega;
   result.dt = scene.dt > 0.0 ? scene.dt : kAutoFraction * result.stable_dt;
   if (result.dt > result.stable_dt && !scene.allow_unstable_dt) {
     throw NumericalError("time.dt = " + shortest_decimal(result.dt) + " s exceeds the stable limit " +
                          shortest_decimal(result.stable_dt) + " s of integrator '" + scene.integrator +
                          "' on this mesh (omega_max = " + shortest_decimal(result.stability.power_omega) +
-                         " rad/s; limit " + shortest_decimal(kSafety) + " * " +
-                         shortest_decimal(entry->stable_omega_dt) +
-                         " / omega_max); lower time.dt, use \"auto\", or set time.allow_unstable_dt = true");
+                         " rad/s; limit " + shortest_decimal(kSafety) + " * " + significant(limit_omega_dt, 4) +
+                         " / omega_max, damping ratio " + significant(result.stability.damping_ratio(), 3) +
+                         "); lower time.dt, use \"auto\", or set time.allow_unstable_dt = true");
   }
   const double dt = result.dt;
 

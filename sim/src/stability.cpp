@@ -30,7 +30,6 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
   double bound = 0.0;
   for (std::size_t i = 0; i < un; ++i) bound = std::max(bound, 2.0 * stiffness_sum[i] / model.mass[i]);
   result.gershgorin_omega = std::sqrt(bound);
-
   // Power iteration on S = M^-1/2 K M^-1/2 (symmetric, same eigenvalues as M^-1 K).
   Eigen::VectorXd inv_sqrt_mass(n);
   for (Eigen::Index i = 0; i < n; ++i) inv_sqrt_mass[i] = 1.0 / std::sqrt(model.mass[static_cast<std::size_t>(i)]);
@@ -63,6 +62,35 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     x = y / norm;
   }
   result.power_omega = std::sqrt(std::max(lambda, 0.0));
+  // The largest damping rate: power iteration on M^-1/2 C M^-1/2 (C = sum gamma e e^T blocks
+  // for the spring dashpot; gamma I for node damping: max gamma / m_i).
+  const ModelParameters& parameters = model.parameters();
+  if (parameters.damping > 0.0 && parameters.damping_kind == DampingKind::node) {
+    for (std::size_t i = 0; i < un; ++i)
+      result.damping_rate = std::max(result.damping_rate, parameters.damping / model.mass[i]);
+  } else if (parameters.damping > 0.0) {
+    double rate = 0.0, rate_before = 0.0;
+    for (std::int64_t it = 1; it <= max_iterations; ++it) {
+      y.setZero();
+      for (std::size_t s = 0; s < e; ++s) {
+        const auto i = model.spring_i[s], j = model.spring_j[s];
+        const Eigen::Vector3d u = direction.col(static_cast<Eigen::Index>(s));
+        const double stretch = u.dot(x.col(j) * inv_sqrt_mass[j] - x.col(i) * inv_sqrt_mass[i]);
+        const Eigen::Vector3d f = parameters.damping * stretch * u;
+        y.col(i) -= f * inv_sqrt_mass[i];
+        y.col(j) += f * inv_sqrt_mass[j];
+      }
+      rate = x.cwiseProduct(y).sum();
+      if (it % 10 == 0 && it >= 200) {
+        if (std::abs(rate - rate_before) <= tolerance * rate) break;
+        rate_before = rate;
+      }
+      const double norm = y.norm();
+      if (!(norm > 0.0)) break;
+      x = y / norm;
+    }
+    result.damping_rate = std::max(rate, 0.0);
+  }
   return result;
 }
 

@@ -5,7 +5,9 @@
 // trapezoidal rule are then second order like Gear's. The second kick completes
 // v(t + dt) = v* + (a(t + dt) - a(t)) dt/2, the same velocity as the textbook scheme.
 // Cost: a(t) kept per coordinate (3N doubles), one store and one load per value.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -51,6 +53,29 @@ class VelocityVerlet final : public Integrator {
 };
 
 }  // namespace
+
+// The same update on x'' = -x - 2 zeta x' with dt = omega_dt (omega = 1): growth per step of
+// the state norm after a transient (power iteration; the 2x2 step matrix's spectral radius).
+double verlet_oscillator_growth(double omega_dt, double zeta) {
+  const double dt = omega_dt, half = 0.5 * dt;
+  double x = 1.0, v = 0.37, a = -x - 2.0 * zeta * v, log_growth = 0.0;
+  constexpr int kSteps = 4000, kCounted = 3000;
+  for (int k = 0; k < kSteps; ++k) {
+    const double previous = a;
+    v += half * a;
+    x += dt * v;
+    v += half * a;
+    a = -x - 2.0 * zeta * v;
+    v += half * (a - previous);
+    const double norm = std::sqrt(x * x + v * v);
+    if (!(norm > 0.0) || !std::isfinite(norm)) return std::numeric_limits<double>::infinity();
+    if (k >= kSteps - kCounted) log_growth += std::log(norm);
+    x /= norm;
+    v /= norm;
+    a /= norm;
+  }
+  return std::exp(log_growth / kCounted);
+}
 
 std::unique_ptr<Integrator> make_velocity_verlet() { return std::make_unique<VelocityVerlet>(); }
 

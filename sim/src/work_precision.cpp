@@ -196,6 +196,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     const StabilityEstimate e = estimate_stability(probe);
     study.omega_power = e.power_omega;
     study.omega_gershgorin = e.gershgorin_omega;
+    study.damping_ratio = e.damping_ratio();
     study.nodes = static_cast<std::int64_t>(probe.node_count());
     study.springs = static_cast<std::int64_t>(probe.spring_count());
   }
@@ -405,8 +406,8 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     const std::string name(entry.name);
     StabilityRow row;
     row.integrator = name;
-    row.theory_omega_dt = entry.stable_omega_dt;
-    row.accepted_dt = kSafety * entry.stable_omega_dt / study.omega_power;
+    row.theory_omega_dt = damped_omega_dt_limit(entry, study.damping_ratio);
+    row.accepted_dt = kSafety * row.theory_omega_dt / study.omega_power;
     row.auto_dt = kAutoFraction * row.accepted_dt;
     std::string reason;
     auto fails = [&](double dt) {

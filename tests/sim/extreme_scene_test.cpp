@@ -45,13 +45,15 @@ void expect_sound(const SimulationResult& r, const std::string& what) {
 }
 
 // Y x 1000: k/m x 1000, so omega_max x sqrt(1000) and the "auto" step / sqrt(1000); with the
-// load scaled alike (E_c ~ Y) the run is the same shell in a faster clock.
+// load scaled alike (E_c ~ Y) and the dashpot by sqrt(1000) (the same damping ratio, which the
+// accepted step depends on) the run is the same shell in a faster clock.
 TEST(ExtremeScenes, StiffMaterialScalesTheStepAndStaysBalanced) {
   Scene soft = small_impact(2500.0 * 400.0 / 2000.0);
   soft.max_time = 4e-4;
   Scene stiff = soft;
   stiff.youngs_modulus *= 1000.0;
   stiff.energy *= 1000.0;
+  stiff.damping *= std::sqrt(1000.0);
   stiff.max_time /= std::sqrt(1000.0);
   stiff.quiet_time /= std::sqrt(1000.0);
   const SimulationResult a = simulate(soft), b = simulate(stiff);
@@ -163,6 +165,36 @@ TEST(ExtremeScenes, BreakingStrainNearZeroBreaksEverythingAndHugeBreaksNothing) 
   EXPECT_TRUE(none.breaks.empty());
   EXPECT_EQ(none.fragments.mass.size(), 1u);
   EXPECT_EQ(none.stop_reason, "quiet");  // quiet_time passes with no break (counted from t = 0)
+}
+
+// A heavily damped shell (gamma = 5 kg/s on N = 300: damping ratio of the worst pair ~0.5)
+// runs 2000 steps cleanly at the step simulate() accepts, which folds the dashpot into the
+// limit (integrator.hpp damped_omega_dt_limit); at the undamped limit kSafety (omega dt)_max
+// / omega_max it blows up (measured: Verlet at omega dt 0.84, Gear at 0.26).
+TEST(ExtremeScenes, HeavilyDampedShellRunsCleanlyAtTheAcceptedStep) {
+  for (const auto& entry : integrator_table) {
+    Scene s = small_impact(0.0);
+    s.nodes = 300;
+    s.energy = 0.0;
+    s.velocity = 1.0;
+    s.damping = 5.0;
+    s.breaking_strain = 1e300;
+    s.quiet_time = 1.0;
+    s.integrator = std::string(entry.name);
+    Scene probe = s;
+    probe.max_time = 1e-9;
+    const SimulationResult p = simulate(probe);
+    EXPECT_LT(p.stable_dt, 0.5 * kSafety * entry.stable_omega_dt / p.stability.power_omega) << entry.name;
+    s.dt = p.stable_dt;
+    s.max_time = 2000 * s.dt;
+    const SimulationResult r = simulate(s, {}, OnFailure::return_result);
+    EXPECT_TRUE(r.completed()) << entry.name << ": " << r.failure;
+    EXPECT_LT(worst_ratio(r.observables), 0.01) << entry.name;
+    s.dt = kSafety * entry.stable_omega_dt / p.stability.power_omega;  // the undamped limit
+    s.allow_unstable_dt = true;
+    s.max_time = 2000 * s.dt;
+    EXPECT_FALSE(simulate(s, {}, OnFailure::return_result).completed()) << entry.name;
+  }
 }
 
 }  // namespace

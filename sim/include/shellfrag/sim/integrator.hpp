@@ -31,27 +31,40 @@ class Integrator {
 // pressure work and dissipated energy from the powers by the trapezoidal rule (simulation.cpp).
 struct IntegratorEntry {
   std::string_view name;
-  // Largest omega dt for which the scheme is stable on a harmonic oscillator.
+  // Largest omega dt accepted on an undamped mesh (times kSafety); with dashpots the limit is
+  // lowered to the damped oscillator's (damped_omega_dt_limit).
   double stable_omega_dt;
   std::unique_ptr<Integrator> (*make)();
   std::string_view description;
-  // Largest omega dt for which the undamped oscillator is stable (theory; the accepted
-  // stable_omega_dt may be smaller where damped meshes were measured to blow up earlier).
+  // Largest omega dt for which the undamped oscillator is stable (theory).
   double oscillator_omega_dt = 0.0;
+  // Spectral radius of one step of the scheme on the damped oscillator
+  // x'' = -omega^2 x - 2 zeta omega x' (power iteration over the scheme's own update).
+  double (*oscillator_growth)(double omega_dt, double zeta) = nullptr;
 };
 
 std::unique_ptr<Integrator> make_velocity_verlet();
 std::unique_ptr<Integrator> make_gear_integrator();
+double verlet_oscillator_growth(double omega_dt, double zeta);
+double gear_oscillator_growth(double omega_dt, double zeta);
 
 inline constexpr std::array integrator_table{
     // Central difference: |eigenvalues| = 1 for omega dt <= 2.
-    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)", 2.0},
+    IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)", 2.0,
+                    verlet_oscillator_growth},
     // Amplification matrix of the 5-value scheme with one corrector on x'' = -omega^2 x:
     // spectral radius > 1 + 1e-3 beyond omega dt = 1.056 (computed with Eigen; below it the
     // radius exceeds 1 by only ~ (omega dt)^6 / 30, a slow growth that damping removes).
     IntegratorEntry{"gear", 1.0, make_gear_integrator, "Gear predictor-corrector, 5 values (4th order), as the paper",
-                    1.056},
+                    1.056, gear_oscillator_growth},
 };
+
+// The largest omega dt (at most stable_omega_dt) below which the scheme's spectral radius on
+// the damped oscillator with ratio zeta stays <= 1 + 1e-3 (scan in steps of 0.02 from 0, then
+// 12 bisections). A dashpot evaluated explicitly lowers the limit: e.g. Verlet 2 at zeta = 0,
+// ~2 (sqrt(1 + zeta^2) - zeta) with damping; the accepted step uses this with the mesh's zeta
+// (StabilityEstimate::damping_ratio).
+double damped_omega_dt_limit(const IntegratorEntry& entry, double zeta);
 
 // The entry named `name`; nullptr when there is none.
 const IntegratorEntry* find_integrator(std::string_view name);

@@ -16,6 +16,13 @@ struct StabilityEstimate {
   // omega_max from below) [rad/s].
   double power_omega = 0.0;
   std::int64_t iterations = 0;
+  // Largest damping rate of the dashpots: largest eigenvalue of M^-1 C (C: sum gamma e_ij
+  // e_ij^T blocks for the spring dashpot, power iteration as for K; node damping: max
+  // gamma / m_i); 0 without damping [1/s]. The accepted step takes it together with omega_max
+  // as one mode a = -omega^2 x - delta v, zeta = delta / (2 omega_max): the worst pair, so on
+  // the safe side (simulation.cpp, integrator.hpp damped_omega_dt_limit).
+  double damping_rate = 0.0;
+  [[nodiscard]] double damping_ratio() const { return power_omega > 0.0 ? damping_rate / (2.0 * power_omega) : 0.0; }
   // 2 / power_omega: the central-difference (Verlet) limit of this mesh [s].
   [[nodiscard]] double limit_dt() const { return 2.0 / power_omega; }
 };

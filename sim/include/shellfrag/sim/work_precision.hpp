@@ -88,7 +88,7 @@ struct ConvergenceOrder {
 
 struct StabilityRow {
   std::string integrator;
-  double theory_omega_dt = 0.0;  // (omega dt)_max of the scheme on an oscillator (integrator.hpp)
+  double theory_omega_dt = 0.0;  // (omega dt)_max of the scheme on the damped oscillator (integrator.hpp)
   double accepted_dt = 0.0;      // the largest dt simulate() accepts [s]
   double auto_dt = 0.0;          // time.dt = "auto" [s]
   double blowup_dt = 0.0;        // smallest dt observed to fail [s]; NaN: none up to the bracket
@@ -110,6 +110,7 @@ struct WorkPrecisionStudy {
   std::int64_t springs = 0;
   double omega_power = 0.0;       // [rad/s]
   double omega_gershgorin = 0.0;  // [rad/s]
+  double damping_ratio = 0.0;     // zeta of the fastest mode (StabilityEstimate::damping_ratio)
   double breathing_omega = 0.0;   // [rad/s]
   double dt0 = 0.0;               // top of the ladder [s]
   double position_time = 0.0;     // t_a [s]; NaN when the shell breaks before dt_0
