@@ -2,6 +2,7 @@
 // that fail their checks (non-finite state, energy balance).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -88,6 +89,26 @@ TEST(NumericsCli, BadInputIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.err, "did you mean 'mesh.nodes'")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// Every scene of data/scenes/extreme/ is read by the real command line (a misspelt key there
+// would exit 1), on a small mesh and a short run: one stability row per integrator each.
+TEST(NumericsCli, EveryExtremeSceneIsReadAndRuns) {
+  testing::TempDir dir;
+  std::string files;
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(scene("extreme"))) {
+    if (entry.path().extension() != ".toml") continue;
+    files += " " + q(entry.path());
+    ++count;
+  }
+  ASSERT_GE(count, 8);
+  const Result r = shellfrag("numerics" + files + " -o " + q(dir / "num") +
+                             " --set mesh.nodes=300 --set time.max_time=0.0005 --stability-only --bisections 1"
+                             " --stability-steps 20 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string table = testing::read_file(dir / "num" / "stability.csv");
+  EXPECT_EQ(static_cast<int>(std::count(table.begin(), table.end(), '\n')), 1 + 2 * count) << table;
 }
 
 }  // namespace
