@@ -48,7 +48,7 @@ void expect_sound(const SimulationResult& r, const std::string& what) {
 // load scaled alike (E_c ~ Y) and the dashpot by sqrt(1000) (the same damping ratio, which the
 // accepted step depends on) the run is the same shell in a faster clock.
 TEST(ExtremeScenes, StiffMaterialScalesTheStepAndStaysBalanced) {
-  Scene soft = small_impact(2500.0 * 400.0 / 2000.0);
+  Scene soft = small_impact(2500.0);  // above E_c ~ 570 J (independent of N): the shell breaks
   soft.max_time = 4e-4;
   Scene stiff = soft;
   stiff.youngs_modulus *= 1000.0;
@@ -61,6 +61,7 @@ TEST(ExtremeScenes, StiffMaterialScalesTheStepAndStaysBalanced) {
   EXPECT_NEAR(a.dt / b.dt, std::sqrt(1000.0), 1e-4 * std::sqrt(1000.0));
   expect_sound(b, "stiff");
   EXPECT_LT(worst_ratio(b.observables), 0.01);
+  EXPECT_GT(a.breaks.size(), a.mesh.springs.size() / 10);
   EXPECT_NEAR(static_cast<double>(b.breaks.size()), static_cast<double>(a.breaks.size()),
               0.05 * static_cast<double>(a.breaks.size()) + 5.0);
 }
