@@ -162,6 +162,8 @@ void validate(const WorkPrecisionOptions& opt) {
           "fracture reference levels out of range [0, 6]");
   require(opt.seeds >= 1 && opt.seeds <= 100, "seeds " + std::to_string(opt.seeds) + " out of range [1, 100]");
   require(opt.bisections >= 1 && opt.bisections <= 30, "bisections out of range [1, 30]");
+  require(opt.threads >= 1 && opt.threads <= 1024,
+          "threads " + std::to_string(opt.threads) + " out of range [1, 1024]");
   require(opt.stability_steps >= 10 && opt.stability_steps <= 10'000'000, "stability steps out of range [10, 1e7]");
   require(find_integrator(opt.reference_integrator) != nullptr,
           "unknown reference integrator '" + opt.reference_integrator + "'");

@@ -207,6 +207,9 @@ TEST(WorkPrecision, LogLogSlopeAndBadOptions) {
   o.levels = 0;
   EXPECT_THROW((void)run_work_precision(tiny(), "x", o), InputError);
   o.levels = 3;
+  o.threads = 0;
+  EXPECT_THROW((void)run_work_precision(tiny(), "x", o), InputError);
+  o.threads = 1;
   o.reference_integrator = "euler";
   EXPECT_THROW((void)run_work_precision(tiny(), "x", o), InputError);
 }
