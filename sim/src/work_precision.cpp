@@ -162,6 +162,8 @@ void validate(const WorkPrecisionOptions& opt) {
           "fracture reference levels out of range [0, 6]");
   require(opt.seeds >= 1 && opt.seeds <= 100, "seeds " + std::to_string(opt.seeds) + " out of range [1, 100]");
   require(opt.bisections >= 1 && opt.bisections <= 30, "bisections out of range [1, 30]");
+  require(opt.threads >= 1 && opt.threads <= 1024,
+          "threads " + std::to_string(opt.threads) + " out of range [1, 1024]");
   require(opt.stability_steps >= 10 && opt.stability_steps <= 10'000'000, "stability steps out of range [10, 1e7]");
   require(find_integrator(opt.reference_integrator) != nullptr,
           "unknown reference integrator '" + opt.reference_integrator + "'");
@@ -196,6 +198,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     const StabilityEstimate e = estimate_stability(probe);
     study.omega_power = e.power_omega;
     study.omega_gershgorin = e.gershgorin_omega;
+    study.damping_ratio = e.damping_ratio();
     study.nodes = static_cast<std::int64_t>(probe.node_count());
     study.springs = static_cast<std::int64_t>(probe.spring_count());
   }
@@ -351,10 +354,13 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
       }
     }
 
-    // Convergence orders over the usable levels.
+    // Convergence orders over the asymptotic range (work_precision.hpp).
+    const int near_reference = finest + opt.fracture_reference_levels - 3;  // finest usable fracture level
     for (const auto& entry : integrator_table) {
-      for (const char* observable : {"position", "energy", "breathing", "fragments", "largest_fraction", "tau",
-                                     "broken_curve", "energy_fracture"}) {
+      for (const std::string observable :
+           {"position", "energy", "fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"}) {
+        const bool against_fracture_reference =
+            observable != "position" && observable != "energy" && observable != "energy_fracture";
         std::vector<double> dts, errs;
         bool any = false;
         for (const auto& p : study.ladder) {
@@ -363,15 +369,25 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
           double floor = 1e-13;  // round-off
           if (p.observable == "position") floor = 10.0 * study.reference_position_error;
           if (std::isfinite(p.noise_floor)) floor = std::max(floor, p.noise_floor);
-          // Levels beyond the scheme's oscillator limit are unstable, not "coarse".
-          if (p.status == "completed" && p.error > floor && p.omega_dt <= entry.stable_omega_dt) {
+          // Levels beyond half the oscillator limit are not in the asymptotic range.
+          if (p.status == "completed" && p.error > floor && p.omega_dt <= 0.5 * entry.oscillator_omega_dt &&
+              (!against_fracture_reference || p.level <= near_reference)) {
             dts.push_back(p.dt);
             errs.push_back(p.error);
           }
         }
         if (!any) continue;
-        study.orders.push_back(
-            {std::string(entry.name), observable, log_log_slope(dts, errs), static_cast<int>(dts.size())});
+        ConvergenceOrder o{std::string(entry.name), observable, kNaN, static_cast<int>(dts.size()), false, {}, false};
+        for (std::size_t k = 1; k < dts.size(); ++k) {
+          o.local_slopes.push_back(std::log(errs[k - 1] / errs[k]) / std::log(dts[k - 1] / dts[k]));
+        }
+        o.at_floor = dts.size() < 3;
+        if (!o.local_slopes.empty()) {
+          const auto [lo, hi] = std::minmax_element(o.local_slopes.begin(), o.local_slopes.end());
+          o.curved = *hi - *lo > 0.3;
+        }
+        if (!o.at_floor) o.order = log_log_slope(dts, errs);
+        study.orders.push_back(std::move(o));
       }
     }
   }
@@ -392,8 +408,8 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     const std::string name(entry.name);
     StabilityRow row;
     row.integrator = name;
-    row.theory_omega_dt = entry.stable_omega_dt;
-    row.accepted_dt = kSafety * entry.stable_omega_dt / study.omega_power;
+    row.theory_omega_dt = damped_omega_dt_limit(entry, study.damping_ratio);
+    row.accepted_dt = kSafety * row.theory_omega_dt / study.omega_power;
     row.auto_dt = kAutoFraction * row.accepted_dt;
     std::string reason;
     auto fails = [&](double dt) {
