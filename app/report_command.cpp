@@ -16,7 +16,9 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
+#include "shellfrag/report/numerics_section.hpp"
 #include "shellfrag/report/report_document.hpp"
 #include "shellfrag/report/report_inputs.hpp"
 #include "shellfrag/report/sample_fits.hpp"
@@ -28,6 +30,7 @@ using namespace shellfrag::report;
 
 struct ReportOptions {
   std::vector<std::string> experiments, models, overlays, stages;
+  std::vector<std::string> numerics, criticality;  // numerics.json / criticality.json files
   std::string output, title = "Fragmentation of shells: experiment and model";
   report::FitOptions fit;
   double delta = 1.6;
@@ -56,8 +59,8 @@ Stage parse_stage(const std::string& text) {
 }
 
 void run_report(const ReportOptions& o) {
-  if (o.experiments.empty() && o.models.empty()) {
-    throw UsageError("report: give at least one --experiment or --model file");
+  if (o.experiments.empty() && o.models.empty() && o.numerics.empty() && o.criticality.empty()) {
+    throw UsageError("report: give at least one --experiment, --model, --numerics or --criticality file");
   }
   // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
   if (!(std::isfinite(o.delta) && o.delta > 0 && o.delta <= 5)) {
@@ -76,6 +79,9 @@ void run_report(const ReportOptions& o) {
   std::vector<ModelInput> models;
   for (const auto& path : o.experiments) experiments.push_back(read_experiment(path));
   for (const auto& path : o.models) models.push_back(read_model(path));
+  std::vector<JsonInput> numerics, criticality;
+  for (const auto& path : o.numerics) numerics.push_back(read_json_input(path, "numerics"));
+  for (const auto& path : o.criticality) criticality.push_back(read_json_input(path, "criticality"));
   stages.push_back({"read inputs", since(t0), "this report"});
 
   std::vector<LabelledSample> samples;
@@ -114,6 +120,20 @@ void run_report(const ReportOptions& o) {
   add(rescaled_section(models, fits, o.delta));
   add(diagnostics_section(models));
   add(scan_overlays_section(experiments, o.overlays));
+  // The studies: one section per file; ids numbered when a kind appears more than once.
+  const auto add_study = [&](const std::vector<JsonInput>& files, auto build) {
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      ReportSection s = build(files[k].document, files[k].file.path);
+      if (files.size() > 1) {
+        s.id += "-" + std::to_string(k + 1);
+        s.title += " (" + files[k].file.path + ")";
+      }
+      sections.push_back(std::move(s));
+      inputs.push_back(files[k].file);
+    }
+  };
+  add_study(numerics, [](const JsonValue& d, const std::string& p) { return numerics_section(d, p); });
+  add_study(criticality, [](const JsonValue& d, const std::string& p) { return criticality_section(d, p); });
   stages.push_back({"figures and sections (gnuplot)", since(t0), "this report"});
   stages.push_back({"report total", since(t_total), "this report, before writing"});
   sections.push_back(provenance_section(command_line(), o.fit, inputs, seeds, stages));
@@ -146,6 +166,10 @@ void add_report_command(CLI::App& app) {
     model->allow_extra_args(true);
   });
   sub->add_option("-o,--output", o->output, "Folder for report.html and report.json")->required();
+  sub->add_option("--numerics", o->numerics,
+                  "numerics.json of shellfrag numerics: work-precision section (repeatable)");
+  sub->add_option("--criticality", o->criticality,
+                  "criticality.json of shellfrag criticality: critical point and exponents section (repeatable)");
   sub->add_option("--overlays", o->overlays, "Folder of scan --overlay images to show as thumbnails (repeatable)");
   sub->add_option("--title", o->title, "Title of the report");
   sub->add_option("--bootstrap", o->fit.bootstrap, "Bootstrap replicates of the tau interval (default 200; 0: none)");

@@ -1,6 +1,8 @@
 #include "shellfrag/report/report_inputs.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
@@ -132,6 +134,16 @@ ModelInput read_model(const std::string& path) {
   if (file.has("connectivity/springs")) m.springs = static_cast<std::int64_t>(file.shape("connectivity/springs").at(0));
   m.node_mass_min = m.sample.resolution_limit;
   return m;
+}
+
+JsonInput read_json_input(const std::string& path, const std::string& role) {
+  JsonInput input{describe_file(path, role), {}};
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw InputError(path + ": cannot read (" + role + ")" + errno_reason());
+  input.document = parse_json(text.str(), path);
+  return input;
 }
 
 }  // namespace shellfrag::report

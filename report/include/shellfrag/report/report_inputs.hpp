@@ -1,6 +1,7 @@
 #pragma once
 // What `shellfrag report` reads: experiment files (`shellfrag scan -o`, or any mass sample:
-// HDF5, CSV, text) and model run files (`shellfrag simulate`), with what each holds beyond
+// HDF5, CSV, text), model run files (`shellfrag simulate`) and the JSON of the numerics and
+// criticality studies, with what each holds beyond
 // its fragment-mass sample. A field is empty when the file does not hold it, and the report
 // leaves out what depends on it.
 #include <cstdint>
@@ -10,13 +11,14 @@
 #include <vector>
 
 #include "shellfrag/compare/mass_sample.hpp"
+#include "shellfrag/core/json_value.hpp"
 
 namespace shellfrag::report {
 
 // Facts every input file gets in the provenance section.
 struct InputFile {
   std::string path;  // as named on the command line
-  std::string role;  // "experiment" or "model"
+  std::string role;  // "experiment", "model", "numerics" or "criticality"
   std::uintmax_t bytes = 0;
   std::string sha256;      // of the file's bytes
   std::string written_by;  // the shellfrag version that wrote it; empty for a foreign file
@@ -69,5 +71,14 @@ struct ModelInput {
 // total mass cannot be put beside the others (masses are compared as fractions of it).
 ExperimentInput read_experiment(const std::string& path);
 ModelInput read_model(const std::string& path);
+
+// A JSON document another command wrote for the report (numerics.json of `shellfrag numerics`,
+// criticality.json of `shellfrag criticality`), with its checksum for the provenance.
+struct JsonInput {
+  InputFile file;
+  JsonValue document;
+};
+// InputError naming the file when it is missing, unreadable or not valid JSON.
+JsonInput read_json_input(const std::string& path, const std::string& role);
 
 }  // namespace shellfrag::report
