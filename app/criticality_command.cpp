@@ -3,6 +3,7 @@
 // per control value <Mmax/Mtot>, <M2nd/Mtot>, <M2/M1>, fragment counts with standard errors;
 // the critical point by straightness; alpha, beta, gamma with bootstrap errors over seeds; the
 // kind of transition; the data collapse (delta, tau). Writes DIR/criticality.json and CSV tables.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -14,11 +15,11 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/control_averages.hpp"
 #include "shellfrag/compare/critical_point.hpp"
 #include "shellfrag/compare/critical_point_bootstrap.hpp"
 #include "shellfrag/compare/data_collapse.hpp"
-#include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
@@ -159,17 +160,39 @@ void run_criticality(const CriticalityOptions& o) {
   const DataCollapse collapse = collapse_distributions(controls, curves, col);
   const CollapseBootstrap collapse_boot = bootstrap_collapse(controls, curves, col, o.bootstrap, o.seed + 1);
 
-  // tau by maximum likelihood (CSN) on the pooled masses of the first control value above c.
-  std::optional<PowerLawFit> mle;
+  // tau by maximum likelihood: the bounded power law on [min_mass, M] (below the cut-off, above
+  // the resolution) of the pooled masses of the first curve in the scaling regime above c.
+  std::optional<BoundedPowerLawFit> mle;
   std::string mle_error;
-  try {
-    std::vector<double> pooled;
-    for (const auto& e : curves.front())
-      for (double m : e.masses)
-        if (m >= col.min_mass) pooled.push_back(m);
-    mle = fit_power_law(pooled, PowerLawOptions{}, "criticality");
-  } catch (const Error& e) {
-    mle_error = e.what();
+  double mle_control = NAN;
+  for (std::size_t k = 0; k < collapse.curves.size() && !mle; ++k) {
+    const auto& c = collapse.curves[k];
+    if (!c.used) continue;
+    mle_control = c.control;
+    try {
+      std::vector<double> pooled;
+      for (const auto& e : curves[k])
+        for (double m : e.masses)
+          if (m >= col.min_mass && m <= c.average_mass) pooled.push_back(m);
+      if (pooled.size() < 2) throw InputError("fewer than 2 masses in [min_mass, M]");
+      BoundedPowerLawOptions bo;
+      bo.xmin = col.min_mass > 0 ? col.min_mass : *std::min_element(pooled.begin(), pooled.end());
+      bo.xmax = c.average_mass;
+      mle = fit_bounded_power_law(pooled, bo, "criticality");
+    } catch (const Error& e) {
+      mle_error = e.what();
+    }
+    break;
+  }
+  if (!mle && mle_error.empty()) mle_error = "no curve in the scaling regime";
+  // Collapse tau and MLE tau measure the same exponent: a strong disagreement is a warning.
+  std::string tau_warning;
+  if (mle && std::isfinite(collapse.tau)) {
+    const double sd = std::hypot(std::isfinite(collapse_boot.tau_sd) ? collapse_boot.tau_sd : 0.0, mle->tau_err);
+    if (std::abs(collapse.tau - mle->tau) > 3 * sd) {
+      tau_warning = "tau from the collapse (" + significant(collapse.tau, 3) + ") and by MLE (" +
+                    significant(mle->tau, 3) + ") differ by more than 3 standard errors";
+    }
   }
 
   // --- criticality.json
@@ -261,6 +284,13 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("cutoff_b").value(collapse.cutoff_b);
   j.key("quality").value(collapse.quality);
   j.key("overlaps").value(collapse.overlaps);
+  j.key("curves_used").value(collapse.curves_used);
+  j.key("min_decades").value(col.min_decades);
+  j.key("delta_reason").value(collapse.delta_reason);
+  j.key("tau_reason").value(collapse.tau_reason);
+  j.key("tau_decades").value(collapse.tau_decades);
+  j.key("tau_points").value(collapse.tau_points);
+  j.key("tau_replicates").value(collapse_boot.tau_replicates);
   j.key("replicates").value(collapse_boot.replicates);
   j.key("min_mass_fraction").value(col.min_mass);
   j.key("tau_max_u").value(col.tau_max_u);
@@ -272,6 +302,7 @@ void run_criticality(const CriticalityOptions& o) {
     j.key("control").value(c.control);
     j.key("average_mass").value(c.average_mass);
     j.key("events").value(c.events);
+    j.key("used").value(c.used);
     j.key("u").begin_array();
     for (double u : c.u) j.value(u);
     j.end_array();
@@ -283,13 +314,16 @@ void run_criticality(const CriticalityOptions& o) {
   j.end_array();
   j.end_object();
   j.key("tau_mle").begin_object();
-  j.key("control").value(controls.front());
+  j.key("control").value(mle_control);
+  j.key("method").value("bounded power law on [min_mass, M] (m/Mtot), first curve in the scaling regime");
   if (mle) {
     j.key("tau").value(mle->tau);
     j.key("tau_err").value(mle->tau_err);
     j.key("xmin").value(mle->xmin);
+    j.key("xmax").value(mle->xmax);
     j.key("n_tail").value(mle->n_tail);
     j.key("ks").value(mle->ks);
+    j.key("warning").value(tau_warning);
   } else {
     j.key("error").value(mle_error);
   }
@@ -372,13 +406,19 @@ void run_criticality(const CriticalityOptions& o) {
   }
   std::cout << "  collapse: delta = " << with_error(collapse.delta, collapse_boot.delta_sd)
             << " (paper 1.6), tau = " << with_error(collapse.tau, collapse_boot.tau_sd) << " (paper "
-            << significant(paper("tau"), 3) << "), rms " << significant(collapse.quality, 3) << " decades over "
-            << collapse.curves.size() << " curves\n";
+            << significant(paper("tau"), 3) << "), weighted rms " << with_error(collapse.quality, NAN)
+            << " decades over " << collapse.curves_used << " of " << collapse.curves.size()
+            << " curves (M >= 10 x resolution)\n";
+  if (!collapse.delta_reason.empty()) std::cout << "    no delta: " << collapse.delta_reason << "\n";
+  if (!collapse.tau_reason.empty()) std::cout << "    no tau from the collapse: " << collapse.tau_reason << "\n";
   if (mle) {
-    std::cout << "  tau (MLE, " << symbol << " = " << significant(controls.front(), 5)
-              << ", m >= xmin = " << significant(mle->xmin, 3) << " Mtot, " << mle->n_tail
+    std::cout << "  tau (MLE, bounded power law, " << symbol << " = " << significant(mle_control, 5) << ", "
+              << significant(mle->xmin, 3) << " <= m/Mtot <= M = " << significant(mle->xmax, 3) << ", " << mle->n_tail
               << " masses) = " << with_error(mle->tau, mle->tau_err) << "\n";
+  } else {
+    std::cout << "  tau (MLE): not fitted: " << mle_error << "\n";
   }
+  if (!tau_warning.empty()) std::cerr << "warning: " << tau_warning << "\n";
   std::cout << "  bootstrap over seeds (whole realizations): " << o.bootstrap << " replicates (" << boot.failed
             << " failed)";
   if (!boot.no_error_reason.empty() || !collapse_boot.no_error_reason.empty()) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 #include "shellfrag/compare/critical_point_bootstrap.hpp"
@@ -34,17 +36,25 @@ CollapseCurve make_curve(double control, const std::vector<CollapseEvent>& event
   for (const auto& b : log_binned_density(masses, bins)) {
     curve.u.push_back(b.centre / curve.average_mass);
     curve.density.push_back(b.density * static_cast<double>(masses.size()) / static_cast<double>(curve.events));
+    curve.counts.push_back(b.count);
   }
+  curve.used = curve.u.size() >= 2 && curve.average_mass >= std::pow(10.0, options.min_decades) * options.min_mass;
   return curve;
 }
 
-// Least squares of y on the basis {1, x1, x2} (3 x 3 normal equations, Gaussian elimination).
-std::array<double, 3> least_squares3(const std::vector<std::array<double, 3>>& rows, const std::vector<double>& y) {
+constexpr double kLog10e = 0.43429448190325176;
+
+// Squared Poisson error of log10 F for a bin of `count` masses.
+double log_variance(std::size_t count) { return kLog10e * kLog10e / static_cast<double>(count); }
+
+// Weighted least squares of y on the basis {1, x1, x2} (3 x 3 normal equations, Gaussian elimination).
+std::array<double, 3> least_squares3(const std::vector<std::array<double, 3>>& rows, const std::vector<double>& y,
+                                     const std::vector<double>& w) {
   double a[3][4] = {};
   for (std::size_t k = 0; k < rows.size(); ++k) {
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) a[i][j] += rows[k][i] * rows[k][j];
-      a[i][3] += rows[k][i] * y[k];
+      for (int j = 0; j < 3; ++j) a[i][j] += w[k] * rows[k][i] * rows[k][j];
+      a[i][3] += w[k] * rows[k][i] * y[k];
     }
   }
   for (int col = 0; col < 3; ++col) {
@@ -76,13 +86,22 @@ DataCollapse collapse_distributions(std::span<const double> controls,
     if (curves[k].empty()) throw InputError("data collapse: a control value without events");
     out.curves.push_back(make_curve(controls[k], curves[k], options));
   }
-  // Pairwise residuals a + delta b, a = log F_j - log F_k(interpolated), b = log M_j - log M_k.
-  double sab = 0, sbb = 0, saa = 0;
+  for (const auto& c : out.curves) out.curves_used += c.used ? 1 : 0;
+  if (out.curves_used < 2) {
+    out.delta_reason = std::to_string(out.curves_used) +
+                       " curve(s) in the scaling regime (M >= 10^min_decades x the resolution); at least 2 needed";
+    out.tau_reason = out.delta_reason;
+    return out;
+  }
+  // Pairwise residuals a + delta b, a = log F_j - log F_k(interpolated), b = log M_j - log M_k,
+  // weighted by w = 1 / (s_j^2 + s_k^2).
+  const double adjacent = 1.0 / options.bins_per_decade;  // log10 distance of neighbouring bins
+  double sab = 0, sbb = 0, saa = 0, sw = 0;
   for (std::size_t j = 0; j < out.curves.size(); ++j) {
     const auto& cj = out.curves[j];
     for (std::size_t k = 0; k < out.curves.size(); ++k) {
       const auto& ck = out.curves[k];
-      if (j == k || ck.u.size() < 2 || cj.u.empty()) continue;
+      if (j == k || !cj.used || !ck.used) continue;
       const double b = std::log10(cj.average_mass) - std::log10(ck.average_mass);
       for (std::size_t i = 0; i < cj.u.size(); ++i) {
         const double x = std::log10(cj.u[i]);
@@ -90,31 +109,51 @@ DataCollapse collapse_distributions(std::span<const double> controls,
         if (it == ck.u.begin() || it == ck.u.end()) continue;  // outside curve k's range
         const auto hi = static_cast<std::size_t>(it - ck.u.begin());
         const double x0 = std::log10(ck.u[hi - 1]), x1 = std::log10(ck.u[hi]);
+        if (x1 - x0 > 1.5 * adjacent) continue;  // an empty bin between: no interpolation across it
+        const double f = (x - x0) / (x1 - x0);
         const double y0 = std::log10(ck.density[hi - 1]), y1 = std::log10(ck.density[hi]);
-        const double yk = y0 + (y1 - y0) * (x - x0) / (x1 - x0);
+        const double yk = y0 + (y1 - y0) * f;
+        const double vk = log_variance(ck.counts[hi - 1]) * (1 - f) + log_variance(ck.counts[hi]) * f;
+        const double w = 1.0 / (log_variance(cj.counts[i]) + vk);
         const double a = std::log10(cj.density[i]) - yk;
-        sab += a * b, sbb += b * b, saa += a * a;
+        sab += w * a * b, sbb += w * b * b, saa += w * a * a, sw += w;
         ++out.overlaps;
       }
     }
   }
-  if (out.overlaps == 0 || !(sbb > 0)) return out;
+  if (out.overlaps == 0 || !(sbb > 0)) {
+    out.delta_reason = "the used curves do not overlap in m/M";
+    out.tau_reason = out.delta_reason;
+    return out;
+  }
   out.delta = -sab / sbb;
-  out.quality = std::sqrt(std::max(0.0, saa + 2 * out.delta * sab + out.delta * out.delta * sbb) /
-                          static_cast<double>(out.overlaps));
+  out.quality = std::sqrt(std::max(0.0, saa + 2 * out.delta * sab + out.delta * out.delta * sbb) / sw);
 
   std::vector<std::array<double, 3>> rows;
-  std::vector<double> y;
+  std::vector<double> y, w;
+  double u_low = std::numeric_limits<double>::infinity(), u_high = 0;  // lower edge of the first bin, last centre
+  const double half_bin = std::pow(10.0, -0.5 / options.bins_per_decade);
   for (const auto& c : out.curves) {
+    if (!c.used) continue;
     for (std::size_t i = 0; i < c.u.size(); ++i) {
       if (c.u[i] > options.tau_max_u) continue;
       rows.push_back({1.0, std::log10(c.u[i]), c.u[i]});
       y.push_back(std::log10(c.density[i]) + out.delta * std::log10(c.average_mass));
+      w.push_back(1.0 / log_variance(c.counts[i]));
+      u_low = std::min(u_low, c.u[i] * half_bin), u_high = std::max(u_high, c.u[i]);
     }
   }
   out.tau_points = rows.size();
-  if (rows.size() >= 4) {
-    const auto coef = least_squares3(rows, y);
+  out.tau_decades = rows.empty() ? 0.0 : std::max(0.0, std::log10(std::min(1.0, u_high) / u_low));
+  if (rows.size() < 4) {
+    out.tau_reason = std::to_string(rows.size()) + " collapsed points with m/M <= tau_max_u; at least 4 needed";
+  } else if (out.tau_decades < options.min_tau_decades) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "fit range %.2g decades of m/M below 1 (< %.2g): the fit would see the cut-off",
+                  out.tau_decades, options.min_tau_decades);
+    out.tau_reason = buf;
+  } else {
+    const auto coef = least_squares3(rows, y, w);
     out.tau = -coef[1];
     out.cutoff_b = -coef[2];
   }
@@ -145,11 +184,13 @@ CollapseBootstrap bootstrap_collapse(std::span<const double> controls,
     }
     try {
       const DataCollapse d = collapse_distributions(controls, drawn, options);
-      if (std::isfinite(d.delta) && std::isfinite(d.tau)) delta.push_back(d.delta), tau.push_back(d.tau);
+      if (std::isfinite(d.delta)) delta.push_back(d.delta);
+      if (std::isfinite(d.tau)) tau.push_back(d.tau);
     } catch (const Error&) {
     }
   }
   out.replicates = delta.size();
+  out.tau_replicates = tau.size();
   out.delta_sd = spread(delta).sd;
   out.tau_sd = spread(tau).sd;
   return out;

@@ -78,6 +78,68 @@ TEST(DataCollapse, AWrongScalingGivesAnotherDelta) {
   EXPECT_LT(d.delta, kDelta - 0.1);
 }
 
+// A curve outside the scaling regime (M a few times the resolution: a bin or two, all at large
+// m/M, here with 50 times too many fragments) is left out instead of pulling delta.
+TEST(DataCollapse, LeavesOutCurvesBelowTheScalingRegime) {
+  std::vector<double> controls;
+  auto curves = synthetic(5, 6, 7, controls);
+  CollapseOptions o;
+  o.min_mass = 10 * kXmin;
+  const DataCollapse clean = collapse_distributions(controls, curves, o);
+  std::vector<CollapseEvent> bad(3);
+  for (auto& e : bad) {
+    for (int i = 0; i < 500; ++i) e.masses.push_back(o.min_mass * (1.2 + 0.003 * i));
+    e.average_mass = 2.5 * o.min_mass;
+  }
+  curves.push_back(bad);
+  controls.push_back(2000);
+  const DataCollapse d = collapse_distributions(controls, curves, o);
+  ASSERT_EQ(d.curves.size(), 6u);
+  EXPECT_FALSE(d.curves[5].used);
+  EXPECT_EQ(d.curves_used, 5u);
+  EXPECT_NEAR(d.delta, clean.delta, 1e-12);
+  EXPECT_NEAR(d.tau, clean.tau, 1e-12);
+}
+
+// Curve A has an empty bin between two others: curve B's points that fall in that gap are not
+// compared with a line drawn across it. B's u = 0.158 and 1.58 lie in A's gap; A's u = 0.0316
+// lies between two adjacent bins of B: one pair.
+TEST(DataCollapse, DoesNotInterpolateAcrossAnEmptyBin) {
+  std::vector<double> controls{1, 2};
+  std::vector<std::vector<CollapseEvent>> curves(2);
+  CollapseEvent a, b;
+  a.average_mass = 1e-2, b.average_mass = 2e-2;
+  for (int i = 0; i < 10; ++i) {
+    a.masses.push_back(2e-4), a.masses.push_back(2e-2);
+    b.masses.push_back(2e-4), b.masses.push_back(2e-3), b.masses.push_back(2e-2);
+  }
+  curves[0].push_back(a), curves[1].push_back(b);
+  CollapseOptions o;
+  o.bins_per_decade = 1;
+  o.min_mass = 1e-4;
+  const DataCollapse d = collapse_distributions(controls, curves, o);
+  ASSERT_EQ(d.curves[0].u.size(), 2u);
+  EXPECT_EQ(d.overlaps, 1u);
+  EXPECT_TRUE(std::isfinite(d.delta));
+}
+
+// tau is not reported when its fit range is too short: NaN with the reason.
+TEST(DataCollapse, NoTauFromTooShortARange) {
+  std::vector<double> controls;
+  const auto curves = synthetic(5, 6, 7, controls);
+  CollapseOptions o;
+  o.min_mass = 10 * kXmin;
+  o.min_tau_decades = 4;  // the curves span about 1-2.5 decades below u = 1
+  const DataCollapse d = collapse_distributions(controls, curves, o);
+  EXPECT_TRUE(std::isfinite(d.delta));
+  EXPECT_TRUE(std::isnan(d.tau));
+  EXPECT_GT(d.tau_decades, 1.0);
+  EXPECT_LT(d.tau_decades, 4.0);
+  EXPECT_NE(d.tau_reason.find("decades of m/M below 1"), std::string::npos) << d.tau_reason;
+  o.min_tau_decades = 1;
+  EXPECT_TRUE(std::isfinite(collapse_distributions(controls, curves, o).tau));
+}
+
 TEST(DataCollapse, OneEventPerCurveGivesNoBootstrapError) {
   std::vector<double> controls;
   const auto curves = synthetic(4, 1, 5, controls);

@@ -11,18 +11,25 @@
 // normalisation: F per fragment instead of per event shifts delta by the exponent of the
 // fragment count.
 //
-// delta: every pair of curves (j, k) is compared where their log10(m/M) ranges overlap: curve
-// k is interpolated linearly (log-log) at curve j's points, and
-//   sum over pairs and points of [log F_j - log F_k + delta (log M_j - log M_k)]^2
+// Only curves in the scaling regime take part: M >= 10^min_decades * min_mass, so that the curve
+// has at least min_decades decades of m/M below 1 above the resolution (default 1; with
+// min_mass = 0 every curve with M > 0). Curves left out stay in `curves` with used = false.
+//
+// delta: every pair of used curves (j, k) is compared where their log10(m/M) ranges overlap:
+// curve k is interpolated linearly (log-log) at curve j's points, only between two ADJACENT
+// bins of k (never across a bin that was empty), and
+//   sum over pairs and points of w [log F_j - log F_k + delta (log M_j - log M_k)]^2,
+//   w = 1 / (s_j^2 + s_k^2), s = log10(e) / sqrt(count) (the Poisson error of log10 F; s_k
+//   interpolated like F_k),
 // is minimised; it is quadratic in delta, so delta has a closed form (the pairwise-residual
 // collapse of Bhattacharjee and Seno, J. Phys. A 34, 6375, 2001, with one parameter). `quality`
-// is the root-mean-square residual at the optimum (decades).
+// is the weighted root-mean-square residual at the optimum (decades).
 //
-// tau: the collapsed points (u = m/M, G = F M^delta) with u <= tau_max_u, fitted by least squares
-// to the paper's scaling form log10 G = a - tau log10 u - b u (power law times exp(-u / u0)).
-// Errors of both by the bootstrap over realizations (whole seeds across the curves, falling back
-// per curve where seeds are missing; critical_point_bootstrap.hpp); NaN with the reason when a
-// curve has a single event.
+// tau: the collapsed points (u = m/M, G = F M^delta) of the used curves with u <= tau_max_u,
+// fitted by weighted least squares (w = 1/s^2) to the paper's scaling form
+// log10 G = a - tau log10 u - b u (power law times exp(-u / u0)). tau is NaN with `tau_reason`
+// when the fit points span fewer than min_tau_decades decades of u below 1 (the fit would
+// measure the cut-off, where tau and b are degenerate).
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -39,15 +46,19 @@ struct CollapseEvent {
 
 struct CollapseOptions {
   double bins_per_decade = 5.0;
-  double min_mass = 0.0;   // over Mtot; masses below are not binned (0: none)
-  double tau_max_u = 3.0;  // fit range of tau on the collapsed curve: u <= tau_max_u
+  double min_mass = 0.0;         // over Mtot; masses below are not binned (0: none)
+  double tau_max_u = 3.0;        // fit range of tau on the collapsed curve: u <= tau_max_u
+  double min_decades = 1.0;      // a curve is used when M >= 10^min_decades * min_mass
+  double min_tau_decades = 1.0;  // tau only from fit points spanning this many decades below u = 1
 };
 
 struct CollapseCurve {
   double control = 0.0;
   double average_mass = 0.0;  // M = mean (M2/M1)/Mtot over the curve's events
   std::size_t events = 0;
-  std::vector<double> u, density;  // bin centres over M, and F (per event per unit m/Mtot)
+  std::vector<double> u, density;   // bin centres over M, and F (per event per unit m/Mtot)
+  std::vector<std::size_t> counts;  // masses in each bin
+  bool used = false;                // in the scaling regime (see above)
 };
 
 struct DataCollapse {
@@ -57,6 +68,9 @@ struct DataCollapse {
   double quality = std::numeric_limits<double>::quiet_NaN();   // rms residual [decades]
   std::size_t overlaps = 0;                                    // interpolated point pairs used
   std::size_t tau_points = 0;
+  double tau_decades = 0.0;  // log10(min(1, largest u) / lower edge of the smallest u's bin), fit points
+  std::size_t curves_used = 0;
+  std::string delta_reason, tau_reason;  // why delta or tau is NaN (empty when finite)
   std::vector<CollapseCurve> curves;
 };
 
@@ -68,7 +82,8 @@ DataCollapse collapse_distributions(std::span<const double> controls,
 struct CollapseBootstrap {
   double delta_sd = std::numeric_limits<double>::quiet_NaN();
   double tau_sd = std::numeric_limits<double>::quiet_NaN();
-  std::size_t replicates = 0;  // with finite delta and tau
+  std::size_t replicates = 0;      // with finite delta
+  std::size_t tau_replicates = 0;  // with finite tau
   std::string no_error_reason;
 };
 
