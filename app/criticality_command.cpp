@@ -213,6 +213,7 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("unit").value(unit);
   j.key("nodes").value(results.nodes);
   j.key("run_files").value(results.events.size());
+  j.key("missing_tasks").value(results.missing_tasks);
   j.key("bootstrap_replicates").value(o.bootstrap);
   j.key("seed").value(static_cast<std::int64_t>(o.seed));
   j.key("bootstrap_note").value(boot.no_error_reason);
@@ -370,9 +371,16 @@ void run_criticality(const CriticalityOptions& o) {
             << " control values";
   if (results.skipped_files > 0) {
     std::cout << " (" << results.skipped_files << " other .h5 file(s) "
-              << (results.from_index ? "not listed as done in sweep.json" : "not run files") << " left out)";
+              << (results.from_index ? "not listed in sweep.json" : "not run files") << " left out)";
   }
   std::cout << "\n";
+  if (results.missing_tasks > 0 || results.mismatched_files > 0) {
+    std::cerr << "warning: " << results.missing_tasks << " task(s) listed in sweep.json have no complete run file yet"
+              << " (still running, failed or lost)";
+    if (results.mismatched_files > 0)
+      std::cerr << "; " << results.mismatched_files << " listed file(s) hold another task's scene";
+    std::cerr << ": analysed the " << results.events.size() << " complete ones\n";
+  }
   std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol, "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
               "fragments");
   for (const auto& a : averages) {

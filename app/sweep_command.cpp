@@ -85,6 +85,11 @@ void run_sweep_command(const SweepOptions& options) {
   if (failed_total > 0) {
     std::cout << "note: " << failed_total << " task(s) failed (see <name>.failed); --retry-failed runs them again\n";
   }
+  // A job array or CI must see a failure: non-zero exit when a task of THIS run failed.
+  if (summary.failed > 0) {
+    throw NumericalError(std::to_string(summary.failed) + " task(s) of this run failed (see <name>.failed in " +
+                         options.output + ")");
+  }
 }
 
 }  // namespace

@@ -1,14 +1,18 @@
 #include "shellfrag/sweep/sweep_results.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <utility>
 
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
+#include "shellfrag/sim/run_file.hpp"
 
 namespace shellfrag::sweep {
 
@@ -23,14 +27,25 @@ SweepResults read_sweep_results(const std::filesystem::path& dir) {
   }
   std::sort(files.begin(), files.end());
   SweepResults out;
+  std::map<std::string, std::pair<double, std::uint64_t>> expected;  // listed file -> control, seed
   const auto index_path = dir / "sweep.json";
   if (std::filesystem::exists(index_path)) {
     std::ifstream in(index_path, std::ios::binary);
     const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     const JsonValue index = parse_json(text, index_path.string());
+    // Every listed task whatever its status there: the index is its last writer's view, and
+    // shards running at once each list the others' tasks as pending. A listed file counts
+    // when it is complete (run file and its XDMF sidecar, renamed last) and its scene has the
+    // listed control value and seed (checked below).
     std::vector<std::filesystem::path> listed;
     for (const auto& task : index["tasks"].array()) {
-      if (task["status"].string() == "done") listed.push_back(dir / task["name"].string());
+      const auto path = dir / task["name"].string();
+      if (std::filesystem::exists(path) && std::filesystem::exists(sim::xdmf_path(path))) {
+        listed.push_back(path);
+        expected[path.string()] = {task["control"].number(), static_cast<std::uint64_t>(task["seed"].number())};
+      } else {
+        ++out.missing_tasks;
+      }
     }
     std::sort(listed.begin(), listed.end());
     out.skipped_files =
@@ -62,6 +77,12 @@ SweepResults read_sweep_results(const std::filesystem::path& dir) {
       e.control = scene.pressure;
     } else {
       e.control = scene.energy > 0 ? scene.energy : 0.5 * e.total_mass * scene.velocity * scene.velocity;
+    }
+    if (const auto it = expected.find(path.string());
+        it != expected.end() &&
+        (std::abs(it->second.first - e.control) > 1e-12 * std::abs(e.control) || it->second.second != e.seed)) {
+      ++out.mismatched_files;  // another task's file under this name (e.g. an earlier grid)
+      continue;
     }
     if (out.events.empty()) {
       out.loading = scene.loading;

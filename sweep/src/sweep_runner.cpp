@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -110,20 +111,11 @@ TaskRecord inspect_task(const fs::path& dir, const SweepTask& task) {
 TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::string& command) {
   TaskRecord record;
   record.ran_now = true;
+  // Only the simulation's own failure makes a .failed record. Output errors (disk full, quota,
+  // permission) propagate: the sweep stops, and the task stays pending for the next run.
+  std::optional<sim::SimulationResult> result;
   try {
-    const sim::SimulationResult result = sim::simulate(task.scene);
-    const sim::RunInfo info{task.resolved_scene, task.scene_file, command, task.seed,
-                            static_cast<int>(task.scene.threads)};
-    {
-      const std::lock_guard lock(hdf5_lock());
-      sim::write_run_file(dir / task.name, result, info);
-    }
-    record.status = TaskStatus::done;
-    record.fragments = static_cast<std::int64_t>(result.fragments.mass.size());
-    record.largest_fraction = result.fragments.mass.front() / result.total_mass;
-    record.wall_seconds = result.wall_seconds;
-    std::error_code ignored;
-    fs::remove(failed_path(dir, task), ignored);  // a retried task that now succeeded
+    result = sim::simulate(task.scene);
   } catch (const std::exception& e) {
     record.status = TaskStatus::failed;
     record.error = e.what();
@@ -131,7 +123,20 @@ TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::strin
     std::replace(line.begin(), line.end(), '\n', ' ');
     write_text_atomically(failed_path(dir, task),
                           std::string(kFailedHeader) + "error: " + line + "\n" + task.resolved_scene);
+    return record;
   }
+  const sim::RunInfo info{task.resolved_scene, task.scene_file, command, task.seed,
+                          static_cast<int>(task.scene.threads)};
+  {
+    const std::lock_guard lock(hdf5_lock());
+    sim::write_run_file(dir / task.name, *result, info);
+  }
+  record.status = TaskStatus::done;
+  record.fragments = static_cast<std::int64_t>(result->fragments.mass.size());
+  record.largest_fraction = result->fragments.mass.front() / result->total_mass;
+  record.wall_seconds = result->wall_seconds;
+  std::error_code ignored;
+  fs::remove(failed_path(dir, task), ignored);  // a retried task that now succeeded
   return record;
 }
 

@@ -57,6 +57,20 @@ TEST(SweepCli, ThreadedSweepThenRerunSkipsEverything) {
   EXPECT_TRUE(finished_names(again.out).empty());
 }
 
+// A task that fails makes the sweep exit non-zero (a job array or CI sees it); a rerun that
+// only skips the recorded failures ran nothing that failed and exits 0.
+TEST(SweepCli, FailedTasksOfThisRunGiveANonZeroExit) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml("; time.dt=0.01", 2, 1));
+  const Result r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(contains(r.err, "2 task(s) of this run failed")) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "sweep.json"));
+  const Result again = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(contains(again.out, "ran 0 (0 failed), skipped 2")) << again.out;
+}
+
 TEST(SweepCli, BadInputIsRefusedWithTheKeyOrValue) {
   TempDir dir;
   write_file(dir / "s.toml", testing::tiny_sweep_toml() + "[run]\nthreds = 2\n");

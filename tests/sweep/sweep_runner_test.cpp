@@ -8,6 +8,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
+#include "shellfrag/sweep/sweep_results.hpp"
 #include "support/temp_dir.hpp"
 #include "sweep/sweep_support.hpp"
 
@@ -127,6 +128,74 @@ TEST(SweepRunner, AFailedTaskIsRecordedAndNotRetriedUnlessAsked) {
   retry.output_dir = dir / "out";
   retry.retry_failed = true;
   EXPECT_EQ(run_sweep(p.spec, p.tasks, retry).ran, 2u);
+}
+
+// An output error (here the run file's name is taken by a folder, as a permission or full-disk
+// error would fail the write) stops the sweep with that error; it is not a task failure, so no
+// .failed record keeps the task from running next time.
+TEST(SweepRunner, AWriteErrorStopsTheSweepAndWritesNoFailedRecord) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml("", 2, 1));
+  std::filesystem::create_directories(dir / "out" / p.tasks[0].name / "blocker");
+  EXPECT_THROW(run(p, dir / "out"), Error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / (p.tasks[0].name + ".failed")));
+  std::filesystem::remove_all(dir / "out" / p.tasks[0].name);
+  const SweepSummary again = run(p, dir / "out");
+  EXPECT_EQ(again.failed, 0u);
+  EXPECT_EQ(again.records[0].status, TaskStatus::done);
+}
+
+// Shards running at the same time each write an index that lists the others' tasks as
+// pending: criticality must still count every listed task whose run file is complete.
+TEST(SweepResults, CountsEveryListedCompleteFileWhateverTheIndexSays) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml());
+  run(p, dir / "out", 1, {1, 2});
+  const std::string stale = testing::read_file(dir / "out" / "sweep.json");  // shard 2's tasks pending
+  run(p, dir / "out", 1, {2, 2});
+  write_file(dir / "out" / "sweep.json", stale);
+  ASSERT_NE(stale.find("\"pending\": 4"), std::string::npos) << stale;
+  SweepResults r = read_sweep_results(dir / "out");
+  EXPECT_TRUE(r.from_index);
+  EXPECT_EQ(r.events.size(), 8u);
+  EXPECT_EQ(r.missing_tasks, 0u);
+  EXPECT_EQ(r.skipped_files, 0u);
+  // E0 read from the stored scene, sorted by control then seed.
+  EXPECT_EQ(r.events.front().control, 200.0);
+  EXPECT_EQ(r.events.front().seed, 1u);
+  EXPECT_LT(r.events[0].control, r.events[2].control);
+  // A run file without its sidecar (killed between the renames) is missing, not counted; an
+  // unlisted .h5 is left out and counted.
+  std::filesystem::remove(dir / "out" / std::filesystem::path(p.tasks[3].name).replace_extension(".xdmf"));
+  std::filesystem::copy_file(dir / "out" / p.tasks[0].name, dir / "out" / "other.h5");
+  r = read_sweep_results(dir / "out");
+  EXPECT_EQ(r.events.size(), 7u);
+  EXPECT_EQ(r.missing_tasks, 1u);
+  EXPECT_EQ(r.skipped_files, 2u);  // other.h5 and the incomplete one
+  // A listed name holding another task's scene is not taken for that task.
+  std::filesystem::copy_file(dir / "out" / p.tasks[0].name, dir / "out" / p.tasks[5].name,
+                             std::filesystem::copy_options::overwrite_existing);
+  r = read_sweep_results(dir / "out");
+  EXPECT_EQ(r.events.size(), 6u);
+  EXPECT_EQ(r.mismatched_files, 1u);
+}
+
+TEST(SweepResults, WithoutAnIndexEveryRunFileAndMixedSweepsAreAnError) {
+  TempDir dir;
+  const Planned p = plan(dir, testing::tiny_sweep_toml("", 2, 1));
+  run(p, dir / "out");
+  std::filesystem::remove(dir / "out" / "sweep.json");
+  write_file(dir / "out" / "notes.h5", "not hdf5");
+  EXPECT_THROW(read_sweep_results(dir / "out"), Error);  // an unreadable .h5 is named, not skipped silently
+  std::filesystem::remove(dir / "out" / "notes.h5");
+  SweepResults r = read_sweep_results(dir / "out");
+  EXPECT_FALSE(r.from_index);
+  EXPECT_EQ(r.events.size(), 2u);
+  const Planned q = plan(dir, testing::tiny_sweep_toml("; mesh.nodes=80", 2, 1));
+  run(q, dir / "other");
+  std::filesystem::copy_file(dir / "other" / q.tasks[0].name, dir / "out" / "mesh80.h5");
+  EXPECT_THROW(read_sweep_results(dir / "out"), InputError);
+  EXPECT_THROW(read_sweep_results(dir / "nowhere"), InputError);
 }
 
 TEST(SweepRunner, MpiIsAvailableExactlyWhenBuiltWithIt) {
