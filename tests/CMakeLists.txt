@@ -57,7 +57,7 @@ shellfrag_test(cli_tests
     cli/scan_cli_test.cpp
     cli/simulate_cli_test.cpp
     cli/sweep_cli_test.cpp
-  LIBS shellfrag_compare shellfrag_imaging)
+  LIBS shellfrag_compare shellfrag_imaging shellfrag_sweep)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)

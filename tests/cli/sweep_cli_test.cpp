@@ -2,12 +2,17 @@
 // `shellfrag criticality` on tiny meshes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "shellfrag/compare/control_averages.hpp"
+#include "shellfrag/compare/critical_point.hpp"
+#include "shellfrag/compare/critical_point_bootstrap.hpp"
+#include "shellfrag/sweep/sweep_results.hpp"
 #include "support/json_parse.hpp"
 #include "support/run_shellfrag.hpp"
 #include "support/temp_dir.hpp"
@@ -113,10 +118,18 @@ TEST(SweepCli, AKilledSweepResumesToTheSameResult) {
                              " >/dev/null 2>&1 & pid=$!; "
                              "while ! ls " +
                              q(dir / "out") +
-                             "/*.h5 >/dev/null 2>&1; do sleep 0.005; done; "
+                             "/*.xdmf >/dev/null 2>&1; do sleep 0.005; done; "
                              "kill -9 $pid; wait $pid 2>/dev/null; exit 0";
   ASSERT_EQ(std::system(("bash -c " + q(script)).c_str()), 0);
-  const std::size_t before = run_contents(dir / "out").size();
+  // Finished before the kill: run files with their sidecar (renamed last); a run file without
+  // one runs again.
+  std::size_t before = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir / "out")) {
+    if (f.path().extension() == ".h5" && f.path().filename().string().rfind(".tmp-", 0) != 0 &&
+        std::filesystem::exists(std::filesystem::path(f.path()).replace_extension(".xdmf"))) {
+      ++before;
+    }
+  }
   EXPECT_GE(before, 1u);
   const Result resumed = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
@@ -132,7 +145,7 @@ TEST(SweepCli, MpiFarmingRunsEveryTaskOnceWithTheSameFiles) {
   ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "serial")).exit_code, 0);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  const std::string command = "mpirun -np 2 --oversubscribe '" + std::string(SHELLFRAG_EXE) + "' sweep " +
+  const std::string command = "mpirun -np 3 --oversubscribe '" + std::string(SHELLFRAG_EXE) + "' sweep " +
                               q(dir / "s.toml") + " -o " + q(dir / "mpi") + " --mpi 2>" + q(dir / "mpi.err");
   std::string out;
   {
@@ -145,8 +158,12 @@ TEST(SweepCli, MpiFarmingRunsEveryTaskOnceWithTheSameFiles) {
   const auto names = finished_names(out);
   EXPECT_EQ(names.size(), 8u) << out;
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 8u);
+  // Two workers, both given tasks (dynamic farming), every name once.
   EXPECT_TRUE(contains(out, "(rank 1)")) << out;
-  EXPECT_TRUE(contains(out, "MPI: 2 ranks")) << out;
+  EXPECT_TRUE(contains(out, "(rank 2)")) << out;
+  EXPECT_FALSE(contains(out, "(rank 0)")) << out;
+  EXPECT_TRUE(contains(out, "MPI: 3 ranks")) << out;
+  for (const auto& name : names) EXPECT_EQ(names.count(name), 1u) << name;
   EXPECT_EQ(run_contents(dir / "mpi"), run_contents(dir / "serial"));
 }
 #else
@@ -175,10 +192,24 @@ TEST(CriticalityCli, AnalysesATinySweepIntoJsonAndCsv) {
   EXPECT_EQ(j["load"].string(), "impact");
   EXPECT_EQ(j["controls"].array().size(), 6u);
   EXPECT_EQ(j["controls"].array()[0]["events"].number(), 2.0);
-  const double ec = j["critical"]["value"].number();
-  EXPECT_GT(ec, j["critical"]["bracket_low"].number());
-  EXPECT_LT(ec, j["critical"]["bracket_high"].number());
-  EXPECT_GT(j["exponents"]["alpha"]["value"].number(), 0.0);
+  // The numbers are the library's on the same run files (default options, --bootstrap 20,
+  // seed 1), and the transition kind is the one this grid shows.
+  const auto results = sweep::read_sweep_results(dir / "out");
+  std::vector<EventObservables> events;
+  for (const auto& e : results.events) events.push_back(event_observables(e.control, e.seed, e.masses, e.total_mass));
+  const CriticalPoint p = find_critical_point(control_averages(events), CriticalOptions{});
+  const CriticalBootstrap b = bootstrap_critical_point(events, p, CriticalOptions{}, 20, 1);
+  const auto same = [](double json, double lib) { EXPECT_NEAR(json, lib, 1e-12 * std::abs(lib)); };
+  same(j["critical"]["value"].number(), p.critical);
+  same(j["critical"]["bracket_low"].number(), p.bracket_low);
+  same(j["critical"]["bracket_high"].number(), p.bracket_high);
+  same(j["exponents"]["alpha"]["value"].number(), p.alpha);
+  same(j["exponents"]["gamma"]["value"].number(), p.gamma);
+  if (std::isfinite(b.alpha.sd)) same(j["exponents"]["alpha"]["error"].number(), b.alpha.sd);
+  EXPECT_EQ(j["transition"]["kind"].string(), std::string(transition_name(p.transition)));
+  EXPECT_EQ(j["transition"]["kind"].string(), "unresolved");
+  EXPECT_EQ(j["run_files"].number(), 12.0);
+  EXPECT_EQ(j["missing_tasks"].number(), 0.0);
   EXPECT_EQ(j["exponents"]["alpha"]["paper"].number(), 0.66);
   EXPECT_TRUE(j["transition"].has("kind"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "criticality-controls.csv"));

@@ -69,16 +69,25 @@ TEST(SweepRunner, SerialThreadedAndShardedRunsGiveTheSameFiles) {
   const Planned p = plan(dir, testing::tiny_sweep_toml());
   run(p, dir / "serial", 1);
   run(p, dir / "threaded", 4);
-  const auto a = run(p, dir / "sharded", 1, {1, 3});
-  const auto b = run(p, dir / "sharded", 2, {2, 3});
-  const auto c = run(p, dir / "sharded", 1, {3, 3});
-  EXPECT_EQ(a.ran + b.ran + c.ran, 8u);
+  // Each shard into its own folder: the shares are disjoint and together the serial run.
+  const auto a = run(p, dir / "shard1", 1, {1, 3});
+  const auto b = run(p, dir / "shard2", 2, {2, 3});
+  const auto c = run(p, dir / "shard3", 1, {3, 3});
   EXPECT_EQ(a.selected, 3u);
+  EXPECT_EQ(b.selected, 3u);
+  EXPECT_EQ(c.selected, 2u);
+  EXPECT_EQ(a.ran + b.ran + c.ran, 8u);
   const auto serial = run_contents(dir / "serial");
   ASSERT_EQ(serial.size(), 8u);
   EXPECT_EQ(run_contents(dir / "threaded"), serial);
-  EXPECT_EQ(run_contents(dir / "sharded"), serial);
-  // A different mesh under the same names is not taken for finished.
+  std::map<std::string, testing::RunContent> together;
+  for (const char* folder : {"shard1", "shard2", "shard3"}) {
+    for (auto& [name, content] : run_contents(dir / folder)) {
+      EXPECT_TRUE(together.emplace(name, content).second) << name << " ran in two shards";
+    }
+  }
+  EXPECT_EQ(together, serial);
+  // The runs are real break-ups (several fragments), so equal contents are not trivially equal.
   EXPECT_GT(serial.begin()->second.masses.size(), 1u);
 }
 
