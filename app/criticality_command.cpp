@@ -35,6 +35,7 @@ namespace {
 
 struct CriticalityOptions {
   std::string dir;
+  std::string output;  // folder for criticality.json, CSVs, SVGs (default: dir)
   std::string bracket;
   double window = std::numeric_limits<double>::infinity();
   std::size_t bootstrap = 200;
@@ -196,7 +197,15 @@ void run_criticality(const CriticalityOptions& o) {
   }
 
   // --- criticality.json
-  const std::filesystem::path dir(o.dir);
+  // Output folder: DIR unless -o (a read-only shared results folder can be analysed elsewhere).
+  const std::filesystem::path dir(o.output.empty() ? o.dir : o.output);
+  {
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (error || !std::filesystem::is_directory(dir)) {
+      throw InputError(dir.string() + ": cannot create the output folder: " + error.message());
+    }
+  }
   std::ostringstream text;
   JsonWriter j(text);
   const auto paper = [&](const char* name) {
@@ -208,6 +217,24 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("written_by").value(written_by());
   j.key("command").value(command_line());
   j.key("folder").value(o.dir);
+  // The resolved options, so that the numbers can be reproduced from this file alone.
+  j.key("options").begin_object();
+  j.key("bracket").value(o.bracket.empty() ? std::string("automatic") : o.bracket);
+  j.key("window").value(std::isfinite(o.window) ? shortest_decimal(o.window) : std::string("inf"));
+  j.key("bootstrap").value(o.bootstrap);
+  j.key("seed").value(static_cast<std::int64_t>(o.seed));
+  j.key("bins_per_decade").value(o.bins_per_decade);
+  j.key("min_nodes").value(o.min_nodes);
+  j.key("tau_max_u").value(o.tau_max_u);
+  j.key("jump").value(copt.jump);
+  j.key("max_step").value(copt.max_step);
+  j.key("min_decades").value(col.min_decades);
+  j.key("min_tau_decades").value(col.min_tau_decades);
+  j.key("branches").value(fit.both_branches ? "both (from the transition kind)" : "upper (from the transition kind)");
+  j.end_object();
+  j.key("files").begin_array();
+  for (const auto& e : results.events) j.value(e.file.filename().string());
+  j.end_array();
   j.key("load").value(pressure ? "pressure" : "impact");
   j.key("control").value(symbol);
   j.key("unit").value(unit);
@@ -266,8 +293,9 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("kind").value(transition_name(fit.transition));
   j.key("criterion")
       .value("abrupt if <Mmax/Mtot> drops by >= " + shortest_decimal(copt.jump) +
-             " between two control values at most " + shortest_decimal(copt.max_step) +
-             " x their midpoint apart; unresolved if only a wider step between neighbours drops that much; "
+             " between two control values x_i < x_j with (x_j - x_i) / ((x_i + x_j) / 2) <= " +
+             shortest_decimal(copt.max_step) +
+             "; unresolved if only a wider step between neighbours drops that much; "
              "continuous otherwise");
   j.key("largest_drop").value(fit.largest_drop);
   j.key("drop_low").value(fit.largest_drop_low);
@@ -335,6 +363,9 @@ void run_criticality(const CriticalityOptions& o) {
 
   // --- CSV tables
   std::ostringstream csv;
+  // Derived tables: their provenance is criticality.json beside them.
+  const std::string provenance = "# derived from criticality.json; " + written_by() + "; " + command_line() + "\n";
+  csv << provenance;
   csv << "control,events,largest_fraction,largest_fraction_err,second_fraction,second_fraction_err,"
          "average_mass,average_mass_err,fragments,fragments_err\n";
   const auto num = [](double x) { return std::isfinite(x) ? shortest_decimal(x) : std::string(); };
@@ -346,10 +377,11 @@ void run_criticality(const CriticalityOptions& o) {
   }
   write_atomically(dir / "criticality-controls.csv", csv.str());
   std::ostringstream ccsv;
-  ccsv << "control,average_mass,u,density\n";
+  ccsv << provenance << "control,average_mass,u,density,used\n";
   for (const auto& c : collapse.curves)
     for (std::size_t i = 0; i < c.u.size(); ++i)
-      ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << '\n';
+      ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << ','
+           << (c.used ? 1 : 0) << '\n';
   write_atomically(dir / "criticality-collapse.csv", ccsv.str());
 
   // --- figures (the report section's), drawn by gnuplot
@@ -397,10 +429,15 @@ void run_criticality(const CriticalityOptions& o) {
             << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed, no error; try --bracket" : "")
             << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
             << significant(fit.peak_average_mass, 5) << "\n";
-  std::cout << "  transition: " << transition_name(fit.transition) << " (<Mmax/Mtot> drops by "
-            << significant(fit.window_drop, 3) << " from " << significant(fit.window_drop_low, 5) << " to "
-            << significant(fit.window_drop_high, 5) << "; largest step " << significant(fit.largest_drop, 3) << " from "
-            << significant(fit.largest_drop_low, 5) << " to " << significant(fit.largest_drop_high, 5) << ")\n";
+  std::cout << "  transition: " << transition_name(fit.transition) << " (";
+  if (std::isfinite(fit.window_drop)) {
+    std::cout << "<Mmax/Mtot> drops by " << significant(fit.window_drop, 3) << " from "
+              << significant(fit.window_drop_low, 5) << " to " << significant(fit.window_drop_high, 5);
+  } else {
+    std::cout << "no two control values within " << significant(copt.max_step, 3) << " of each other";
+  }
+  std::cout << "; largest step " << significant(fit.largest_drop, 3) << " from " << significant(fit.largest_drop_low, 5)
+            << " to " << significant(fit.largest_drop_high, 5) << ")\n";
   const auto row = [&](const char* name, double v, const BootstrapSpread& s, const LineFit& line) {
     std::cout << "  " << name << " = " << with_error(v, s.sd) << "  (paper " << with_error(paper(name), NAN) << "; "
               << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";
@@ -446,8 +483,11 @@ void add_criticality_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "criticality", "Critical point, exponents and data collapse of a sweep folder (run files of shellfrag sweep)");
   sub->add_option("dir", o->dir, "Sweep folder (run files *.h5)")->required();
+  sub->add_option("-o,--output", o->output,
+                  "Folder for criticality.json, the CSVs and figures (default: the sweep folder)");
   sub->add_option("--bracket", o->bracket, "LO:HI: scan the critical point between these (default: from the data)");
-  sub->add_option("--window", o->window, "Fit only control values within W times the bracket's middle of it");
+  sub->add_option("--window", o->window,
+                  "Fit only control values X0 with |X0 - m| <= W m, m = midpoint of the bracket");
   sub->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates over seeds")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the bootstrap")->capture_default_str();
   sub->add_option("--bins-per-decade", o->bins_per_decade, "Log bins of F(m) for the collapse")->capture_default_str();

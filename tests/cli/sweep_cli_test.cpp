@@ -217,6 +217,27 @@ TEST(CriticalityCli, AnalysesATinySweepIntoJsonAndCsv) {
   EXPECT_EQ(j["controls"].array()[0]["largest_fraction"]["mean"].number(), 1.0);
 }
 
+// -o writes the analysis elsewhere (a read-only results folder); criticality.json stores the
+// resolved options and the run files used.
+TEST(CriticalityCli, WritesIntoTheOutputFolderWithOptionsAndFiles) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --jobs 2").exit_code, 0);
+  const Result r =
+      shellfrag("criticality " + q(dir / "out") + " -o " + q(dir / "analysis") + " --bootstrap 10 --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "criticality.json"));
+  const auto j = JsonParser::parse(testing::read_file(dir / "analysis" / "criticality.json"));
+  EXPECT_EQ(j["options"]["bootstrap"].number(), 10.0);
+  EXPECT_EQ(j["options"]["bracket"].string(), "automatic");
+  EXPECT_EQ(j["options"]["max_step"].number(), 0.1);
+  EXPECT_EQ(j["files"].array().size(), 8u);
+  EXPECT_EQ(j["files"].array()[0].string(), "energy-200_seed-1.h5");
+  EXPECT_EQ(
+      testing::read_file(dir / "analysis" / "criticality-controls.csv").rfind("# derived from criticality.json", 0),
+      0u);
+}
+
 TEST(CriticalityCli, AFolderWithoutRunFilesIsAnError) {
   TempDir dir;
   std::filesystem::create_directories(dir / "empty");
