@@ -3,6 +3,7 @@
 // per control value <Mmax/Mtot>, <M2nd/Mtot>, <M2/M1>, fragment counts with standard errors;
 // the critical point by straightness; alpha, beta, gamma with bootstrap errors over seeds; the
 // kind of transition; the data collapse (delta, tau). Writes DIR/criticality.json and CSV tables.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -14,11 +15,11 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/control_averages.hpp"
 #include "shellfrag/compare/critical_point.hpp"
 #include "shellfrag/compare/critical_point_bootstrap.hpp"
 #include "shellfrag/compare/data_collapse.hpp"
-#include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
@@ -34,6 +35,7 @@ namespace {
 
 struct CriticalityOptions {
   std::string dir;
+  std::string output;  // folder for criticality.json, CSVs, SVGs (default: dir)
   std::string bracket;
   double window = std::numeric_limits<double>::infinity();
   std::size_t bootstrap = 200;
@@ -159,21 +161,51 @@ void run_criticality(const CriticalityOptions& o) {
   const DataCollapse collapse = collapse_distributions(controls, curves, col);
   const CollapseBootstrap collapse_boot = bootstrap_collapse(controls, curves, col, o.bootstrap, o.seed + 1);
 
-  // tau by maximum likelihood (CSN) on the pooled masses of the first control value above c.
-  std::optional<PowerLawFit> mle;
+  // tau by maximum likelihood: the bounded power law on [min_mass, M] (below the cut-off, above
+  // the resolution) of the pooled masses of the first curve in the scaling regime above c.
+  std::optional<BoundedPowerLawFit> mle;
   std::string mle_error;
-  try {
-    std::vector<double> pooled;
-    for (const auto& e : curves.front())
-      for (double m : e.masses)
-        if (m >= col.min_mass) pooled.push_back(m);
-    mle = fit_power_law(pooled, PowerLawOptions{}, "criticality");
-  } catch (const Error& e) {
-    mle_error = e.what();
+  double mle_control = NAN;
+  for (std::size_t k = 0; k < collapse.curves.size() && !mle; ++k) {
+    const auto& c = collapse.curves[k];
+    if (!c.used) continue;
+    mle_control = c.control;
+    try {
+      std::vector<double> pooled;
+      for (const auto& e : curves[k])
+        for (double m : e.masses)
+          if (m >= col.min_mass && m <= c.average_mass) pooled.push_back(m);
+      if (pooled.size() < 2) throw InputError("fewer than 2 masses in [min_mass, M]");
+      BoundedPowerLawOptions bo;
+      bo.xmin = col.min_mass > 0 ? col.min_mass : *std::min_element(pooled.begin(), pooled.end());
+      bo.xmax = c.average_mass;
+      mle = fit_bounded_power_law(pooled, bo, "criticality");
+    } catch (const Error& e) {
+      mle_error = e.what();
+    }
+    break;
+  }
+  if (!mle && mle_error.empty()) mle_error = "no curve in the scaling regime";
+  // Collapse tau and MLE tau measure the same exponent: a strong disagreement is a warning.
+  std::string tau_warning;
+  if (mle && std::isfinite(collapse.tau)) {
+    const double sd = std::hypot(std::isfinite(collapse_boot.tau_sd) ? collapse_boot.tau_sd : 0.0, mle->tau_err);
+    if (std::abs(collapse.tau - mle->tau) > 3 * sd) {
+      tau_warning = "tau from the collapse (" + significant(collapse.tau, 3) + ") and by MLE (" +
+                    significant(mle->tau, 3) + ") differ by more than 3 standard errors";
+    }
   }
 
   // --- criticality.json
-  const std::filesystem::path dir(o.dir);
+  // Output folder: DIR unless -o (a read-only shared results folder can be analysed elsewhere).
+  const std::filesystem::path dir(o.output.empty() ? o.dir : o.output);
+  {
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (error || !std::filesystem::is_directory(dir)) {
+      throw InputError(dir.string() + ": cannot create the output folder: " + error.message());
+    }
+  }
   std::ostringstream text;
   JsonWriter j(text);
   const auto paper = [&](const char* name) {
@@ -185,11 +217,30 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("written_by").value(written_by());
   j.key("command").value(command_line());
   j.key("folder").value(o.dir);
+  // The resolved options, so that the numbers can be reproduced from this file alone.
+  j.key("options").begin_object();
+  j.key("bracket").value(o.bracket.empty() ? std::string("automatic") : o.bracket);
+  j.key("window").value(std::isfinite(o.window) ? shortest_decimal(o.window) : std::string("inf"));
+  j.key("bootstrap").value(o.bootstrap);
+  j.key("seed").value(static_cast<std::int64_t>(o.seed));
+  j.key("bins_per_decade").value(o.bins_per_decade);
+  j.key("min_nodes").value(o.min_nodes);
+  j.key("tau_max_u").value(o.tau_max_u);
+  j.key("jump").value(copt.jump);
+  j.key("max_step").value(copt.max_step);
+  j.key("min_decades").value(col.min_decades);
+  j.key("min_tau_decades").value(col.min_tau_decades);
+  j.key("branches").value(fit.both_branches ? "both (from the transition kind)" : "upper (from the transition kind)");
+  j.end_object();
+  j.key("files").begin_array();
+  for (const auto& e : results.events) j.value(e.file.filename().string());
+  j.end_array();
   j.key("load").value(pressure ? "pressure" : "impact");
   j.key("control").value(symbol);
   j.key("unit").value(unit);
   j.key("nodes").value(results.nodes);
   j.key("run_files").value(results.events.size());
+  j.key("missing_tasks").value(results.missing_tasks);
   j.key("bootstrap_replicates").value(o.bootstrap);
   j.key("seed").value(static_cast<std::int64_t>(o.seed));
   j.key("bootstrap_note").value(boot.no_error_reason);
@@ -242,8 +293,9 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("kind").value(transition_name(fit.transition));
   j.key("criterion")
       .value("abrupt if <Mmax/Mtot> drops by >= " + shortest_decimal(copt.jump) +
-             " between two control values at most " + shortest_decimal(copt.max_step) +
-             " x their midpoint apart; unresolved if only a wider step between neighbours drops that much; "
+             " between two control values x_i < x_j with (x_j - x_i) / ((x_i + x_j) / 2) <= " +
+             shortest_decimal(copt.max_step) +
+             "; unresolved if only a wider step between neighbours drops that much; "
              "continuous otherwise");
   j.key("largest_drop").value(fit.largest_drop);
   j.key("drop_low").value(fit.largest_drop_low);
@@ -261,6 +313,13 @@ void run_criticality(const CriticalityOptions& o) {
   j.key("cutoff_b").value(collapse.cutoff_b);
   j.key("quality").value(collapse.quality);
   j.key("overlaps").value(collapse.overlaps);
+  j.key("curves_used").value(collapse.curves_used);
+  j.key("min_decades").value(col.min_decades);
+  j.key("delta_reason").value(collapse.delta_reason);
+  j.key("tau_reason").value(collapse.tau_reason);
+  j.key("tau_decades").value(collapse.tau_decades);
+  j.key("tau_points").value(collapse.tau_points);
+  j.key("tau_replicates").value(collapse_boot.tau_replicates);
   j.key("replicates").value(collapse_boot.replicates);
   j.key("min_mass_fraction").value(col.min_mass);
   j.key("tau_max_u").value(col.tau_max_u);
@@ -272,6 +331,7 @@ void run_criticality(const CriticalityOptions& o) {
     j.key("control").value(c.control);
     j.key("average_mass").value(c.average_mass);
     j.key("events").value(c.events);
+    j.key("used").value(c.used);
     j.key("u").begin_array();
     for (double u : c.u) j.value(u);
     j.end_array();
@@ -283,13 +343,16 @@ void run_criticality(const CriticalityOptions& o) {
   j.end_array();
   j.end_object();
   j.key("tau_mle").begin_object();
-  j.key("control").value(controls.front());
+  j.key("control").value(mle_control);
+  j.key("method").value("bounded power law on [min_mass, M] (m/Mtot), first curve in the scaling regime");
   if (mle) {
     j.key("tau").value(mle->tau);
     j.key("tau_err").value(mle->tau_err);
     j.key("xmin").value(mle->xmin);
+    j.key("xmax").value(mle->xmax);
     j.key("n_tail").value(mle->n_tail);
     j.key("ks").value(mle->ks);
+    j.key("warning").value(tau_warning);
   } else {
     j.key("error").value(mle_error);
   }
@@ -300,6 +363,9 @@ void run_criticality(const CriticalityOptions& o) {
 
   // --- CSV tables
   std::ostringstream csv;
+  // Derived tables: their provenance is criticality.json beside them.
+  const std::string provenance = "# derived from criticality.json; " + written_by() + "; " + command_line() + "\n";
+  csv << provenance;
   csv << "control,events,largest_fraction,largest_fraction_err,second_fraction,second_fraction_err,"
          "average_mass,average_mass_err,fragments,fragments_err\n";
   const auto num = [](double x) { return std::isfinite(x) ? shortest_decimal(x) : std::string(); };
@@ -311,10 +377,11 @@ void run_criticality(const CriticalityOptions& o) {
   }
   write_atomically(dir / "criticality-controls.csv", csv.str());
   std::ostringstream ccsv;
-  ccsv << "control,average_mass,u,density\n";
+  ccsv << provenance << "control,average_mass,u,density,used\n";
   for (const auto& c : collapse.curves)
     for (std::size_t i = 0; i < c.u.size(); ++i)
-      ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << '\n';
+      ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << ','
+           << (c.used ? 1 : 0) << '\n';
   write_atomically(dir / "criticality-collapse.csv", ccsv.str());
 
   // --- figures (the report section's), drawn by gnuplot
@@ -336,9 +403,16 @@ void run_criticality(const CriticalityOptions& o) {
             << " control values";
   if (results.skipped_files > 0) {
     std::cout << " (" << results.skipped_files << " other .h5 file(s) "
-              << (results.from_index ? "not listed as done in sweep.json" : "not run files") << " left out)";
+              << (results.from_index ? "not listed in sweep.json" : "not run files") << " left out)";
   }
   std::cout << "\n";
+  if (results.missing_tasks > 0 || results.mismatched_files > 0) {
+    std::cerr << "warning: " << results.missing_tasks << " task(s) listed in sweep.json have no complete run file yet"
+              << " (still running, failed or lost)";
+    if (results.mismatched_files > 0)
+      std::cerr << "; " << results.mismatched_files << " listed file(s) hold another task's scene";
+    std::cerr << ": analysed the " << results.events.size() << " complete ones\n";
+  }
   std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol, "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
               "fragments");
   for (const auto& a : averages) {
@@ -355,10 +429,15 @@ void run_criticality(const CriticalityOptions& o) {
             << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed, no error; try --bracket" : "")
             << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
             << significant(fit.peak_average_mass, 5) << "\n";
-  std::cout << "  transition: " << transition_name(fit.transition) << " (<Mmax/Mtot> drops by "
-            << significant(fit.window_drop, 3) << " from " << significant(fit.window_drop_low, 5) << " to "
-            << significant(fit.window_drop_high, 5) << "; largest step " << significant(fit.largest_drop, 3) << " from "
-            << significant(fit.largest_drop_low, 5) << " to " << significant(fit.largest_drop_high, 5) << ")\n";
+  std::cout << "  transition: " << transition_name(fit.transition) << " (";
+  if (std::isfinite(fit.window_drop)) {
+    std::cout << "<Mmax/Mtot> drops by " << significant(fit.window_drop, 3) << " from "
+              << significant(fit.window_drop_low, 5) << " to " << significant(fit.window_drop_high, 5);
+  } else {
+    std::cout << "no two control values within " << significant(copt.max_step, 3) << " of each other";
+  }
+  std::cout << "; largest step " << significant(fit.largest_drop, 3) << " from " << significant(fit.largest_drop_low, 5)
+            << " to " << significant(fit.largest_drop_high, 5) << ")\n";
   const auto row = [&](const char* name, double v, const BootstrapSpread& s, const LineFit& line) {
     std::cout << "  " << name << " = " << with_error(v, s.sd) << "  (paper " << with_error(paper(name), NAN) << "; "
               << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";
@@ -372,13 +451,19 @@ void run_criticality(const CriticalityOptions& o) {
   }
   std::cout << "  collapse: delta = " << with_error(collapse.delta, collapse_boot.delta_sd)
             << " (paper 1.6), tau = " << with_error(collapse.tau, collapse_boot.tau_sd) << " (paper "
-            << significant(paper("tau"), 3) << "), rms " << significant(collapse.quality, 3) << " decades over "
-            << collapse.curves.size() << " curves\n";
+            << significant(paper("tau"), 3) << "), weighted rms " << with_error(collapse.quality, NAN)
+            << " decades over " << collapse.curves_used << " of " << collapse.curves.size()
+            << " curves (M >= 10 x resolution)\n";
+  if (!collapse.delta_reason.empty()) std::cout << "    no delta: " << collapse.delta_reason << "\n";
+  if (!collapse.tau_reason.empty()) std::cout << "    no tau from the collapse: " << collapse.tau_reason << "\n";
   if (mle) {
-    std::cout << "  tau (MLE, " << symbol << " = " << significant(controls.front(), 5)
-              << ", m >= xmin = " << significant(mle->xmin, 3) << " Mtot, " << mle->n_tail
+    std::cout << "  tau (MLE, bounded power law, " << symbol << " = " << significant(mle_control, 5) << ", "
+              << significant(mle->xmin, 3) << " <= m/Mtot <= M = " << significant(mle->xmax, 3) << ", " << mle->n_tail
               << " masses) = " << with_error(mle->tau, mle->tau_err) << "\n";
+  } else {
+    std::cout << "  tau (MLE): not fitted: " << mle_error << "\n";
   }
+  if (!tau_warning.empty()) std::cerr << "warning: " << tau_warning << "\n";
   std::cout << "  bootstrap over seeds (whole realizations): " << o.bootstrap << " replicates (" << boot.failed
             << " failed)";
   if (!boot.no_error_reason.empty() || !collapse_boot.no_error_reason.empty()) {
@@ -398,8 +483,11 @@ void add_criticality_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "criticality", "Critical point, exponents and data collapse of a sweep folder (run files of shellfrag sweep)");
   sub->add_option("dir", o->dir, "Sweep folder (run files *.h5)")->required();
+  sub->add_option("-o,--output", o->output,
+                  "Folder for criticality.json, the CSVs and figures (default: the sweep folder)");
   sub->add_option("--bracket", o->bracket, "LO:HI: scan the critical point between these (default: from the data)");
-  sub->add_option("--window", o->window, "Fit only control values within W times the bracket's middle of it");
+  sub->add_option("--window", o->window,
+                  "Fit only control values X0 with |X0 - m| <= W m, m = midpoint of the bracket");
   sub->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates over seeds")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed of the bootstrap")->capture_default_str();
   sub->add_option("--bins-per-decade", o->bins_per_decade, "Log bins of F(m) for the collapse")->capture_default_str();
