@@ -83,7 +83,7 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "d"));
   r = shellfrag("report -o " + q(dir / "b"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.err, "give at least one --experiment or --model")) << r.err;
+  EXPECT_TRUE(contains(r.err, "give at least one --experiment, --model, --numerics or --criticality")) << r.err;
   testing::write_file(dir / "empty.txt", "");
   r = shellfrag("report --experiment " + q(dir / "empty.txt") + " -o " + q(dir / "c"));
   EXPECT_EQ(r.exit_code, 1);
@@ -96,6 +96,49 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_FALSE(std::filesystem::exists(dir / "b"));
   EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+// The studies' JSON, written by the real commands on tiny inputs, become report sections with
+// their figures; their files are checksummed in the provenance; a broken one is an error.
+TEST(ReportCli, NumericsAndCriticalityStudiesBecomeSections) {
+  testing::TempDir dir;
+  const std::string scenes = std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/";
+  ASSERT_EQ(shellfrag("numerics " + q(scenes + "impact-small.toml") + " -o " + q(dir / "num") +
+                      " --set mesh.nodes=300 --set time.max_time=0.002 --set time.quiet_time=0.001"
+                      " --levels 2 --seeds 2 --bisections 2 --stability-steps 200 -q")
+                .exit_code,
+            0);
+  testing::write_file(dir / "s.toml", "[scene]\nfile = '" + scenes +
+                                          "impact-small.toml'\n"
+                                          "set = 'mesh.nodes=200; time.max_time=0.005; time.quiet_time=0.002'\n"
+                                          "[control]\nparameter = 'energy'\nmin = 100.0\nmax = 3000.0\npoints = 6\n"
+                                          "[seeds]\ncount = 2\n");
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "sw") + " --jobs 2").exit_code, 0);
+  ASSERT_EQ(shellfrag("criticality " + q(dir / "sw") + " --bootstrap 10 --no-plots").exit_code, 0);
+
+  const auto numerics = dir / "num" / "numerics.json";
+  const auto criticality = dir / "sw" / "criticality.json";
+  const Result r =
+      shellfrag("report --numerics " + q(numerics) + " --criticality " + q(criticality) + " -o " + q(dir / "rep"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = testing::read_file(dir / "rep" / "report.html");
+  const JsonValue j = parse_json(testing::read_file(dir / "rep" / "report.json"), "report.json");
+  std::set<std::string> ids;
+  for (const auto& s : j["sections"].array()) ids.insert(s.string());
+  EXPECT_EQ(ids, (std::set<std::string>{"numerics", "criticality", "provenance"}));
+  EXPECT_TRUE(contains(html, "<section id=\"numerics\">"));
+  EXPECT_TRUE(contains(html, "<section id=\"criticality\">"));
+  std::size_t svgs = 0;
+  for (auto at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs;
+  EXPECT_GE(svgs, 2u) << "a work-precision plot and the criticality figures";
+  EXPECT_TRUE(contains(testing::read_file(dir / "rep" / "report.json"), sha256_file(numerics)));
+  EXPECT_TRUE(contains(testing::read_file(dir / "rep" / "report.json"), sha256_file(criticality)));
+
+  testing::write_file(dir / "bad.json", "{\"scenes\": [");
+  const Result bad = shellfrag("report --numerics " + q(dir / "bad.json") + " -o " + q(dir / "rep2"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_TRUE(contains(bad.err, "bad.json: invalid JSON at byte")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "rep2" / "report.html"));
 }
 
 }  // namespace
