@@ -145,8 +145,12 @@ TEST(SweepCli, MpiFarmingRunsEveryTaskOnceWithTheSameFiles) {
   ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "serial")).exit_code, 0);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
   ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-  const std::string command = "mpirun -np 3 --oversubscribe '" + std::string(SHELLFRAG_EXE) + "' sweep " +
-                              q(dir / "s.toml") + " -o " + q(dir / "mpi") + " --mpi 2>" + q(dir / "mpi.err");
+  // Under the sanitizers, LeakSanitizer reports Open MPI's own allocations at exit (libmpi and
+  // its dlopen'ed components, whose frames are unknown by then, so a suppression cannot name
+  // them): leak checks are off for the MPI ranks only; every other test checks our code.
+  const std::string command = "ASAN_OPTIONS=detect_leaks=0 mpirun -np 3 --oversubscribe '" +
+                              std::string(SHELLFRAG_EXE) + "' sweep " + q(dir / "s.toml") + " -o " + q(dir / "mpi") +
+                              " --mpi 2>" + q(dir / "mpi.err");
   std::string out;
   {
     FILE* pipe = ::popen(command.c_str(), "r");
