@@ -64,6 +64,11 @@ void run_simulate(const SimulateOptions& options) {
             << "elastic constant: C = " << g(result.affine_c)
             << " J (E_el = C e^2 for a uniform expansion), breathing omega = " << g(result.breathing_omega)
             << " rad/s\n"
+            << "damping: "
+            << (result.damping.gamma > 0.0 ? (scene.damping_kind == sim::DampingKind::node ? "node" : "spring")
+                                           : "none")
+            << ", gamma = " << g(result.damping.gamma)
+            << " kg/s, breathing-mode damping ratio zeta = " << g(result.damping.ratio) << "\n"
             << "dt: " << g(result.dt) << " s (stable limit for " << scene.integrator << ": " << g(result.stable_dt)
             << " s, omega_max = " << g(result.stability.power_omega) << " rad/s)\n"
             << "steps: " << result.steps << " to t = " << g(result.end_time) << " s, stop: " << result.stop_reason

@@ -56,7 +56,7 @@ void memory_child(std::int64_t n) {
   const ShellMesh mesh = make_mesh(s);
   const double t_mesh = seconds_since(t0);
   const double after_mesh = peak_rss_mib();
-  ModelParameters p = model_parameters(s);
+  ModelParameters p = model_parameters(s, mesh);
   p.damping = 0.1;
   t0 = std::chrono::steady_clock::now();
   ShellModel model(mesh, p);

@@ -14,6 +14,7 @@ target_link_libraries(shellfrag_sim_mesh PRIVATE CGAL::CGAL shellfrag_core shell
 
 add_library(shellfrag_sim
   $<TARGET_OBJECTS:shellfrag_sim_mesh>
+  src/damping_law.cpp
   src/fragments.cpp
   src/gear_integrator.cpp
   src/integrator.cpp
@@ -23,6 +24,7 @@ add_library(shellfrag_sim
   src/simulation.cpp
   src/sphere_points.cpp
   src/stability.cpp
+  src/stop_rule.cpp
   src/velocity_verlet.cpp
   src/work_precision.cpp)
 target_include_directories(shellfrag_sim PUBLIC include)

@@ -33,7 +33,8 @@ target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})
 shellfrag_test(sim_tests
   SOURCES sim/sphere_points_test.cpp sim/shell_mesh_test.cpp sim/shell_model_test.cpp sim/simulation_test.cpp
-          sim/scene_test.cpp sim/stability_test.cpp sim/run_monitor_test.cpp
+          sim/scene_test.cpp sim/stability_test.cpp sim/run_monitor_test.cpp sim/stop_rule_test.cpp
+          sim/damping_law_test.cpp
           sim/work_precision_test.cpp sim/extreme_scene_test.cpp
   LIBS shellfrag_sim)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -143,6 +143,7 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
       write_series(obs, "volume", o, o.volume, "m^3");
       write_series(obs, "relative_volume_change", o, o.dv, "1");
       write_series(obs, "largest_fragment_mass", o, o.largest_fragment, "kg");
+      write_series(obs, "max_intact_strain", o, o.max_strain, "1");
       write_series(obs, "intact_springs", o, o.intact);
     }
     {
@@ -195,6 +196,7 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
     {
       h5::Group run = file.create_group("run");
       run.set_attribute("wall_time_s", r.wall_seconds);
+      run.set_attribute("stepping_time_s", r.stepping_seconds);
       run.set_attribute("steps", r.steps);
       run.set_attribute("steps_per_second", static_cast<double>(r.steps) / r.wall_seconds);
       run.set_attribute("end_time", r.end_time);
@@ -205,6 +207,9 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
       run.set_attribute("initial_velocity", r.initial_velocity);
       run.set_attribute("affine_elastic_constant_C", r.affine_c);
       run.set_attribute("breathing_omega", r.breathing_omega);
+      run.set_attribute("damping_gamma", r.damping.gamma);  // [kg/s] per spring or node, as used
+      run.set_attribute("damping_ratio", r.damping.ratio);  // zeta of the breathing mode
+      run.set_attribute("damping_rate", r.damping.rate);    // 2 zeta omega [1/s]
     }
     {
       h5::Group fragments = file.create_group("fragments");

@@ -3,6 +3,7 @@
 #include <array>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "shellfrag/core/config.hpp"
@@ -43,7 +44,21 @@ Scene read_scene(Config& config) {
     s.velocity = config.required_number("load.velocity", NumberRange::any());
   }
 
-  s.damping = config.number("damping.gamma", s.damping, NumberRange::non_negative());
+  // One of damping.gamma, damping.ratio, damping.rate (damping_law.hpp); none: gamma = 0.1.
+  const std::array<std::pair<const char*, DampingMeasure>, 3> measures{{{"damping.gamma", DampingMeasure::gamma},
+                                                                        {"damping.ratio", DampingMeasure::ratio},
+                                                                        {"damping.rate", DampingMeasure::rate}}};
+  const char* given = nullptr;
+  for (const auto& [key, measure] : measures) {
+    if (!config.contains(key)) continue;
+    if (given != nullptr) {
+      throw InputError(config.source() + ": " + given + " and " + key + " both given; give one");
+    }
+    given = key;
+    s.damping_measure = measure;
+    s.damping = config.required_number(key, NumberRange::non_negative());
+  }
+  if (given == nullptr) s.damping = config.number("damping.gamma", s.damping, NumberRange::non_negative());
   if (s.damping > 0.0) {
     const std::array<std::string, 2> kinds{"spring", "node"};
     s.damping_kind =
@@ -64,6 +79,8 @@ Scene read_scene(Config& config) {
   s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
   s.max_time = config.number("time.max_time", s.max_time, positive);
   s.quiet_time = config.number("time.quiet_time", s.quiet_time, positive);
+  const std::array<std::string, 2> stops{"final", "quiet"};
+  s.stop_rule = config.choice("time.stop", "final", stops) == "final" ? StopRule::final_state : StopRule::quiet;
 
   s.energy_tolerance = config.number("monitor.energy_tolerance", s.energy_tolerance, positive);
   s.observe_every = config.integer("output.observe_every", s.observe_every, 1, 1'000'000'000);

@@ -335,6 +335,21 @@ double ShellModel::elastic_energy() const {
   });
 }
 
+double ShellModel::max_strain() const {
+  // A maximum is exact in any order, so a plain parallel reduction keeps the bits.
+  const std::size_t e = spring_count();
+  double largest = 0.0;
+#pragma omp parallel for num_threads(team_) schedule(static) reduction(max : largest)
+  for (std::size_t s = 0; s < e; ++s) {
+    if (intact[s] == 0) continue;
+    const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
+    const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
+                 dz = position[3 * j + 2] - position[3 * i + 2];
+    largest = std::max(largest, (std::sqrt(dx * dx + dy * dy + dz * dz) - rest_length[s]) / rest_length[s]);
+  }
+  return largest;
+}
+
 double ShellModel::volume() const {
   return blocked_sum(triangles.size(), team_, [&](std::size_t t) {
     const auto& [a, b, c] = triangles[t];

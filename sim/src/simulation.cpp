@@ -11,6 +11,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/integrator.hpp"
+#include "shellfrag/sim/stop_rule.hpp"
 
 namespace shellfrag::sim {
 
@@ -36,14 +37,14 @@ ShellMesh make_mesh(const Scene& scene) {
                           scene.radius);
 }
 
-ModelParameters model_parameters(const Scene& scene) {
+ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh) {
   ModelParameters p;
   p.youngs_modulus = scene.youngs_modulus;
   p.thickness = scene.thickness;
   p.density = scene.density;
   p.breaking_strain = scene.breaking_strain;
   p.pressure = scene.loading == Loading::pressure ? scene.pressure : 0.0;
-  p.damping = scene.damping;
+  p.damping = resolve_damping(scene, breathing_mode(mesh, scene)).gamma;
   p.damping_kind = scene.damping_kind;
   p.threads = static_cast<int>(scene.threads);
   p.parallel_min_nodes = scene.parallel_min_nodes;
@@ -56,16 +57,15 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   const auto wall_start = Clock::now();
   SimulationResult result;
   result.mesh = make_mesh(scene);
-  ShellModel model(result.mesh, model_parameters(scene));
+  ShellModel model(result.mesh, model_parameters(scene, result.mesh));
   const std::size_t n = model.node_count();
   result.node_mass = model.mass;
   result.total_mass = model.total_mass();
   result.stiffness = model.stiffness;
-  double wl = 0.0;
-  for (std::size_t s = 0; s < result.mesh.springs.size(); ++s)
-    wl += result.mesh.dual_length[s] * result.mesh.rest_length[s];
-  result.affine_c = 0.5 * scene.youngs_modulus * scene.thickness * wl;
-  result.breathing_omega = std::sqrt(2.0 * result.affine_c / (result.total_mass * scene.radius * scene.radius));
+  const BreathingMode mode = breathing_mode(result.mesh, scene);
+  result.affine_c = mode.elastic_constant;
+  result.breathing_omega = mode.omega;
+  result.damping = resolve_damping(scene, mode);
 
   const IntegratorEntry* entry = find_integrator(scene.integrator);
   if (entry == nullptr) throw InputError("unknown integrator '" + scene.integrator + "'");
@@ -155,6 +155,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     obs.dv.push_back((volume - volume0) / volume0);
     obs.intact.push_back(static_cast<std::int64_t>(model.intact_count()));
     obs.largest_fragment.push_back(largest);
+    obs.max_strain.push_back(model.max_strain());
     good_position = model.position;
     good_step = step;
     good_time = time;
@@ -179,6 +180,8 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     }
     return std::string("state is not finite");
   };
+  const auto strain_every = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.quiet_time / (16.0 * dt)));
+  std::vector<double> strain_time{0.0}, strain_value{model.max_strain()};
   const auto loop_start = Clock::now();
   bool running = observe(0, 0.0);
   if (scene.snapshot_every > 0) snapshot(0, 0.0);
@@ -205,8 +208,22 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
       last_break_time = time;
     }
     const bool quiet = time - last_break_time >= scene.quiet_time;
-    const bool done = quiet || time >= scene.max_time;
-    if ((step % scene.observe_every == 0 || done) && !observe(step, time)) break;
+    const bool at_max_time = time >= scene.max_time;
+    const bool observe_now = step % scene.observe_every == 0;
+    bool done = at_max_time || (quiet && scene.stop_rule == StopRule::quiet);
+    if ((observe_now || done) && !observe(step, time)) break;
+    // The final-state rule looks at the strains of the quiet window (stop_rule.hpp), sampled
+    // on its own cadence (16 per window) whatever output.observe_every is.
+    bool settled = false;
+    if (scene.stop_rule == StopRule::final_state && step % strain_every == 0) {
+      strain_time.push_back(time);
+      strain_value.push_back(model.max_strain());
+      if (!done && quiet) {
+        settled = strains_settled(strain_trend(strain_time, strain_value, time, scene.quiet_time), time,
+                                  scene.quiet_time, scene.max_time, scene.breaking_strain);
+        done = settled;
+      }
+    }
     if (scene.snapshot_every > 0 && (step % scene.snapshot_every == 0 || done)) snapshot(step, time);
     if (progress && Clock::now() - last_progress > std::chrono::seconds(1)) {
       last_progress = Clock::now();
@@ -214,7 +231,7 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
                 std::chrono::duration<double>(last_progress - wall_start).count()});
     }
     if (done) {
-      result.stop_reason = quiet ? "quiet" : "max_time";
+      result.stop_reason = settled ? "final" : (at_max_time ? "max_time" : "quiet");
       break;
     }
   }

@@ -194,7 +194,8 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
 
   // Reference fracture runs, one per seed; the first also gives omega_max and t_b.
   {
-    const ShellModel probe(make_mesh(base), model_parameters(base));
+    const ShellMesh probe_mesh = make_mesh(base);
+    const ShellModel probe(probe_mesh, model_parameters(base, probe_mesh));
     const StabilityEstimate e = estimate_stability(probe);
     study.omega_power = e.power_omega;
     study.omega_gershgorin = e.gershgorin_omega;

@@ -77,8 +77,9 @@ TEST(ExtremeScenes, PoissonMeshHasAHigherOmegaMaxThanTheHardCoreMesh) {
   Scene hard = poisson;
   hard.points = PointProcess::hard_core;
   hard.min_distance = 0.7;
-  const ShellModel mp(make_mesh(poisson), model_parameters(poisson));
-  const ShellModel mh(make_mesh(hard), model_parameters(hard));
+  const ShellMesh poisson_mesh = make_mesh(poisson), hard_mesh = make_mesh(hard);
+  const ShellModel mp(poisson_mesh, model_parameters(poisson, poisson_mesh));
+  const ShellModel mh(hard_mesh, model_parameters(hard, hard_mesh));
   const StabilityEstimate ep = estimate_stability(mp), eh = estimate_stability(mh);
   EXPECT_GT(ep.power_omega, 1.5 * eh.power_omega) << ep.power_omega << " vs " << eh.power_omega;
   // The hard-core mesh's own largest Verlet step, on both meshes, for 4000 steps.
@@ -157,7 +158,7 @@ TEST(ExtremeScenes, BreakingStrainNearZeroBreaksEverythingAndHugeBreaksNothing) 
   EXPECT_EQ(all.breaks.size(), all.mesh.springs.size());
   EXPECT_EQ(all.fragments.mass.size(), all.mesh.positions.size());
   EXPECT_LE(all.breaks.back().step, 3);
-  EXPECT_EQ(all.stop_reason, "quiet");
+  EXPECT_EQ(all.stop_reason, "final");  // nothing left to break: final after quiet_time
   const auto& o = all.observables;
   EXPECT_NEAR(o.kinetic.back(), o.kinetic.front(), 1e-3 * o.kinetic.front());
   s.breaking_strain = 1e6;
@@ -165,7 +166,8 @@ TEST(ExtremeScenes, BreakingStrainNearZeroBreaksEverythingAndHugeBreaksNothing) 
   expect_sound(none, "eps_c 1e6");
   EXPECT_TRUE(none.breaks.empty());
   EXPECT_EQ(none.fragments.mass.size(), 1u);
-  EXPECT_EQ(none.stop_reason, "quiet");  // quiet_time passes with no break (counted from t = 0)
+  // quiet_time passes with no break (counted from t = 0) and the breathing strains do not grow.
+  EXPECT_EQ(none.stop_reason, "final");
 }
 
 // A heavily damped shell (gamma = 5 kg/s on N = 300: damping ratio of the worst pair ~0.5)

@@ -61,7 +61,7 @@ TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
   scene.breaking_strain = 0.03;
   scene.velocity = 80.0;
   const ShellMesh mesh = make_mesh(scene);
-  ShellModel model(mesh, model_parameters(scene));
+  ShellModel model(mesh, model_parameters(scene, mesh));
   const std::size_t n = model.node_count();
   for (std::size_t i = 0; i < n; ++i) {
     for (int d = 0; d < 3; ++d) model.velocity[3 * i + d] = scene.velocity * model.position[3 * i + d];
@@ -90,7 +90,7 @@ TEST(Simulation, CompactingBrokenSpringsChangesNoBit) {
   scene.damping = 0.1;
   const ShellMesh mesh = make_mesh(scene);
   auto run = [&](bool compact) {
-    ModelParameters p = model_parameters(scene);
+    ModelParameters p = model_parameters(scene, mesh);
     p.compact_broken_springs = compact;
     ShellModel model(mesh, p);
     for (std::size_t k = 0; k < model.position.size(); ++k) model.velocity[k] = 80.0 * model.position[k];

@@ -15,6 +15,14 @@ namespace shellfrag::sim {
 enum class PointProcess { uniform, hard_core };
 enum class Loading { pressure, impact };
 enum class DampingKind { spring, node };
+// How [damping] states its strength (damping_law.hpp): the coefficient itself, the damping
+// ratio zeta of the breathing mode, or that mode's damping rate 2 zeta omega.
+enum class DampingMeasure { gamma, ratio, rate };
+// When a run ends before max_time (simulation.hpp):
+//   final: no spring broke for quiet_time and the largest strain of an intact spring is not
+//          rising towards eps_c (nothing would break before max_time at its present pace);
+//   quiet: no spring broke for quiet_time (counted from t = 0), whatever the strains do.
+enum class StopRule { final_state, quiet };
 
 struct Scene {
   // [mesh]
@@ -33,14 +41,18 @@ struct Scene {
   double velocity = 0.0;  // v0 [m/s] radial, outwards (impact scenes; from energy if given)
   double energy = 0.0;    // E0 = M_tot v0^2 / 2 [J] when given instead of velocity, else 0
   // [damping]
-  double damping = 0.1;  // gamma_d [kg/s]; 0 = none
+  // damping.gamma [kg/s] per spring or node, damping.ratio [1] or damping.rate [1/s] (one of
+  // them; 0 = none), in the unit of damping_measure.
+  double damping = 0.1;
+  DampingMeasure damping_measure = DampingMeasure::gamma;
   DampingKind damping_kind = DampingKind::spring;
   // [time]
   std::string integrator = "gear";
   double dt = 0.0;  // [s]; 0 = "auto"
   bool allow_unstable_dt = false;
   double max_time = 0.05;    // [s]
-  double quiet_time = 0.01;  // [s]: stop when no spring broke for this long
+  double quiet_time = 0.01;  // [s]: no spring broke for this long (see StopRule)
+  StopRule stop_rule = StopRule::final_state;
   // [monitor] Energy balance: a run stops when |E_kin + E_el + dissipated + broken - W - E_kin(0)|
   // exceeds energy_tolerance times the energy scale max(E_kin(0) + |W|, E_kin + E_el +
   // dissipated + broken), checked at every observation (simulation.hpp). inf: never.

@@ -87,6 +87,7 @@ class ShellModel {
   // Observables (deterministic reductions).
   [[nodiscard]] double kinetic_energy() const;                   // sum m |v|^2 / 2 [J]
   [[nodiscard]] double elastic_energy() const;                   // sum over intact springs k (L-L0)^2 / 2 [J]
+  [[nodiscard]] double max_strain() const;                       // largest (L-L0)/L0 of an intact spring, 0 if none
   [[nodiscard]] double volume() const;                           // sum over triangles a.(b x c) / 6 [m^3]
   [[nodiscard]] std::array<double, 3> momentum() const;          // [kg m/s]
   [[nodiscard]] std::array<double, 3> angular_momentum() const;  // about 0 [kg m^2/s]

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "shellfrag/sim/damping_law.hpp"
 #include "shellfrag/sim/fragments.hpp"
 #include "shellfrag/sim/scene.hpp"
 #include "shellfrag/sim/shell_mesh.hpp"
@@ -31,6 +32,7 @@ struct Observables {
   std::vector<double> dv;                // (V - V0) / V0
   std::vector<std::int64_t> intact;      // intact springs
   std::vector<double> largest_fragment;  // mass of the heaviest fragment [kg]
+  std::vector<double> max_strain;        // largest strain (L - L0) / L0 of an intact spring
 };
 
 struct Snapshots {  // positions, only when the scene asks (output.snapshot_every > 0)
@@ -55,12 +57,15 @@ struct SimulationResult {
   // of the intact shell, omega^2 = 2 C / (M_tot R^2) [rad/s].
   double affine_c = 0.0;
   double breathing_omega = 0.0;
+  ResolvedDamping damping;  // the coefficient used and its breathing-mode damping ratio
   StabilityEstimate stability;
   double stable_dt = 0.0;  // the largest dt the integrator accepts: kSafety (omega dt)_max / omega
   double dt = 0.0;         // used [s]
   std::int64_t steps = 0;
   double end_time = 0.0;    // [s]
-  std::string stop_reason;  // "quiet" (no break for quiet_time), "max_time", or status_name() of a failure
+  // "final" (time.stop = "final": quiet and no strain rising towards eps_c), "quiet" (no break
+  // for quiet_time), "max_time", or status_name() of a failure.
+  std::string stop_reason;
   double wall_seconds = 0.0;
   double stepping_seconds = 0.0;  // wall time of the time loop alone (no mesh, no stability estimate)
   RunStatus status = RunStatus::completed;
@@ -94,7 +99,8 @@ inline constexpr double kAutoFraction = 0.5;
 
 // The mesh of a scene (points by its point process and seed, then CGAL).
 ShellMesh make_mesh(const Scene& scene);
-ModelParameters model_parameters(const Scene& scene);
+// The model's parameters for a scene on its mesh (damping resolved by damping_law.hpp).
+ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh);
 
 // What simulate() does when a run fails its checks: throw NumericalError (message =
 // SimulationResult::failure), or return the result with its status and the last good state

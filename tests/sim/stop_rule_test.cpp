@@ -1,0 +1,67 @@
+// The final-state stop rule on hand-made strain histories (stop_rule.hpp).
+#include "shellfrag/sim/stop_rule.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace shellfrag::sim {
+namespace {
+
+struct History {
+  std::vector<double> time, strain;
+};
+
+// Observations every 0.1 ms from 0 to `until` of strain(t).
+template <class F>
+History sample(double until, F strain) {
+  History h;
+  for (int k = 0; k * 1e-4 <= until + 1e-12; ++k) {
+    h.time.push_back(k * 1e-4);
+    h.strain.push_back(strain(h.time.back()));
+  }
+  return h;
+}
+
+constexpr double kQuiet = 0.002, kMax = 0.02, kEpsC = 0.03;
+
+bool settled(const History& h, double now) {
+  return strains_settled(strain_trend(h.time, h.strain, now, kQuiet), now, kQuiet, kMax, kEpsC);
+}
+
+TEST(StopRule, TrendTakesTheLargestStrainOfEachHalfWindow) {
+  const History h = sample(0.01, [](double t) { return t; });  // strain = t
+  const StrainTrend trend = strain_trend(h.time, h.strain, 0.01, kQuiet);
+  ASSERT_TRUE(trend.observed);
+  EXPECT_NEAR(trend.first_half, 0.0089, 1e-12);  // last sample before now - quiet / 2 = 0.009
+  EXPECT_NEAR(trend.second_half, 0.01, 1e-12);
+}
+
+TEST(StopRule, DecayingAndSteadyStrainsAreFinal) {
+  // A damped breathing oscillation about a static strain of 0.01.
+  const History damped = sample(0.01, [](double t) { return 0.01 + 0.01 * std::exp(-500 * t) * std::cos(1240 * t); });
+  EXPECT_TRUE(settled(damped, 0.01));
+  const History steady = sample(0.01, [](double) { return 0.02; });
+  EXPECT_TRUE(settled(steady, 0.01));
+}
+
+TEST(StopRule, ACreepThatReachesTheBreakingStrainBeforeMaxTimeIsNotFinal) {
+  // Rises 0.001 per half window (1 ms) from 0.02: reaches eps_c = 0.03 ten half windows on,
+  // well before max_time.
+  const History creep = sample(0.005, [](double t) { return 0.02 + (t - 0.005); });
+  EXPECT_FALSE(settled(creep, 0.005));
+  // Rising so slowly that eps_c lies beyond max_time at that pace: final.
+  const History slow = sample(0.005, [](double t) { return 0.02 + 1e-3 * (t - 0.005); });
+  EXPECT_TRUE(settled(slow, 0.005));
+}
+
+TEST(StopRule, AWindowWithoutObservationsInBothHalvesIsNotFinal) {
+  const History h{{0.0, 0.0095}, {0.01, 0.01}};
+  const StrainTrend trend = strain_trend(h.time, h.strain, 0.01, kQuiet);
+  EXPECT_FALSE(trend.observed);
+  EXPECT_FALSE(strains_settled(trend, 0.01, kQuiet, kMax, kEpsC));
+}
+
+}  // namespace
+}  // namespace shellfrag::sim
