@@ -89,6 +89,22 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
         triangle_springs_[t][c] = static_cast<std::int32_t>(std::lower_bound(first, last, b) - spring_j.begin());
       }
     }
+    if (parameters.venting == Venting::open_crack) {
+      // Rest area A0 = |(b-a) x (c-a)| / 2; vents above (1 + 2 eps_c)^2 A0, compared squared.
+      const double factor = std::pow(1.0 + 2.0 * parameters.breaking_strain, 4);
+      triangle_vent_area2_.resize(triangles.size());
+      for (std::size_t t = 0; t < triangles.size(); ++t) {
+        const auto [a, b, c] = triangles[t];
+        double ab[3], ac[3];
+        for (int d = 0; d < 3; ++d) {
+          ab[d] = position[3 * b + d] - position[3 * a + d];
+          ac[d] = position[3 * c + d] - position[3 * a + d];
+        }
+        const double nx = ab[1] * ac[2] - ab[2] * ac[1], ny = ab[2] * ac[0] - ab[0] * ac[2],
+                     nz = ab[0] * ac[1] - ab[1] * ac[0];
+        triangle_vent_area2_[t] = factor * (nx * nx + ny * ny + nz * nz);
+      }
+    }
     block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
   }
   const auto blocks = static_cast<std::size_t>(block_count(n));  // the spring pass runs over node blocks
@@ -212,6 +228,8 @@ void ShellModel::pressure_pass() {
   const double* __restrict v = velocity.data();
   double* __restrict f = triangle_force_.data();
   const TrianglePressure term{parameters_.pressure};
+  const bool vent_open = parameters_.venting == Venting::open_crack;
+  const double inv_scale2 = 36.0 / (parameters_.pressure * parameters_.pressure);  // force = P0 (ab x ac) / 6
   const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -220,13 +238,19 @@ void ShellModel::pressure_pass() {
     for (std::size_t t = static_cast<std::size_t>(b) * kBlock; t < end; ++t) {
       const auto [ia, ib, ic] = triangles[t];
       const auto a = static_cast<std::size_t>(ia), bb = static_cast<std::size_t>(ib), c = static_cast<std::size_t>(ic);
-      // Gas pushes on the intact surface only: a triangle with a broken edge lies over a crack.
-      const auto& edge = triangle_springs_[t];
-      const double on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
-                        intact[static_cast<std::size_t>(edge[2])];
       const std::array<double, 3> ab{x[3 * bb] - x[3 * a], x[3 * bb + 1] - x[3 * a + 1], x[3 * bb + 2] - x[3 * a + 2]};
       const std::array<double, 3> ac{x[3 * c] - x[3 * a], x[3 * c + 1] - x[3 * a + 1], x[3 * c + 2] - x[3 * a + 2]};
       const auto force = term.force_per_node(ab, ac);
+      // Where the gas escapes (Venting): at any broken edge, or where the crack has opened.
+      double on = 1.0;
+      if (vent_open) {
+        const double area2 = (force[0] * force[0] + force[1] * force[1] + force[2] * force[2]) * inv_scale2;
+        on = area2 <= triangle_vent_area2_[t] ? 1.0 : 0.0;
+      } else {
+        const auto& edge = triangle_springs_[t];
+        on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
+             intact[static_cast<std::size_t>(edge[2])];
+      }
       for (std::size_t d = 0; d < 3; ++d) {
         f[3 * t + d] = on * force[d];
         power += on * force[d] * (v[3 * a + d] + v[3 * bb + d] + v[3 * c + d]);

@@ -44,6 +44,7 @@ ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh) {
   p.density = scene.density;
   p.breaking_strain = scene.breaking_strain;
   p.pressure = scene.loading == Loading::pressure ? scene.pressure : 0.0;
+  p.venting = scene.venting;
   p.damping = resolve_damping(scene, breathing_mode(mesh, scene)).gamma;
   p.damping_kind = scene.damping_kind;
   p.threads = static_cast<int>(scene.threads);

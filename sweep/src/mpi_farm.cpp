@@ -23,6 +23,8 @@ struct ResultMessage {
   std::int64_t fragments = 0;
   double largest_fraction = 0.0;
   double wall_seconds = 0.0;
+  double end_time = 0.0;
+  char stop_reason[32] = {};
   char error[480] = {};
 };
 
@@ -33,6 +35,8 @@ ResultMessage to_message(std::int64_t task, const TaskRecord& r) {
   m.fragments = r.fragments;
   m.largest_fraction = r.largest_fraction;
   m.wall_seconds = r.wall_seconds;
+  m.end_time = r.end_time;
+  std::strncpy(m.stop_reason, r.stop_reason.c_str(), sizeof m.stop_reason - 1);
   std::strncpy(m.error, r.error.c_str(), sizeof m.error - 1);
   return m;
 }
@@ -45,6 +49,8 @@ TaskRecord from_message(const ResultMessage& m, int rank) {
   r.fragments = m.fragments;
   r.largest_fraction = m.largest_fraction;
   r.wall_seconds = m.wall_seconds;
+  r.end_time = m.end_time;
+  r.stop_reason = m.stop_reason;
   r.error = m.error;
   return r;
 }

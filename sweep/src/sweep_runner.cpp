@@ -55,7 +55,10 @@ void fill_from_run_file(TaskRecord& record, const h5::File& file) {
   const MassSample sample = read_mass_sample(file.open_group("fragments"));
   record.fragments = static_cast<std::int64_t>(sample.masses.size());
   record.largest_fraction = *std::max_element(sample.masses.begin(), sample.masses.end()) / sample.total_mass;
-  record.wall_seconds = file.open_group("run").number_attribute("wall_time_s").value_or(0.0);
+  const h5::Group run = file.open_group("run");
+  record.wall_seconds = run.number_attribute("wall_time_s").value_or(0.0);
+  record.stop_reason = run.string_attribute("stop_reason").value_or("");
+  record.end_time = run.number_attribute("end_time").value_or(0.0);
 }
 
 }  // namespace
@@ -135,6 +138,8 @@ TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::strin
   record.fragments = static_cast<std::int64_t>(result->fragments.mass.size());
   record.largest_fraction = result->fragments.mass.front() / result->total_mass;
   record.wall_seconds = result->wall_seconds;
+  record.stop_reason = result->stop_reason;
+  record.end_time = result->end_time;
   std::error_code ignored;
   fs::remove(failed_path(dir, task), ignored);  // a retried task that now succeeded
   return record;
@@ -175,6 +180,8 @@ void write_index(const fs::path& dir, const SweepSpec& spec, const std::vector<S
       json.key("fragments").value(r.fragments);
       json.key("largest_fraction").value(r.largest_fraction);
       json.key("wall_time_s").value(r.wall_seconds);
+      json.key("stop_reason").value(r.stop_reason);
+      json.key("end_time_s").value(r.end_time);
     }
     if (r.status == TaskStatus::failed) json.key("error").value(r.error);
     json.end_object();

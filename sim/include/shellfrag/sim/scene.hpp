@@ -14,6 +14,11 @@ namespace shellfrag::sim {
 
 enum class PointProcess { uniform, hard_core };
 enum class Loading { pressure, impact };
+// Where the gas of a pressure load stops pushing (force_terms.hpp, TrianglePressure):
+//   broken_edge: on every triangle with a broken edge (the gas escapes at the first crack);
+//   open_crack:  on a triangle whose area exceeds (1 + 2 eps_c)^2 times its rest area (the
+//                crack under it has opened wider than an intact triangle can stretch).
+enum class Venting { broken_edge, open_crack };
 enum class DampingKind { spring, node };
 // How [damping] states its strength (damping_law.hpp): the coefficient itself, the damping
 // ratio zeta of the breathing mode, or that mode's damping rate 2 zeta omega.
@@ -38,6 +43,7 @@ struct Scene {
   // [load]
   Loading loading = Loading::pressure;
   double pressure = 0.0;  // P0 [Pa] (pressure scenes)
+  Venting venting = Venting::broken_edge;
   double velocity = 0.0;  // v0 [m/s] radial, outwards (impact scenes; from energy if given)
   double energy = 0.0;    // E0 = M_tot v0^2 / 2 [J] when given instead of velocity, else 0
   // [damping]

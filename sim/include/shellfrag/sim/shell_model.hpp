@@ -26,6 +26,7 @@ struct ModelParameters {
   double density = 1300.0;        // rho [kg/m^3]
   double breaking_strain = 0.03;  // eps_c
   double pressure = 0.0;          // P0 [Pa]; 0: no pressure term at all
+  Venting venting = Venting::broken_edge;
   double damping = 0.0;           // gamma [kg/s]; 0: no damping term at all
   DampingKind damping_kind = DampingKind::spring;
   int threads = 1;
@@ -117,7 +118,8 @@ class ShellModel {
   std::vector<double> active_stiffness_, active_rest_;
   std::vector<std::uint8_t> active_intact_;
   std::size_t broken_at_rebuild_ = 0;
-  std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge
+  std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge (broken_edge venting)
+  std::vector<double> triangle_vent_area2_;  // |(b-a) x (c-a)|^2 above which a triangle vents (open_crack) [m^4]
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;

@@ -37,6 +37,8 @@ struct TaskRecord {
   std::int64_t fragments = 0;
   double largest_fraction = 0.0;  // Mmax / Mtot
   double wall_seconds = 0.0;      // the simulation's own wall time
+  std::string stop_reason;        // the run's /run@stop_reason ("final", "max_time", ...)
+  double end_time = 0.0;          // simulated time at the stop [s]
 };
 
 struct RunOptions {
