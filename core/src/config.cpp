@@ -231,6 +231,20 @@ std::string Config::choice(std::string_view key, std::string fallback, std::span
 
 bool Config::contains(std::string_view key) const { return state_->find(key) != nullptr; }
 
+bool Config::is_overridden(std::string_view key) const {
+  return state_->overridden.contains(std::string(key));
+}
+
+void Config::erase(std::string_view key) {
+  const auto parts = split_dotted(key);
+  toml::table* table = &state_->document;
+  for (std::size_t i = 0; i + 1 < parts.size() && table != nullptr; ++i) {
+    toml::node* next = table->get(parts[i]);
+    table = next != nullptr ? next->as_table() : nullptr;
+  }
+  if (table != nullptr) table->erase(parts.back());
+}
+
 bool Config::is_text(std::string_view key) const {
   const toml::node* node = state_->find(key);
   return node != nullptr && node->is_string();

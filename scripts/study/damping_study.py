@@ -90,6 +90,27 @@ def means_from_index(folder):
     return [{"control": x, "largest_fraction": {"mean": sum(v) / len(v)}} for x, v in sorted(by.items())]
 
 
+def realization_step(folder, max_step=0.1):
+    """Mean over seeds of each realization's largest drop of Mmax/Mtot between neighbouring
+    control values at most max_step apart: ~1 when every realization jumps (abrupt), small
+    when each one degrades gradually, whatever the seed-to-seed spread of the jump."""
+    with open(os.path.join(folder, "sweep.json")) as f:
+        tasks = json.load(f)["tasks"]
+    by_seed = {}
+    for t in tasks:
+        if t["status"] == "done":
+            by_seed.setdefault(t["seed"], []).append((t["control"], t["largest_fraction"]))
+    drops = []
+    for points in by_seed.values():
+        points.sort()
+        best = 0.0
+        for (x0, y0), (x1, y1) in zip(points, points[1:]):
+            if (x1 - x0) / (0.5 * (x0 + x1)) <= max_step:
+                best = max(best, y0 - y1)
+        drops.append(best)
+    return round(sum(drops) / len(drops), 3) if drops else None
+
+
 def largest_fine_step(controls, max_step=0.1):
     """Largest drop of <Mmax/Mtot> between neighbours at most max_step apart (relative)."""
     best = (0.0, None, None)
@@ -169,7 +190,8 @@ def run_case(case, d, runs, jobs, log):
         return {"case": tag, "loading": case["loading"], "law": case["law"], "ratio": case.get("ratio", ""),
                 "gamma": case.get("gamma", ""), "nodes": nodes, "seeds": seeds, "runs": "",
                 "transition": "no fit (see the log)", "largest_step": round(step, 3), "step_from": s0,
-                "step_to": s1, "width_80_20": transition_width(controls), "study_wall_s": round(wall, 1)}
+                "step_to": s1, "width_80_20": transition_width(controls),
+                "realization_step": realization_step(folder), "study_wall_s": round(wall, 1)}
     with open(os.path.join(folder, "sweep.json")) as f:
         tasks = json.load(f)["tasks"]
     stops = {}
@@ -186,6 +208,7 @@ def run_case(case, d, runs, jobs, log):
         "runs": len(tasks), "transition": c["transition"]["kind"],
         "largest_step": round(step, 3), "step_from": s0, "step_to": s1,
         "width_80_20": transition_width(c["controls"]),
+        "realization_step": realization_step(folder),
         "Xc": c["critical"]["value"], "Xc_err": c["critical"]["error"],
         "alpha": e["alpha"]["value"], "alpha_err": e["alpha"]["error"],
         "beta": e["beta"]["value"], "beta_err": e["beta"]["error"],
@@ -227,7 +250,8 @@ def main():
         row = run_case(case, d, args.runs, args.jobs, log)
         rows = [r for r in rows if r["case"] != tag] + [row]
         g = row.get
-        print(f"{tag}: {g('transition')}, step {g('largest_step')}, width {g('width_80_20')}, Xc {fmt(g('Xc'), g('Xc_err'))}, "
+        print(f"{tag}: {g('transition')}, step {g('largest_step')}, width {g('width_80_20')}, "
+              f"per-realization step {g('realization_step')}, Xc {fmt(g('Xc'), g('Xc_err'))}, "
               f"alpha {fmt(g('alpha'), g('alpha_err'))}, beta {fmt(g('beta'), g('beta_err'))}, "
               f"gamma {fmt(g('gamma_exp'), g('gamma_exp_err'))}, tau_mle {fmt(g('tau_mle'), g('tau_mle_err'))}, "
               f"max_time stops {g('max_time_stops')}/{g('runs')}, {g('study_wall_s')} s", flush=True)
@@ -238,14 +262,14 @@ def main():
             w.writerows(rows)
         os.replace(table + ".tmp", table)
     with open(table + ".md.tmp", "w") as f:
-        f.write("| case | transition | largest step (within 10%) | width 0.8-0.2 | X_c | alpha | beta | gamma | delta | tau (collapse) | tau (ML) | max_time stops | s/run |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("| case | transition | largest step (within 10%) | width 0.8-0.2 | step per realization | X_c | alpha | beta | gamma | delta | tau (collapse) | tau (ML) | max_time stops | s/run |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             def num(k):
                 v = r.get(k)
                 return None if v in (None, "", "None") else float(v)
             f.write(f"| {r['case']} | {r['transition']} | {r['largest_step']} ({fmt(num('step_from'))}..{fmt(num('step_to'))}) "
-                    f"| {r.get('width_80_20', '')} | {fmt(num('Xc'), num('Xc_err'), 4)} | {fmt(num('alpha'), num('alpha_err'))} "
+                    f"| {r.get('width_80_20', '')} | {r.get('realization_step', '')} | {fmt(num('Xc'), num('Xc_err'), 4)} | {fmt(num('alpha'), num('alpha_err'))} "
                     f"| {fmt(num('beta'), num('beta_err'))} | {fmt(num('gamma_exp'), num('gamma_exp_err'))} "
                     f"| {fmt(num('delta'), num('delta_err'))} | {fmt(num('tau_collapse'), num('tau_collapse_err'))} "
                     f"| {fmt(num('tau_mle'), num('tau_mle_err'))} | {r.get('max_time_stops', '')}/{r.get('runs', '')} | {r.get('mean_run_wall_s', '')} |\n")

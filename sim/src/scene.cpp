@@ -51,6 +51,13 @@ Scene read_scene(Config& config) {
   const std::array<std::pair<const char*, DampingMeasure>, 3> measures{{{"damping.gamma", DampingMeasure::gamma},
                                                                         {"damping.ratio", DampingMeasure::ratio},
                                                                         {"damping.rate", DampingMeasure::rate}}};
+  // A --set of one measure replaces the scene file's other one.
+  for (const auto& [key, measure] : measures) {
+    if (!config.is_overridden(key)) continue;
+    for (const auto& alternative : measures) {
+      if (alternative.first != key && !config.is_overridden(alternative.first)) config.erase(alternative.first);
+    }
+  }
   const char* given = nullptr;
   for (const auto& [key, measure] : measures) {
     if (!config.contains(key)) continue;

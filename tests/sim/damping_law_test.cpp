@@ -107,6 +107,13 @@ TEST(DampingLaw, SceneKeysGiveOneMeasure) {
   EXPECT_EQ(s.damping_kind, DampingKind::node);
   EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nratio = 0.3\ngamma = 0.1\n").find("both given"),
             std::string::npos);
+  // --set of one measure replaces the file's other one (and only that one is stored).
+  Config over = Config::from_string("[load]\npressure = 1.0\n[damping]\ngamma = 0.1\n", "s.toml");
+  over.set("damping.ratio=0.2");
+  const Scene o = read_scene(over);
+  EXPECT_EQ(o.damping_measure, DampingMeasure::ratio);
+  EXPECT_DOUBLE_EQ(o.damping, 0.2);
+  EXPECT_EQ(over.resolved().find("gamma"), std::string::npos) << over.resolved();
   EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nrate = -1.0\n").find("damping.rate"), std::string::npos);
   EXPECT_NE(error_of("[load]\npressure = 1.0\n[time]\nstop = \"never\"\n").find("time.stop"), std::string::npos);
 }

@@ -132,6 +132,35 @@ TEST(ShellModel, OneTrianglePressure) {
   EXPECT_NEAR(model.volume(), 0.0, 1e-12);  // the plane passes through 0
 }
 
+// Venting: stretch the 3-4-5 triangle along x until edge 0-1 breaks (3 -> 3.2 m, strain 0.067).
+// broken_edge: the gas escapes at once. open_crack: it pushes (P0 A / 3 per node along z, A the
+// current area 6.4 m^2) until the area exceeds (1 + 2 eps_c)^2 A0 = 6.74 m^2 (x = 3.5: 7 m^2).
+TEST(ShellModel, PressureVentsAtABrokenEdgeOrWhereTheCrackOpens) {
+  ShellMesh m;
+  m.radius = 1.0;
+  m.positions = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}};
+  m.triangles = {{0, 1, 2}};
+  m.springs = {{0, 1}, {0, 2}, {1, 2}};
+  m.node_area = {1.0, 1.0, 1.0};
+  m.rest_length = {3.0, 4.0, 5.0};
+  m.dual_length = {1.0, 1.0, 1.0};
+  const double mass = 1000.0 * 1e-3;
+  for (const Venting venting : {Venting::broken_edge, Venting::open_crack}) {
+    auto p = parameters();
+    p.pressure = 100.0;
+    p.venting = venting;
+    ShellModel model(m, p);
+    model.position[3] = 3.2;
+    model.evaluate();
+    ASSERT_EQ(model.breaks().size(), 1u);
+    const double pushed = venting == Venting::open_crack ? 100.0 * 6.4 / 3.0 / mass : 0.0;
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(model.acceleration[3 * i + 2], pushed, 1e-9);
+    model.position[3] = 3.5;
+    model.evaluate();
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(model.acceleration[3 * i + 2], 0.0, 1e-12);
+  }
+}
+
 // Newton's third law: the spring forces of a randomly deformed mesh sum to zero (no pressure).
 TEST(ShellModel, TotalSpringForceIsZero) {
   const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(600, 1.0, 9), 1.0);
