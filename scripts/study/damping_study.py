@@ -223,12 +223,30 @@ def run_case(case, d, runs, jobs, log):
     return row
 
 
+def write_markdown(table, rows):
+    """The table as Markdown beside the CSV (data/study/results/NAME.md)."""
+    with open(table + ".md.tmp", "w") as f:
+        f.write("| case | transition | largest step (within 10%) | width 0.8-0.2 | step per realization | X_c | alpha | beta | gamma | delta | tau (collapse) | tau (ML) | max_time stops | s/run |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            def num(k):
+                v = r.get(k)
+                return None if v in (None, "", "None") else float(v)
+            f.write(f"| {r['case']} | {r['transition']} | {r['largest_step']} ({fmt(num('step_from'))}..{fmt(num('step_to'))}) "
+                    f"| {r.get('width_80_20', '')} | {r.get('realization_step', '')} | {fmt(num('Xc'), num('Xc_err'), 4)} | {fmt(num('alpha'), num('alpha_err'))} "
+                    f"| {fmt(num('beta'), num('beta_err'))} | {fmt(num('gamma_exp'), num('gamma_exp_err'))} "
+                    f"| {fmt(num('delta'), num('delta_err'))} | {fmt(num('tau_collapse'), num('tau_collapse_err'))} "
+                    f"| {fmt(num('tau_mle'), num('tau_mle_err'))} | {r.get('max_time_stops', '')}/{r.get('runs', '')} | {r.get('mean_run_wall_s', '')} |\n")
+    os.replace(table + ".md.tmp", os.path.splitext(table)[0] + ".md")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("study")
     ap.add_argument("--runs", default=os.path.join(ROOT, "out", "study"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", default="", help="run only cases whose tag contains this text")
+    ap.add_argument("--table-only", action="store_true", help="rewrite the Markdown table from the CSV, run nothing")
     args = ap.parse_args()
     with open(args.study, "rb") as f:
         study = tomllib.load(f)
@@ -243,6 +261,9 @@ def main():
     if os.path.exists(table):  # resume: keep rows of cases not rerun
         with open(table) as f:
             rows = list(csv.DictReader(f))
+    if args.table_only:
+        write_markdown(table, rows)
+        return 0
     for case in study["case"]:
         tag = case_tag(case, case.get("nodes", d["nodes"]))
         if args.only and args.only not in tag:
@@ -261,19 +282,7 @@ def main():
             w.writeheader()
             w.writerows(rows)
         os.replace(table + ".tmp", table)
-    with open(table + ".md.tmp", "w") as f:
-        f.write("| case | transition | largest step (within 10%) | width 0.8-0.2 | step per realization | X_c | alpha | beta | gamma | delta | tau (collapse) | tau (ML) | max_time stops | s/run |\n")
-        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
-        for r in rows:
-            def num(k):
-                v = r.get(k)
-                return None if v in (None, "", "None") else float(v)
-            f.write(f"| {r['case']} | {r['transition']} | {r['largest_step']} ({fmt(num('step_from'))}..{fmt(num('step_to'))}) "
-                    f"| {r.get('width_80_20', '')} | {r.get('realization_step', '')} | {fmt(num('Xc'), num('Xc_err'), 4)} | {fmt(num('alpha'), num('alpha_err'))} "
-                    f"| {fmt(num('beta'), num('beta_err'))} | {fmt(num('gamma_exp'), num('gamma_exp_err'))} "
-                    f"| {fmt(num('delta'), num('delta_err'))} | {fmt(num('tau_collapse'), num('tau_collapse_err'))} "
-                    f"| {fmt(num('tau_mle'), num('tau_mle_err'))} | {r.get('max_time_stops', '')}/{r.get('runs', '')} | {r.get('mean_run_wall_s', '')} |\n")
-    os.replace(table + ".md.tmp", os.path.splitext(table)[0] + ".md")
+        write_markdown(table, rows)
 
 
 if __name__ == "__main__":

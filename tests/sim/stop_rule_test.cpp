@@ -1,6 +1,8 @@
 // The final-state stop rule on hand-made strain histories (stop_rule.hpp).
 #include "shellfrag/sim/stop_rule.hpp"
 
+#include "shellfrag/sim/simulation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +63,34 @@ TEST(StopRule, AWindowWithoutObservationsInBothHalvesIsNotFinal) {
   const StrainTrend trend = strain_trend(h.time, h.strain, 0.01, kQuiet);
   EXPECT_FALSE(trend.observed);
   EXPECT_FALSE(strains_settled(trend, 0.01, kQuiet, kMax, kEpsC));
+}
+
+// A creeping shell: overdamped node damping (zeta = 2) under P0 = 2600 Pa (the small pressure
+// scene, N = 2000). Nothing breaks in the first quiet_time = 4 ms while the strains still rise
+// towards eps_c: the old rule stops there with an intact shell; the final-state rule goes on and
+// the first spring breaks at 4.1 ms (1697 springs by 50 ms).
+TEST(StopRule, ACreepingShellIsNotStoppedBeforeItBreaks) {
+  Scene s;
+  s.nodes = 2000;
+  s.seed = 2005;
+  s.loading = Loading::pressure;
+  s.pressure = 2600.0;
+  s.damping_kind = DampingKind::node;
+  s.damping_measure = DampingMeasure::ratio;
+  s.damping = 2.0;
+  s.max_time = 0.006;
+  s.quiet_time = 0.004;
+  s.observe_every = 50;
+  s.stop_rule = StopRule::quiet;
+  const SimulationResult old_rule = simulate(s);
+  EXPECT_EQ(old_rule.stop_reason, "quiet");
+  EXPECT_TRUE(old_rule.breaks.empty());
+  EXPECT_GT(old_rule.observables.max_strain.back(), 0.029);  // close to eps_c = 0.03 and rising
+  s.stop_rule = StopRule::final_state;
+  const SimulationResult final_rule = simulate(s);
+  EXPECT_EQ(final_rule.stop_reason, "max_time");
+  ASSERT_FALSE(final_rule.breaks.empty());
+  EXPECT_GT(final_rule.breaks.front().time, s.quiet_time);
 }
 
 }  // namespace

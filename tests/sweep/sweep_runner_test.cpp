@@ -57,11 +57,20 @@ TEST(SweepRunner, EveryTaskRunsOnceAndARerunSkipsThemAll) {
   const SweepSummary second = run(p, dir / "out", 2);
   EXPECT_EQ(second.ran, 0u);
   EXPECT_EQ(second.skipped, 8u);
-  for (const auto& r : second.records) EXPECT_FALSE(r.ran_now);
+  for (std::size_t i = 0; i < second.records.size(); ++i) {
+    const auto& r = second.records[i];
+    EXPECT_FALSE(r.ran_now);
+    // What the run file says, read back for skipped tasks: the same stop and end time.
+    EXPECT_EQ(r.stop_reason, first.records[i].stop_reason);
+    EXPECT_FALSE(r.stop_reason.empty());
+    EXPECT_DOUBLE_EQ(r.end_time, first.records[i].end_time);
+    EXPECT_GT(r.end_time, 0.0);
+  }
   // The index lists every task as done.
   const std::string index = testing::read_file(dir / "out" / "sweep.json");
   EXPECT_NE(index.find("\"done\": 8"), std::string::npos) << index;
   EXPECT_NE(index.find("\"pending\": 0"), std::string::npos);
+  EXPECT_NE(index.find("\"stop_reason\": \"" + first.records[0].stop_reason + "\""), std::string::npos) << index;
 }
 
 TEST(SweepRunner, SerialThreadedAndShardedRunsGiveTheSameFiles) {
