@@ -33,7 +33,8 @@ void check_run_file(const std::filesystem::path& path, const std::string& kind) 
   EXPECT_FALSE(file.has("particles/shell/position"));  // no snapshots asked for
   for (const char* name :
        {"kinetic_energy", "elastic_energy", "pressure_work", "dissipated_energy", "broken_spring_energy",
-        "energy_residual", "volume", "relative_volume_change", "intact_springs", "largest_fragment_mass"}) {
+        "energy_residual", "volume", "relative_volume_change", "intact_springs", "largest_fragment_mass",
+        "max_intact_strain"}) {
     EXPECT_TRUE(file.has(std::string("observables/") + name + "/value")) << name;
   }
   const auto parameters = file.open_group("parameters");
@@ -44,6 +45,12 @@ void check_run_file(const std::filesystem::path& path, const std::string& kind) 
   EXPECT_GT(*run.number_attribute("steps"), 100.0);
   EXPECT_GT(*run.number_attribute("steps_per_second"), 0.0);
   EXPECT_TRUE(run.string_attribute("stop_reason").has_value());
+  EXPECT_GT(*run.number_attribute("stepping_time_s"), 0.0);
+  EXPECT_LE(*run.number_attribute("stepping_time_s"), *run.number_attribute("wall_time_s"));
+  EXPECT_GT(*run.number_attribute("damping_gamma"), 0.0);
+  EXPECT_NEAR(*run.number_attribute("damping_rate"),
+              2.0 * *run.number_attribute("damping_ratio") * *run.number_attribute("breathing_omega"),
+              1e-9 * *run.number_attribute("damping_rate"));
   const auto breaks = file.read_int64("breaks/spring");
   EXPECT_GT(breaks.size(), 1000u);
   // The fragment-mass sample, read by compare's reader: kg, sums to M_tot.
@@ -106,6 +113,47 @@ TEST(SimulateCli, BadInputIsRefusedAndNothingIsWritten) {
   r = shellfrag("simulate " + q(dir / "missing.toml") + " -o " + q(out));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << "something was written";
+}
+
+// The paper's phase diagram on the paper scenes' model (README, "Reproducing the paper"), at
+// N = 600 with one seed so that it stays cheap: impact continuous (a damage branch, Mmax/Mtot
+// between 0.3 and 0.9, and no drop of more than 0.5 between energies 100 J apart), where the
+// former default, a 0.1 kg/s dashpot per spring, jumps from whole to shattered between two
+// energies 30 J apart; pressure abrupt (whole at 1400 Pa, under half at 1450 Pa).
+double largest_fraction(const std::string& scene_file, const std::string& sets, const std::filesystem::path& out) {
+  const Result r = shellfrag("simulate " + q(scene(scene_file)) + " -o " + q(out) +
+                             " --set mesh.nodes=600 --set time.dt=auto " + sets);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const SampleFile sample = read_mass_sample(out.string());
+  return *std::max_element(sample.sample.masses.begin(), sample.sample.masses.end()) / sample.sample.total_mass;
+}
+
+double largest_drop(const std::vector<double>& fractions) {
+  double drop = 0.0;
+  for (std::size_t k = 0; k + 1 < fractions.size(); ++k) drop = std::max(drop, fractions[k] - fractions[k + 1]);
+  return drop;
+}
+
+TEST(SimulateCli, PaperScenesShowContinuousImpactAndAbruptPressure) {
+  testing::TempDir dir;
+  std::vector<double> impact;
+  int damaged = 0;
+  for (int e = 1000; e <= 1700; e += 100) {
+    impact.push_back(largest_fraction("impact-paper.toml", "--set load.energy=" + std::to_string(e), dir / "i.h5"));
+    if (impact.back() > 0.3 && impact.back() < 0.9) ++damaged;
+  }
+  EXPECT_GE(damaged, 2);
+  EXPECT_LT(largest_drop(impact), 0.5);
+  EXPECT_LT(impact.back(), 0.3);  // broken up at the end of the range
+  std::vector<double> former;
+  for (int e = 500; e <= 680; e += 30) {
+    former.push_back(largest_fraction(
+        "impact-paper.toml", "--set damping.kind=spring --set damping.gamma=0.1 --set load.energy=" + std::to_string(e),
+        dir / "s.h5"));
+  }
+  EXPECT_GT(largest_drop(former), 0.5);
+  EXPECT_DOUBLE_EQ(largest_fraction("pressure-paper.toml", "--set load.pressure=1400", dir / "p.h5"), 1.0);
+  EXPECT_LT(largest_fraction("pressure-paper.toml", "--set load.pressure=1450", dir / "p.h5"), 0.5);
 }
 
 }  // namespace
