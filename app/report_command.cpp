@@ -19,6 +19,7 @@
 #include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
 #include "shellfrag/report/numerics_section.hpp"
+#include "shellfrag/report/paper_section.hpp"
 #include "shellfrag/report/report_document.hpp"
 #include "shellfrag/report/report_inputs.hpp"
 #include "shellfrag/report/sample_fits.hpp"
@@ -134,6 +135,16 @@ void run_report(const ReportOptions& o) {
   };
   add_study(numerics, [](const JsonValue& d, const std::string& p) { return numerics_section(d, p); });
   add_study(criticality, [](const JsonValue& d, const std::string& p) { return criticality_section(d, p); });
+  // With an impact and a pressure study: the paper's numbers beside ours (the first of each).
+  const auto first_of = [&](const char* load) -> const JsonInput* {
+    for (const auto& c : criticality) {
+      if (c.document.has("load") && c.document["load"].string() == load) return &c;
+    }
+    return nullptr;
+  };
+  if (const JsonInput *impact = first_of("impact"), *pressure = first_of("pressure"); impact && pressure) {
+    sections.push_back(paper_section(impact->document, impact->file.path, pressure->document, pressure->file.path));
+  }
   stages.push_back({"figures and sections (gnuplot)", since(t0), "this report"});
   stages.push_back({"report total", since(t_total), "this report, before writing"});
   sections.push_back(provenance_section(command_line(), o.fit, inputs, seeds, stages));
@@ -169,7 +180,8 @@ void add_report_command(CLI::App& app) {
   sub->add_option("--numerics", o->numerics,
                   "numerics.json of shellfrag numerics: work-precision section (repeatable)");
   sub->add_option("--criticality", o->criticality,
-                  "criticality.json of shellfrag criticality: critical point and exponents section (repeatable)");
+                  "criticality.json of shellfrag criticality: critical point and exponents section (repeatable); "
+                  "with one of an impact and one of a pressure sweep also the 'Reproducing the paper' table");
   sub->add_option("--overlays", o->overlays, "Folder of scan --overlay images to show as thumbnails (repeatable)");
   sub->add_option("--title", o->title, "Title of the report");
   sub->add_option("--bootstrap", o->fit.bootstrap, "Bootstrap replicates of the tau interval (default 200; 0: none)");

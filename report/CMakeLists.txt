@@ -3,6 +3,7 @@
 # report.json are assembled from sections that the modules with the data build.
 add_library(shellfrag_report
   src/criticality_section.cpp
+  src/paper_section.cpp
   src/gnuplot_figure.cpp
   src/html.cpp
   src/numerics_section.cpp)

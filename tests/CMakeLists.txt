@@ -50,7 +50,7 @@ target_link_libraries(imaging_tests PRIVATE OpenCVImaging::OpenCVImaging)
 target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})
 # report/: gnuplot figures, HTML, report sections.
 shellfrag_test(report_tests
-  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp
+  SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp report/paper_section_test.cpp
   LIBS shellfrag_report)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
