@@ -142,7 +142,7 @@ void run_report(const ReportOptions& o) {
     }
     return nullptr;
   };
-  if (const JsonInput *impact = first_of("impact"), *pressure = first_of("pressure"); impact && pressure) {
+  if (const JsonInput* impact = first_of("impact"), *pressure = first_of("pressure"); impact && pressure) {
     sections.push_back(paper_section(impact->document, impact->file.path, pressure->document, pressure->file.path));
   }
   stages.push_back({"figures and sections (gnuplot)", since(t0), "this report"});

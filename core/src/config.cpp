@@ -231,9 +231,7 @@ std::string Config::choice(std::string_view key, std::string fallback, std::span
 
 bool Config::contains(std::string_view key) const { return state_->find(key) != nullptr; }
 
-bool Config::is_overridden(std::string_view key) const {
-  return state_->overridden.contains(std::string(key));
-}
+bool Config::is_overridden(std::string_view key) const { return state_->overridden.contains(std::string(key)); }
 
 void Config::erase(std::string_view key) {
   const auto parts = split_dotted(key);

@@ -67,8 +67,8 @@ std::vector<PaperRow> paper_rows(const JsonValue& impact, const JsonValue& press
 
 ReportSection paper_section(const JsonValue& impact, const std::string& impact_source, const JsonValue& pressure,
                             const std::string& pressure_source) {
-  for (const auto& [doc, source, load] : {std::tuple{&impact, &impact_source, "impact"},
-                                          std::tuple{&pressure, &pressure_source, "pressure"}}) {
+  for (const auto& [doc, source, load] :
+       {std::tuple{&impact, &impact_source, "impact"}, std::tuple{&pressure, &pressure_source, "pressure"}}) {
     if (!doc->has("load") || doc->operator[]("load").string() != load) {
       throw InputError(*source + ": not the criticality.json of a" + std::string(load[0] == 'i' ? "n " : " ") + load +
                        " sweep");
@@ -83,8 +83,8 @@ ReportSection paper_section(const JsonValue& impact, const std::string& impact_s
   const std::string impact_kind = impact["transition"]["kind"].string();
   const std::string pressure_kind = pressure["transition"]["kind"].string();
   std::ostringstream h;
-  h << "<p>Impact sweep " << html_escape(impact_source) << " (N = " << impact["nodes"].number()
-    << "), pressure sweep " << html_escape(pressure_source) << " (N = " << pressure["nodes"].number()
+  h << "<p>Impact sweep " << html_escape(impact_source) << " (N = " << impact["nodes"].number() << "), pressure sweep "
+    << html_escape(pressure_source) << " (N = " << pressure["nodes"].number()
     << "). Paper: Wittel et al., PRE 71, 016108 (2005). &sigma; = (ours - paper) / the two errors combined.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>paper</th><th>ours</th><th>&sigma;</th></tr>\n";
   h << "<tr><td>transition (impact)</td><td>continuous</td><td>" << html_escape(impact_kind) << "</td><td>"

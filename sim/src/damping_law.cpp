@@ -45,16 +45,4 @@ ResolvedDamping resolve_damping(const Scene& scene, const BreathingMode& mode) {
   return d;
 }
 
-std::string_view damping_measure_name(DampingMeasure measure) {
-  switch (measure) {
-    case DampingMeasure::gamma:
-      return "gamma";
-    case DampingMeasure::ratio:
-      return "ratio";
-    case DampingMeasure::rate:
-      return "rate";
-  }
-  return "gamma";
-}
-
 }  // namespace shellfrag::sim

@@ -36,8 +36,8 @@ Scene read_scene(Config& config) {
   if (s.loading == Loading::pressure) {
     s.pressure = config.required_number("load.pressure", NumberRange::non_negative());
     const std::array<std::string, 2> ventings{"broken_edge", "open_crack"};
-    s.venting =
-        config.choice("load.venting", "broken_edge", ventings) == "broken_edge" ? Venting::broken_edge : Venting::open_crack;
+    s.venting = config.choice("load.venting", "broken_edge", ventings) == "broken_edge" ? Venting::broken_edge
+                                                                                        : Venting::open_crack;
   } else if (config.contains("load.energy")) {
     s.energy = config.required_number("load.energy", NumberRange::non_negative());
     if (config.contains("load.velocity")) {

@@ -31,10 +31,9 @@ void check_run_file(const std::filesystem::path& path, const std::string& kind) 
   EXPECT_EQ(file.shape("connectivity/springs"), (std::vector<std::uint64_t>{5994, 2}));
   EXPECT_EQ(file.shape("connectivity/triangles"), (std::vector<std::uint64_t>{3996, 3}));
   EXPECT_FALSE(file.has("particles/shell/position"));  // no snapshots asked for
-  for (const char* name :
-       {"kinetic_energy", "elastic_energy", "pressure_work", "dissipated_energy", "broken_spring_energy",
-        "energy_residual", "volume", "relative_volume_change", "intact_springs", "largest_fragment_mass",
-        "max_intact_strain"}) {
+  for (const char* name : {"kinetic_energy", "elastic_energy", "pressure_work", "dissipated_energy",
+                           "broken_spring_energy", "energy_residual", "volume", "relative_volume_change",
+                           "intact_springs", "largest_fragment_mass", "max_intact_strain"}) {
     EXPECT_TRUE(file.has(std::string("observables/") + name + "/value")) << name;
   }
   const auto parameters = file.open_group("parameters");

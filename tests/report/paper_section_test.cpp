@@ -31,7 +31,7 @@ TEST(PaperSection, RowsPutOursBesideThePapersWithTheDifferenceInSigmas) {
   EXPECT_DOUBLE_EQ(rows[0].paper, 0.66);
   EXPECT_NEAR(rows[0].sigmas(), (0.70 - 0.66) / std::hypot(0.03, 0.02), 1e-12);
   EXPECT_NEAR(rows[1].sigmas(), (0.31 - 0.5) / 0.02, 1e-12);  // no error of ours: the paper's alone
-  EXPECT_TRUE(std::isnan(rows[7].ours));                       // tau from the collapse not measured
+  EXPECT_TRUE(std::isnan(rows[7].ours));                      // tau from the collapse not measured
   EXPECT_TRUE(std::isnan(rows[7].sigmas()));
   const ReportSection s = paper_section(impact, "i.json", pressure, "p.json");
   EXPECT_EQ(s.id, "paper");

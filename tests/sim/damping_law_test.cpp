@@ -7,8 +7,6 @@
 #include <cmath>
 #include <vector>
 
-#include "shellfrag/core/config.hpp"
-#include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/simulation.hpp"
 
 namespace shellfrag::sim {
@@ -87,35 +85,6 @@ TEST(DampingLaw, TheBreathingModeDecaysAtTheRatioAsked) {
     EXPECT_NEAR(measured / expected, 1.0, kind == DampingKind::node ? 0.08 : 0.05)
         << (kind == DampingKind::node ? "node" : "spring");
   }
-}
-
-std::string error_of(const std::string& toml) {
-  try {
-    Config c = Config::from_string(toml, "s.toml");
-    (void)read_scene(c);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(DampingLaw, SceneKeysGiveOneMeasure) {
-  Config c = Config::from_string("[load]\npressure = 1.0\n[damping]\nratio = 0.3\nkind = \"node\"\n", "s.toml");
-  const Scene s = read_scene(c);
-  EXPECT_EQ(s.damping_measure, DampingMeasure::ratio);
-  EXPECT_DOUBLE_EQ(s.damping, 0.3);
-  EXPECT_EQ(s.damping_kind, DampingKind::node);
-  EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nratio = 0.3\ngamma = 0.1\n").find("both given"),
-            std::string::npos);
-  // --set of one measure replaces the file's other one (and only that one is stored).
-  Config over = Config::from_string("[load]\npressure = 1.0\n[damping]\ngamma = 0.1\n", "s.toml");
-  over.set("damping.ratio=0.2");
-  const Scene o = read_scene(over);
-  EXPECT_EQ(o.damping_measure, DampingMeasure::ratio);
-  EXPECT_DOUBLE_EQ(o.damping, 0.2);
-  EXPECT_EQ(over.resolved().find("gamma"), std::string::npos) << over.resolved();
-  EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nrate = -1.0\n").find("damping.rate"), std::string::npos);
-  EXPECT_NE(error_of("[load]\npressure = 1.0\n[time]\nstop = \"never\"\n").find("time.stop"), std::string::npos);
 }
 
 }  // namespace

@@ -48,5 +48,29 @@ TEST(Scene, BadInputNamesKeyAndRange) {
             std::string::npos);
 }
 
+TEST(Scene, DampingIsGivenByOneMeasureAndASetReplacesTheFilesOther) {
+  Config c = Config::from_string("[load]\npressure = 1.0\n[damping]\nratio = 0.3\nkind = \"node\"\n", "s.toml");
+  const Scene s = read_scene(c);
+  EXPECT_EQ(s.damping_measure, DampingMeasure::ratio);
+  EXPECT_DOUBLE_EQ(s.damping, 0.3);
+  EXPECT_EQ(s.damping_kind, DampingKind::node);
+  EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nratio = 0.3\ngamma = 0.1\n").find("both given"),
+            std::string::npos);
+  // --set of one measure replaces the file's other one (and only that one is stored).
+  Config over = Config::from_string("[load]\npressure = 1.0\n[damping]\ngamma = 0.1\n", "s.toml");
+  over.set("damping.ratio=0.2");
+  const Scene o = read_scene(over);
+  EXPECT_EQ(o.damping_measure, DampingMeasure::ratio);
+  EXPECT_DOUBLE_EQ(o.damping, 0.2);
+  EXPECT_EQ(over.resolved().find("gamma"), std::string::npos) << over.resolved();
+  EXPECT_NE(error_of("[load]\npressure = 1.0\n[damping]\nrate = -1.0\n").find("damping.rate"), std::string::npos);
+  EXPECT_NE(error_of("[load]\npressure = 1.0\n[time]\nstop = \"never\"\n").find("time.stop"), std::string::npos);
+  // Venting: a pressure key; an impact scene that gives it is refused, not silently ignored.
+  Config vent = Config::from_string("[load]\npressure = 1.0\nventing = \"open_crack\"\n", "s.toml");
+  EXPECT_EQ(read_scene(vent).venting, Venting::open_crack);
+  EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nventing = \"open_crack\"\n").find("load.venting"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace shellfrag::sim

@@ -25,6 +25,20 @@ ShellMesh two_nodes() {
   return m;
 }
 
+// One triangle in the plane z = 0 with legs 3 and 4 along x and y (area 6, normal +z) and its
+// three springs.
+ShellMesh right_triangle() {
+  ShellMesh m;
+  m.radius = 1.0;
+  m.positions = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}};
+  m.triangles = {{0, 1, 2}};
+  m.springs = {{0, 1}, {0, 2}, {1, 2}};
+  m.node_area = {1.0, 1.0, 1.0};
+  m.rest_length = {3.0, 4.0, 5.0};
+  m.dual_length = {1.0, 1.0, 1.0};
+  return m;
+}
+
 ModelParameters parameters() {
   ModelParameters p;
   p.youngs_modulus = 1e9;
@@ -107,14 +121,7 @@ TEST(ShellModel, NodeDampingOpposesVelocity) {
 // One triangle in the plane z = 0 with legs 3 and 4 along x and y: area 6, normal +z; each
 // node gets P0 * 6 / 3 along +z.
 TEST(ShellModel, OneTrianglePressure) {
-  ShellMesh m;
-  m.radius = 1.0;
-  m.positions = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}};
-  m.triangles = {{0, 1, 2}};
-  m.springs = {{0, 1}, {0, 2}, {1, 2}};
-  m.node_area = {1.0, 1.0, 1.0};
-  m.rest_length = {3.0, 4.0, 5.0};
-  m.dual_length = {1.0, 1.0, 1.0};
+  const ShellMesh m = right_triangle();
   auto p = parameters();
   p.pressure = 100.0;
   ShellModel model(m, p);
@@ -136,14 +143,7 @@ TEST(ShellModel, OneTrianglePressure) {
 // broken_edge: the gas escapes at once. open_crack: it pushes (P0 A / 3 per node along z, A the
 // current area 6.4 m^2) until the area exceeds (1 + 2 eps_c)^2 A0 = 6.74 m^2 (x = 3.5: 7 m^2).
 TEST(ShellModel, PressureVentsAtABrokenEdgeOrWhereTheCrackOpens) {
-  ShellMesh m;
-  m.radius = 1.0;
-  m.positions = {{0, 0, 0}, {3, 0, 0}, {0, 4, 0}};
-  m.triangles = {{0, 1, 2}};
-  m.springs = {{0, 1}, {0, 2}, {1, 2}};
-  m.node_area = {1.0, 1.0, 1.0};
-  m.rest_length = {3.0, 4.0, 5.0};
-  m.dual_length = {1.0, 1.0, 1.0};
+  const ShellMesh m = right_triangle();
   const double mass = 1000.0 * 1e-3;
   for (const Venting venting : {Venting::broken_edge, Venting::open_crack}) {
     auto p = parameters();

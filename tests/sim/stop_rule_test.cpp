@@ -1,12 +1,12 @@
 // The final-state stop rule on hand-made strain histories (stop_rule.hpp).
 #include "shellfrag/sim/stop_rule.hpp"
 
-#include "shellfrag/sim/simulation.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
+
+#include "shellfrag/sim/simulation.hpp"
 
 namespace shellfrag::sim {
 namespace {

@@ -62,7 +62,7 @@ class Config {
   std::string text(std::string_view key, std::string fallback);
   std::string choice(std::string_view key, std::string fallback, std::span<const std::string> allowed);
   [[nodiscard]] bool contains(std::string_view key) const;
-  [[nodiscard]] bool is_text(std::string_view key) const;  // present and a string
+  [[nodiscard]] bool is_text(std::string_view key) const;        // present and a string
   [[nodiscard]] bool is_overridden(std::string_view key) const;  // given by set()
   // Removes a key of the document (a file's value that an override of an alternative key
   // replaces, e.g. damping.gamma when --set damping.ratio=...).

@@ -14,7 +14,6 @@
 //                spring dashpot gamma sum_s (dL_s/dt)^2 = gamma sum_s L0_s^2 e'^2;
 //   so 2 zeta omega = gamma N / M_tot (node) or gamma sum L0^2 / (M_tot R^2) (spring) [1/s].
 #include <cstddef>
-#include <string_view>
 
 #include "shellfrag/sim/scene.hpp"
 #include "shellfrag/sim/shell_mesh.hpp"
@@ -43,7 +42,5 @@ struct ResolvedDamping {
   double rate = 0.0;   // 2 zeta omega [1/s]
 };
 ResolvedDamping resolve_damping(const Scene& scene, const BreathingMode& mode);
-
-std::string_view damping_measure_name(DampingMeasure measure);  // "gamma", "ratio", "rate"
 
 }  // namespace shellfrag::sim

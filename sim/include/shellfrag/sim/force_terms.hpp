@@ -39,7 +39,9 @@ struct NodeDamping {
 
 // Internal pressure on a triangle (a, b, c), counter-clockwise seen from outside:
 // F = P0 A n with the current area A and outward normal n, i.e. P0 (b - a) x (c - a) / 2,
-// shared equally by the three nodes: each gets P0 (b - a) x (c - a) / 6 [N].
+// shared equally by the three nodes: each gets P0 (b - a) x (c - a) / 6 [N]. A triangle over
+// a crack carries none (scene.hpp, Venting: at its first broken edge, or once its area exceeds
+// (1 + 2 eps_c)^2 its rest area); the pressure pass decides which.
 struct TrianglePressure {
   double pressure = 0.0;  // P0 [Pa]
   [[nodiscard]] std::array<double, 3> force_per_node(const std::array<double, 3>& ab,

@@ -27,7 +27,7 @@ struct ModelParameters {
   double breaking_strain = 0.03;  // eps_c
   double pressure = 0.0;          // P0 [Pa]; 0: no pressure term at all
   Venting venting = Venting::broken_edge;
-  double damping = 0.0;           // gamma [kg/s]; 0: no damping term at all
+  double damping = 0.0;  // gamma [kg/s]; 0: no damping term at all
   DampingKind damping_kind = DampingKind::spring;
   int threads = 1;
   // Below this many nodes everything runs on one thread: a step is then too short for the

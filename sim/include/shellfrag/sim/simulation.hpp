@@ -62,7 +62,7 @@ struct SimulationResult {
   double stable_dt = 0.0;  // the largest dt the integrator accepts: kSafety (omega dt)_max / omega
   double dt = 0.0;         // used [s]
   std::int64_t steps = 0;
-  double end_time = 0.0;    // [s]
+  double end_time = 0.0;  // [s]
   // "final" (time.stop = "final": quiet and no strain rising towards eps_c), "quiet" (no break
   // for quiet_time), "max_time", or status_name() of a failure.
   std::string stop_reason;
