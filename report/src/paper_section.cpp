@@ -17,9 +17,15 @@ struct Measured {
   double value = kNaN, error = kNaN;
 };
 
+// A field that criticality leaves out when it measured nothing (tau_mle without a curve in
+// the scaling regime): NaN then.
+double field(const JsonValue& object, const char* key) {
+  return object.has(key) ? object[key].number_or_nan() : kNaN;
+}
+
 Measured exponent(const JsonValue& doc, const char* name) {
   const JsonValue& e = doc["exponents"][name];
-  return {e["value"].number_or_nan(), e["error"].number_or_nan()};
+  return {field(e, "value"), field(e, "error")};
 }
 
 std::string shown(double x, double e) {
@@ -42,10 +48,10 @@ double PaperRow::sigmas() const {
 
 std::vector<PaperRow> paper_rows(const JsonValue& impact, const JsonValue& pressure) {
   const auto collapse = [](const JsonValue& d, const char* v, const char* e) {
-    return Measured{d["collapse"][v].number_or_nan(), d["collapse"][e].number_or_nan()};
+    return Measured{field(d["collapse"], v), field(d["collapse"], e)};
   };
   const auto mle = [](const JsonValue& d) {
-    return Measured{d["tau_mle"]["tau"].number_or_nan(), d["tau_mle"]["tau_err"].number_or_nan()};
+    return Measured{field(d["tau_mle"], "tau"), field(d["tau_mle"], "tau_err")};
   };
   const std::vector<std::pair<PaperValue, Measured>> rows{
       {{"alpha (impact)", 0.66, 0.02}, exponent(impact, "alpha")},

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "cli/report_fixture.hpp"
 #include "shellfrag/core/json_value.hpp"
@@ -139,6 +140,35 @@ TEST(ReportCli, NumericsAndCriticalityStudiesBecomeSections) {
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_TRUE(contains(bad.err, "bad.json: invalid JSON at byte")) << bad.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "rep2" / "report.html"));
+}
+
+// With criticality files of an impact and a pressure sweep, the report adds "Reproducing the
+// paper": the paper's values beside those of the two studies (tiny sweeps of the real commands).
+TEST(ReportCli, ImpactAndPressureStudiesAddThePaperTable) {
+  testing::TempDir dir;
+  const std::string scenes = std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/";
+  for (const auto& [load, parameter, range] : {std::tuple{"impact", "energy", "min = 100.0\nmax = 3000.0"},
+                                               std::tuple{"pressure", "pressure", "min = 500.0\nmax = 8000.0"}}) {
+    const std::string name = load;
+    testing::write_file(dir / (name + ".toml"),
+                        "[scene]\nfile = '" + scenes + name +
+                            "-small.toml'\n"
+                            "set = 'mesh.nodes=200; time.max_time=0.005; time.quiet_time=0.002'\n"
+                            "[control]\nparameter = '" +
+                            parameter + "'\n" + range + "\npoints = 6\n[seeds]\ncount = 2\n");
+    ASSERT_EQ(shellfrag("sweep " + q(dir / (name + ".toml")) + " -o " + q(dir / name) + " --jobs 2").exit_code, 0);
+    ASSERT_EQ(shellfrag("criticality " + q(dir / name) + " --bootstrap 10 --no-plots").exit_code, 0);
+  }
+  const Result r = shellfrag("report --criticality " + q(dir / "pressure" / "criticality.json") + " --criticality " +
+                             q(dir / "impact" / "criticality.json") + " -o " + q(dir / "rep"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = testing::read_file(dir / "rep" / "report.html");
+  EXPECT_TRUE(contains(html, "<section id=\"paper\">"));
+  EXPECT_TRUE(contains(html, "<td>transition (pressure)</td><td>abrupt</td>"));
+  const JsonValue j = parse_json(testing::read_file(dir / "rep" / "report.json"), "report.json");
+  EXPECT_EQ(j["numbers"]["paper"]["rows"].array().size(), 11u);
+  EXPECT_EQ(j["numbers"]["paper"]["rows"].array()[0]["paper"].number(), 0.66);
+  EXPECT_TRUE(contains(j["numbers"]["paper"]["impact_file"].string(), "impact"));
 }
 
 }  // namespace
