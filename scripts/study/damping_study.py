@@ -11,10 +11,11 @@ the mean wall time per run and how many runs hit max_time.
   scripts/study/damping_study.py data/study/damping-n2000.toml [--runs out/study] [--jobs 2]
 
 The study file (TOML) lists cases:
-  [defaults] nodes, seeds, impact = [lo, hi], pressure = [lo, hi], coarse_points, fine_points
+  [defaults] nodes, seeds, impact = [lo, hi], pressure = [lo, hi], coarse_points
   [[case]] law = "node" | "spring", ratio = zeta (or gamma = kg/s), loading = "impact" | "pressure",
            optional set = "KEY=VALUE; ..." (more scene keys), label = "..." (in the case's name),
-           nodes, seeds, range = [lo, hi] (override the defaults)
+           nodes, seeds, range = [lo, hi], coarse_points (override the defaults),
+           fine = false (no fine stage: the coarse grid is already fine)
 Results go to data/study/results/<study name>.csv and .md (the run files stay in --runs).
 """
 import argparse
@@ -159,24 +160,28 @@ def run_case(case, d, runs, jobs, log):
     os.makedirs(folder, exist_ok=True)
     spec = os.path.join(folder, "sweep.toml")
     start = time.time()
+    points = case.get("coarse_points", d["coarse_points"])
     # Stage 1: coarse log grid.
     with open(spec, "w") as f:
-        f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, d["coarse_points"]))
+        f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, points))
     run([SHELLFRAG, "sweep", spec, "-o", folder, "--jobs", str(jobs)], log)
     coarse = means_from_index(folder)
     if coarse[-1]["largest_fraction"]["mean"] >= 0.5:  # not broken up in range: extend once
         hi *= 4
         with open(spec, "w") as f:
-            f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, d["coarse_points"] + 5))
+            f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, points + 5))
         run([SHELLFRAG, "sweep", spec, "-o", folder, "--jobs", str(jobs)], log)
         coarse = means_from_index(folder)
     x0, x1 = crossing(coarse)
+    if not case.get("fine", True):  # a case whose coarse grid is already the fine one
+        x0, x1 = None, None
     # Stage 2: about 4% steps from 0.8 x0 to 1.25 x1.
-    center, half = 0.5 * (0.8 * x0 + 1.25 * x1), 0.5 * (1.25 * x1 - 0.8 * x0)
-    fine = max(5, int(round(2 * half / (0.04 * center))) + 1)
-    with open(spec, "w") as f:
-        f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, d["coarse_points"], (center, half, fine)))
-    run([SHELLFRAG, "sweep", spec, "-o", folder, "--jobs", str(jobs)], log)
+    if x0 is not None:
+        center, half = 0.5 * (0.8 * x0 + 1.25 * x1), 0.5 * (1.25 * x1 - 0.8 * x0)
+        fine = max(5, int(round(2 * half / (0.04 * center))) + 1)
+        with open(spec, "w") as f:
+            f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, points, (center, half, fine)))
+        run([SHELLFRAG, "sweep", spec, "-o", folder, "--jobs", str(jobs)], log)
     try:
         run([SHELLFRAG, "criticality", folder, "--no-plots", "--bootstrap", str(d.get("bootstrap", 100))], log)
         with open(os.path.join(folder, "criticality.json")) as f:

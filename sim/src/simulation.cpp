@@ -181,7 +181,9 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     }
     return std::string("state is not finite");
   };
-  const auto strain_every = std::max<std::int64_t>(1, static_cast<std::int64_t>(scene.quiet_time / (16.0 * dt)));
+  // (Clamped before the cast: quiet_time may be "never", 1e300 s.)
+  const auto strain_every =
+      static_cast<std::int64_t>(std::clamp(std::floor(scene.quiet_time / (16.0 * dt)), 1.0, 1e15));
   std::vector<double> strain_time{0.0}, strain_value{model.max_strain()};
   const auto loop_start = Clock::now();
   bool running = observe(0, 0.0);
