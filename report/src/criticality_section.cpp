@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "report_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/html.hpp"
@@ -32,7 +33,8 @@ Controls read_controls(const JsonValue& doc) {
   return c;
 }
 
-std::string num(double x) { return std::isfinite(x) ? shortest_decimal(x) : "NaN"; }
+// A number in gnuplot input: exact shortest decimal, NaN for a missing value.
+std::string gp_num(double x) { return std::isfinite(x) ? shortest_decimal(x) : "NaN"; }
 
 // gnuplot's single-quoted string: a quote is doubled.
 std::string quoted(const std::string& text) {
@@ -65,9 +67,7 @@ bool fitted(const JsonValue& line) {
 }
 
 std::string value_with_error(const JsonValue& v) {
-  const double x = v["value"].number_or_nan(), e = v["error"].number_or_nan();
-  if (!std::isfinite(x)) return "-";
-  return significant(x, 4) + (std::isfinite(e) ? " &plusmn; " + significant(e, 2) : "");
+  return with_error(v["value"].number_or_nan(), v["error"].number_or_nan());
 }
 
 }  // namespace
@@ -81,10 +81,10 @@ std::vector<NamedFigure> criticality_figures(const JsonValue& doc, const std::st
     const std::string xlabel = "set xlabel " + quoted(symbol + " [" + unit + "]") + "\n" +
                                (log_x ? "set logscale x\n" : "") + "set format y '10^{%L}'\n";
     const double xc = doc["critical"]["value"].number_or_nan();
-    const std::string crit = std::isfinite(xc) ? "set arrow from " + num(xc) + ", graph 0 to " + num(xc) +
+    const std::string crit = std::isfinite(xc) ? "set arrow from " + gp_num(xc) + ", graph 0 to " + gp_num(xc) +
                                                      ", graph 1 nohead dashtype 2 lc rgb 'gray40'\n"
                                                : "";
-    const std::string where = " (N = " + num(doc["nodes"].number()) + ", " + doc["load"].string() + ")";
+    const std::string where = " (N = " + gp_num(doc["nodes"].number()) + ", " + doc["load"].string() + ")";
     std::vector<NamedFigure> out;
 
     NamedFigure order{"order-parameter", {}};
@@ -203,7 +203,7 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
   const std::string symbol = doc["control"].string(), unit = doc["unit"].string();
   std::ostringstream h;
   h << "<p>" << html_escape(doc["load"].string()) << " sweep of " << html_escape(doc["folder"].string())
-    << ": N = " << num(doc["nodes"].number()) << " nodes, " << num(doc["run_files"].number()) << " runs over "
+    << ": N = " << gp_num(doc["nodes"].number()) << " nodes, " << gp_num(doc["run_files"].number()) << " runs over "
     << doc["controls"].array().size() << " values of " << html_escape(symbol)
     << ". Critical point by the paper's method "
     << "(the straightest log-log line of &lt;M<sub>max</sub>/M<sub>tot</sub>&gt;): " << html_escape(symbol)
@@ -216,7 +216,7 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
     << ". Transition: <b>" << html_escape(doc["transition"]["kind"].string()) << "</b> ("
     << html_escape(doc["transition"]["criterion"].string()) << "; largest drop "
     << significant(doc["transition"]["largest_drop"].number_or_nan(), 3) << "). Errors: bootstrap over seeds, "
-    << num(doc["bootstrap_replicates"].number()) << " replicates.</p>\n";
+    << gp_num(doc["bootstrap_replicates"].number()) << " replicates.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>this sweep</th><th>paper</th></tr>\n";
   const auto row = [&](const std::string& name, const std::string& ours, double paper) {
     h << "<tr><td>" << name << "</td><td>" << ours << "</td><td>"
@@ -227,9 +227,7 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
     row(name, value_with_error(ex[name]), ex[name]["paper"].number_or_nan());
   }
   const auto collapse_value = [&](const char* v, const char* e) {
-    const double x = col[v].number_or_nan(), err = col[e].number_or_nan();
-    return std::isfinite(x) ? significant(x, 4) + (std::isfinite(err) ? " &plusmn; " + significant(err, 2) : "")
-                            : std::string("-");
+    return with_error(col[v].number_or_nan(), col[e].number_or_nan());
   };
   row("delta (collapse)", collapse_value("delta", "delta_error"), col["paper_delta"].number_or_nan());
   row("tau (collapse)", collapse_value("tau", "tau_error"), col["paper_tau"].number_or_nan());

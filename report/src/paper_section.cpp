@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "report_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/html.hpp"
@@ -19,18 +20,11 @@ struct Measured {
 
 // A field that criticality leaves out when it measured nothing (tau_mle without a curve in
 // the scaling regime): NaN then.
-double field(const JsonValue& object, const char* key) {
-  return object.has(key) ? object[key].number_or_nan() : kNaN;
-}
+double field(const JsonValue& object, const char* key) { return object.has(key) ? object[key].number_or_nan() : kNaN; }
 
 Measured exponent(const JsonValue& doc, const char* name) {
   const JsonValue& e = doc["exponents"][name];
   return {field(e, "value"), field(e, "error")};
-}
-
-std::string shown(double x, double e) {
-  if (!std::isfinite(x)) return "-";
-  return significant(x, 3) + (std::isfinite(e) ? " &plusmn; " + significant(e, 2) : "");
 }
 
 // The paper's values (PRE 71, 016108): text and Figs. 7-14.
@@ -98,15 +92,15 @@ ReportSection paper_section(const JsonValue& impact, const std::string& impact_s
   h << "<tr><td>transition (pressure)</td><td>abrupt</td><td>" << html_escape(pressure_kind) << "</td><td>"
     << (pressure_kind == "abrupt" ? "agrees" : "differs") << "</td></tr>\n";
   h << "<tr><td>critical point (impact)</td><td>-</td><td>"
-    << shown(impact["critical"]["value"].number_or_nan(), impact["critical"]["error"].number_or_nan()) << " "
+    << with_error(impact["critical"]["value"].number_or_nan(), impact["critical"]["error"].number_or_nan(), 3) << " "
     << html_escape(impact["unit"].string()) << "</td><td></td></tr>\n";
   h << "<tr><td>critical point (pressure)</td><td>-</td><td>"
-    << shown(pressure["critical"]["value"].number_or_nan(), pressure["critical"]["error"].number_or_nan()) << " "
-    << html_escape(pressure["unit"].string()) << "</td><td></td></tr>\n";
+    << with_error(pressure["critical"]["value"].number_or_nan(), pressure["critical"]["error"].number_or_nan(), 3)
+    << " " << html_escape(pressure["unit"].string()) << "</td><td></td></tr>\n";
   for (const auto& r : rows) {
     const double s = r.sigmas();
-    h << "<tr><td>" << html_escape(r.quantity) << "</td><td>" << shown(r.paper, r.paper_error) << "</td><td>"
-      << shown(r.ours, r.ours_error) << "</td><td>" << (std::isfinite(s) ? significant(s, 2) : std::string("-"))
+    h << "<tr><td>" << html_escape(r.quantity) << "</td><td>" << with_error(r.paper, r.paper_error, 3) << "</td><td>"
+      << with_error(r.ours, r.ours_error, 3) << "</td><td>" << (std::isfinite(s) ? significant(s, 2) : std::string("-"))
       << "</td></tr>\n";
   }
   h << "</table>\n";

@@ -11,6 +11,13 @@ namespace shellfrag::report {
 // A number for a table: 4 significant digits, "–" when not finite.
 inline std::string num(double x, int digits = 4) { return std::isfinite(x) ? significant(x, digits) : "–"; }
 
+// "x &plusmn; e" for an HTML table: x to `digits` significant digits, e to 2; "-" when x is not
+// finite, x alone when e is not.
+inline std::string with_error(double x, double e, int digits = 4) {
+  if (!std::isfinite(x)) return "-";
+  return significant(x, digits) + (std::isfinite(e) ? " &plusmn; " + significant(e, 2) : "");
+}
+
 // A gnuplot string literal shown as plain text in enhanced mode: single-quoted, the enhanced
 // markup characters escaped (egg_1 stays egg_1, not egg with a subscript 1).
 inline std::string gp_text(std::string_view text) {
