@@ -79,9 +79,10 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     triangle_force_.assign(3 * triangles.size(), 0.0);
     build_csr(
         n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
-    // The three springs along each triangle's edges (springs of node a: one sorted range).
-    triangle_springs_.resize(triangles.size());
-    for (std::size_t t = 0; t < triangles.size(); ++t) {
+    // The three springs along each triangle's edges (springs of node a: one sorted range),
+    // which broken_edge venting looks at.
+    if (parameters.venting == Venting::broken_edge) triangle_springs_.resize(triangles.size());
+    for (std::size_t t = 0; t < triangle_springs_.size(); ++t) {
       for (int c = 0; c < 3; ++c) {
         const auto [a, b] = std::minmax(triangles[t][c], triangles[t][(c + 1) % 3]);
         const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a)];
@@ -90,19 +91,15 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
       }
     }
     if (parameters.venting == Venting::open_crack) {
-      // Rest area A0 = |(b-a) x (c-a)| / 2; vents above (1 + 2 eps_c)^2 A0, compared squared.
+      // The force per node is P0 A n / 3, so the area exceeds (1 + 2 eps_c)^2 A0 exactly when
+      // |force|^2 exceeds (1 + 2 eps_c)^4 |force at rest|^2.
       const double factor = std::pow(1.0 + 2.0 * parameters.breaking_strain, 4);
-      triangle_vent_area2_.resize(triangles.size());
+      const TrianglePressure term{parameters.pressure};
+      triangle_vent_force2_.resize(triangles.size());
       for (std::size_t t = 0; t < triangles.size(); ++t) {
         const auto [a, b, c] = triangles[t];
-        double ab[3], ac[3];
-        for (int d = 0; d < 3; ++d) {
-          ab[d] = position[3 * b + d] - position[3 * a + d];
-          ac[d] = position[3 * c + d] - position[3 * a + d];
-        }
-        const double nx = ab[1] * ac[2] - ab[2] * ac[1], ny = ab[2] * ac[0] - ab[0] * ac[2],
-                     nz = ab[0] * ac[1] - ab[1] * ac[0];
-        triangle_vent_area2_[t] = factor * (nx * nx + ny * ny + nz * nz);
+        const auto f = term.force_per_node(edge_vector(a, b), edge_vector(a, c));
+        triangle_vent_force2_[t] = factor * (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
       }
     }
     block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
@@ -229,7 +226,6 @@ void ShellModel::pressure_pass() {
   double* __restrict f = triangle_force_.data();
   const TrianglePressure term{parameters_.pressure};
   const bool vent_open = parameters_.venting == Venting::open_crack;
-  const double inv_scale2 = 36.0 / (parameters_.pressure * parameters_.pressure);  // force = P0 (ab x ac) / 6
   const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -244,8 +240,8 @@ void ShellModel::pressure_pass() {
       // Where the gas escapes (Venting): at any broken edge, or where the crack has opened.
       double on = 1.0;
       if (vent_open) {
-        const double area2 = (force[0] * force[0] + force[1] * force[1] + force[2] * force[2]) * inv_scale2;
-        on = area2 <= triangle_vent_area2_[t] ? 1.0 : 0.0;
+        const double force2 = force[0] * force[0] + force[1] * force[1] + force[2] * force[2];
+        on = force2 <= triangle_vent_force2_[t] ? 1.0 : 0.0;
       } else {
         const auto& edge = triangle_springs_[t];
         on = intact[static_cast<std::size_t>(edge[0])] & intact[static_cast<std::size_t>(edge[1])] &
@@ -349,13 +345,21 @@ double ShellModel::kinetic_energy() const {
   });
 }
 
+std::array<double, 3> ShellModel::edge_vector(std::int32_t a, std::int32_t b) const {
+  const auto i = 3 * static_cast<std::size_t>(a), j = 3 * static_cast<std::size_t>(b);
+  return {position[j] - position[i], position[j + 1] - position[i + 1], position[j + 2] - position[i + 2]};
+}
+
+double ShellModel::spring_length(std::size_t s) const {
+  const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
+  const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
+               dz = position[3 * j + 2] - position[3 * i + 2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
 double ShellModel::elastic_energy() const {
   return blocked_sum(spring_count(), team_, [&](std::size_t s) {
-    if (intact[s] == 0) return 0.0;
-    const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
-    const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
-                 dz = position[3 * j + 2] - position[3 * i + 2];
-    return LinearSpring::energy(stiffness[s], rest_length[s], std::sqrt(dx * dx + dy * dy + dz * dz));
+    return intact[s] == 0 ? 0.0 : LinearSpring::energy(stiffness[s], rest_length[s], spring_length(s));
   });
 }
 
@@ -365,11 +369,7 @@ double ShellModel::max_strain() const {
   double largest = 0.0;
 #pragma omp parallel for num_threads(team_) schedule(static) reduction(max : largest)
   for (std::size_t s = 0; s < e; ++s) {
-    if (intact[s] == 0) continue;
-    const auto i = static_cast<std::size_t>(spring_i[s]), j = static_cast<std::size_t>(spring_j[s]);
-    const double dx = position[3 * j] - position[3 * i], dy = position[3 * j + 1] - position[3 * i + 1],
-                 dz = position[3 * j + 2] - position[3 * i + 2];
-    largest = std::max(largest, (std::sqrt(dx * dx + dy * dy + dz * dz) - rest_length[s]) / rest_length[s]);
+    if (intact[s] != 0) largest = std::max(largest, (spring_length(s) - rest_length[s]) / rest_length[s]);
   }
   return largest;
 }

@@ -38,6 +38,10 @@ ShellMesh make_mesh(const Scene& scene) {
 }
 
 ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh) {
+  return model_parameters(scene, resolve_damping(scene, breathing_mode(mesh, scene)));
+}
+
+ModelParameters model_parameters(const Scene& scene, const ResolvedDamping& damping) {
   ModelParameters p;
   p.youngs_modulus = scene.youngs_modulus;
   p.thickness = scene.thickness;
@@ -45,7 +49,7 @@ ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh) {
   p.breaking_strain = scene.breaking_strain;
   p.pressure = scene.loading == Loading::pressure ? scene.pressure : 0.0;
   p.venting = scene.venting;
-  p.damping = resolve_damping(scene, breathing_mode(mesh, scene)).gamma;
+  p.damping = damping.gamma;
   p.damping_kind = scene.damping_kind;
   p.threads = static_cast<int>(scene.threads);
   p.parallel_min_nodes = scene.parallel_min_nodes;
@@ -58,15 +62,15 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   const auto wall_start = Clock::now();
   SimulationResult result;
   result.mesh = make_mesh(scene);
-  ShellModel model(result.mesh, model_parameters(scene, result.mesh));
-  const std::size_t n = model.node_count();
-  result.node_mass = model.mass;
-  result.total_mass = model.total_mass();
-  result.stiffness = model.stiffness;
   const BreathingMode mode = breathing_mode(result.mesh, scene);
   result.affine_c = mode.elastic_constant;
   result.breathing_omega = mode.omega;
   result.damping = resolve_damping(scene, mode);
+  ShellModel model(result.mesh, model_parameters(scene, result.damping));
+  const std::size_t n = model.node_count();
+  result.node_mass = model.mass;
+  result.total_mass = model.total_mass();
+  result.stiffness = model.stiffness;
 
   const IntegratorEntry* entry = find_integrator(scene.integrator);
   if (entry == nullptr) throw InputError("unknown integrator '" + scene.integrator + "'");
@@ -214,13 +218,14 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
     const bool at_max_time = time >= scene.max_time;
     const bool observe_now = step % scene.observe_every == 0;
     bool done = at_max_time || (quiet && scene.stop_rule == StopRule::quiet);
-    if ((observe_now || done) && !observe(step, time)) break;
+    const bool observed = observe_now || done;
+    if (observed && !observe(step, time)) break;
     // The final-state rule looks at the strains of the quiet window (stop_rule.hpp), sampled
     // on its own cadence (16 per window) whatever output.observe_every is.
     bool settled = false;
     if (scene.stop_rule == StopRule::final_state && step % strain_every == 0) {
       strain_time.push_back(time);
-      strain_value.push_back(model.max_strain());
+      strain_value.push_back(observed ? obs.max_strain.back() : model.max_strain());  // the same state
       if (!done && quiet) {
         settled = strains_settled(strain_trend(strain_time, strain_value, time, scene.quiet_time), time,
                                   scene.quiet_time, scene.max_time, scene.breaking_strain);

@@ -100,6 +100,8 @@ class ShellModel {
   void pressure_pass();
   void gather_pass();
   void rebuild_active();
+  [[nodiscard]] double spring_length(std::size_t s) const;                                // |x_j - x_i| of spring s [m]
+  [[nodiscard]] std::array<double, 3> edge_vector(std::int32_t a, std::int32_t b) const;  // x_b - x_a [m]
 
   ModelParameters parameters_;
   std::size_t nodes_ = 0;
@@ -119,7 +121,8 @@ class ShellModel {
   std::vector<std::uint8_t> active_intact_;
   std::size_t broken_at_rebuild_ = 0;
   std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge (broken_edge venting)
-  std::vector<double> triangle_vent_area2_;  // |(b-a) x (c-a)|^2 above which a triangle vents (open_crack) [m^4]
+  std::vector<double>
+      triangle_vent_force2_;  // |pressure force per node|^2 above which a triangle vents (open_crack) [N^2]
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;

@@ -101,6 +101,7 @@ inline constexpr double kAutoFraction = 0.5;
 ShellMesh make_mesh(const Scene& scene);
 // The model's parameters for a scene on its mesh (damping resolved by damping_law.hpp).
 ModelParameters model_parameters(const Scene& scene, const ShellMesh& mesh);
+ModelParameters model_parameters(const Scene& scene, const ResolvedDamping& damping);  // damping resolved
 
 // What simulate() does when a run fails its checks: throw NumericalError (message =
 // SimulationResult::failure), or return the result with its status and the last good state
