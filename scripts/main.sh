@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The main job: sets everything up (scripts/setup.sh), scans the bundled sample scans
 # (data/scans: SYNTHETIC pages rendered from simulated eggs, see data/scans/README.md), runs
-# matched simulations (the small impact scene, N = 2000 nodes, at the scans' load E0 = 800 J and
-# at 1200 J for the rescaled plot; other seeds than the scans' eggs), fits both, and writes the
-# report. Prints the report's path and a short summary. Results go to out/main/; a second run
+# matched simulations (the paper's impact scene, N = 21000 nodes, at the scans' load E0 = 1800 J,
+# just above the critical energy, and at 2700 J for the rescaled plot; other seeds than the
+# scans' eggs), fits both, and writes the report. Prints the report's path and a short summary. Results go to out/main/; a second run
 # rebuilds nothing and rewrites the same results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,10 +25,10 @@ t_scan=$(elapsed "$t")
 
 models=()
 stages=(--stage "setup and build=$t_setup" --stage "scan=$t_scan")
-for energy in 800 1200; do
-  echo "== simulate data/scenes/impact-small.toml at E0 = $energy J"
+for energy in 1800 2700; do
+  echo "== simulate data/scenes/impact-paper.toml at E0 = $energy J"
   t=$(now)
-  "$exe" simulate data/scenes/impact-small.toml -o "$out/impact-${energy}J.h5" --set load.energy=$energy
+  "$exe" simulate data/scenes/impact-paper.toml -o "$out/impact-${energy}J.h5" --set load.energy=$energy --threads 2
   stages+=(--stage "simulate impact-${energy}J (command)=$(elapsed "$t")")
   models+=(--model "$out/impact-${energy}J.h5")
 done
