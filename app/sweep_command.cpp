@@ -1,7 +1,7 @@
-// shellfrag sweep SWEEP.toml -o DIR [--jobs N] [--shard I/N] [--mpi] [--retry-failed]:
+// shellfrag sweep SWEEP.toml -o DIR [--jobs N|auto] [--shard I/N] [--mpi] [--retry-failed]:
 // runs the grid of a load sweep (control values x seeds), one run file per task, skipping
-// the tasks already done; locally over N threads, one shard of a job array, or farmed out
-// over MPI ranks.
+// the tasks already done; locally over N worker threads (auto: one task per core), one shard
+// of a job array, or farmed out over MPI ranks.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,7 +22,7 @@ namespace {
 struct SweepOptions {
   std::string spec;
   std::string output;
-  int jobs = 1;
+  std::string jobs = "auto";
   std::string shard = "1/1";
   bool mpi = false;
   bool retry_failed = false;
@@ -41,11 +41,25 @@ void print_finished(const sweep::SweepTask& task, const sweep::TaskRecord& r, st
   std::cout << line << std::endl;
 }
 
-void run_sweep_command(const SweepOptions& options) {
-  if (options.jobs < 1 || options.jobs > 1024) {
-    throw UsageError("--jobs " + std::to_string(options.jobs) + ": must be in [1, 1024]");
+// --jobs: "auto" (0) or a count in [1, 1024].
+int parse_jobs(const std::string& text) {
+  if (text == "auto") return 0;
+  std::size_t used = 0;
+  int jobs = 0;
+  try {
+    jobs = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
   }
-  if (options.mpi && options.jobs != 1) {
+  if (used != text.size() || jobs < 1 || jobs > 1024) {
+    throw UsageError("--jobs " + text + ": must be auto or an integer in [1, 1024]");
+  }
+  return jobs;
+}
+
+void run_sweep_command(const SweepOptions& options) {
+  const int jobs = parse_jobs(options.jobs);
+  if (options.mpi && jobs > 1) {
     throw UsageError("--jobs with --mpi: each MPI rank runs one task at a time; start more ranks instead");
   }
   if (options.mpi && !sweep::mpi_available()) sweep::run_sweep_mpi({}, {}, {});  // throws the clear error
@@ -54,7 +68,7 @@ void run_sweep_command(const SweepOptions& options) {
   sweep::RunOptions run;
   run.output_dir = options.output;
   run.shard = sweep::parse_shard(options.shard);
-  run.jobs = options.jobs;
+  run.jobs = jobs;
   run.retry_failed = options.retry_failed;
   run.command = command_line();
   run.on_finished = print_finished;
@@ -75,6 +89,11 @@ void run_sweep_command(const SweepOptions& options) {
   if (run.shard.count > 1) std::cout << ", shard " << options.shard << ": " << summary.selected;
   std::cout << "; ran " << summary.ran << " (" << summary.failed << " failed), skipped " << summary.skipped
             << " already finished; wall " << significant(summary.wall_seconds, 3) << " s\n";
+  if (!options.mpi && summary.ran > 0) {
+    std::cout << "ran " << summary.jobs << " task(s) at once on " << summary.cores << " core(s), up to "
+              << summary.most_threads << " thread(s) per task"
+              << (spec.threads > 0 ? " (run.threads)" : " (run.threads = auto)") << "\n";
+  }
   if (summary.stale_temporaries > 0) {
     std::cout << "note: " << summary.stale_temporaries << " temporary file(s) .tmp-* in " << options.output
               << " left by killed writers; delete them when no sweep is running there\n";
@@ -100,7 +119,9 @@ void add_sweep_command(CLI::App& app) {
       app.add_subcommand("sweep", "Run a load sweep (P0 or E0 grid x seeds) into run files, resuming finished tasks");
   sub->add_option("spec", options->spec, "Sweep file (TOML; see data/sweeps/)")->required();
   sub->add_option("-o,--output", options->output, "Folder for the run files and the index sweep.json")->required();
-  sub->add_option("--jobs", options->jobs, "Tasks run at once on this machine (threads)")->capture_default_str();
+  sub->add_option("--jobs", options->jobs,
+                  "Tasks run at once on this machine; auto: the cores / run.threads (one per core when that is auto)")
+      ->capture_default_str();
   sub->add_option("--shard", options->shard, "Run only share I of N (1-based, round robin), for job arrays")
       ->capture_default_str();
   sub->add_flag("--mpi", options->mpi, "Farm tasks out over MPI ranks (mpirun -np K shellfrag sweep --mpi ...)");

@@ -10,6 +10,10 @@
 #include <sstream>
 #include <thread>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
@@ -111,7 +115,30 @@ TaskRecord inspect_task(const fs::path& dir, const SweepTask& task) {
   return record;
 }
 
-TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::string& command) {
+int available_cores() {
+#if defined(__linux__)
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
+#endif
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+int threads_for_next_task(std::int64_t fixed, int cores, int jobs, int running, int busy_threads,
+                          std::size_t unstarted) {
+  if (fixed > 0) return static_cast<int>(fixed);
+  const auto sharing =
+      std::max<std::size_t>(1, std::min<std::size_t>(unstarted, static_cast<std::size_t>(std::max(1, jobs - running))));
+  return std::max(1, (cores - busy_threads) / static_cast<int>(sharing));
+}
+
+TaskRecord run_task(const fs::path& dir, const SweepTask& original, const std::string& command, int threads) {
+  SweepTask with_threads;
+  if (threads > 0) {
+    with_threads = original;
+    with_threads.scene.threads = threads;
+  }
+  const SweepTask& task = threads > 0 ? with_threads : original;
   TaskRecord record;
   record.ran_now = true;
   // Only the simulation's own failure makes a .failed record. Output errors (disk full, quota,
@@ -220,21 +247,42 @@ SweepStart prepare_sweep(const std::vector<SweepTask>& tasks, const RunOptions& 
 }
 
 SweepSummary run_sweep(const SweepSpec& spec, const std::vector<SweepTask>& tasks, const RunOptions& options) {
-  if (options.jobs < 1) throw UsageError("--jobs " + std::to_string(options.jobs) + ": must be >= 1");
+  if (options.jobs < 0) throw UsageError("--jobs " + std::to_string(options.jobs) + ": must be >= 1 or auto");
   const auto wall_start = std::chrono::steady_clock::now();
   SweepStart start = prepare_sweep(tasks, options);
   SweepSummary& summary = start.summary;
   write_index(options.output_dir, spec, tasks, summary.records, options.command);
 
-  std::atomic<std::size_t> next{0};
+  const int cores = options.cores > 0 ? options.cores : available_cores();
+  const int wanted =
+      options.jobs > 0 ? options.jobs : std::max(1, spec.threads > 0 ? cores / static_cast<int>(spec.threads) : cores);
+  const int jobs = std::min<int>(wanted, static_cast<int>(std::max<std::size_t>(start.to_run.size(), 1)));
+  summary.cores = cores;
+  summary.jobs = jobs;
+
+  std::size_t next = 0;  // the next task of start.to_run to hand out (under `results`)
+  int running = 0, busy_threads = 0;
   std::mutex results;
   std::exception_ptr index_error;
   const auto worker = [&] {
-    for (std::size_t k = next++; k < start.to_run.size(); k = next++) {
+    for (;;) {
+      std::size_t k = 0;
+      int threads = 0;
+      {
+        const std::lock_guard lock(results);
+        if (next >= start.to_run.size()) return;
+        k = next++;
+        threads = threads_for_next_task(spec.threads, cores, jobs, running, busy_threads, start.to_run.size() - k);
+        ++running;
+        busy_threads += threads;
+        summary.most_threads = std::max(summary.most_threads, threads);
+      }
       try {
         const SweepTask& task = tasks[start.to_run[k]];
-        TaskRecord record = run_task(options.output_dir, task, options.command);
+        TaskRecord record = run_task(options.output_dir, task, options.command, threads);
         const std::lock_guard lock(results);
+        --running;
+        busy_threads -= threads;
         summary.records[task.index] = record;
         ++summary.ran;
         summary.failed += record.status == TaskStatus::failed;
@@ -244,12 +292,12 @@ SweepSummary run_sweep(const SweepSpec& spec, const std::vector<SweepTask>& task
         const std::lock_guard lock(results);
         if (!index_error) index_error = std::current_exception();
         next = start.to_run.size();
+        return;
       }
     }
   };
-  const int threads = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(start.to_run.size(), 1)));
   std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
+  for (int i = 1; i < jobs; ++i) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
   if (index_error) std::rethrow_exception(index_error);

@@ -86,7 +86,14 @@ SweepSpec read_sweep_spec(Config& config, const std::filesystem::path& spec_file
   s.seed_count = config.integer("seeds.count", 1, 1, 1'000'000);
   s.first_seed = static_cast<std::uint64_t>(
       config.integer("seeds.first", 1, 0, std::numeric_limits<std::int64_t>::max() - s.seed_count));
-  s.threads = config.integer("run.threads", 1, 1, 1024);
+  // "auto" (the default): the runner gives each task the cores that the running tasks leave.
+  if (!config.contains("run.threads") || config.is_text("run.threads")) {
+    const std::array<std::string, 1> automatic{"auto"};
+    config.choice("run.threads", "auto", automatic);
+    s.threads = 0;
+  } else {
+    s.threads = config.integer("run.threads", 1, 1, 1024);
+  }
   config.finish();
   s.resolved = config.resolved();
   return s;

@@ -43,7 +43,7 @@ std::vector<SweepTask> plan_tasks(const SweepSpec& spec) {
       config.set(key + "=" + shortest_decimal(control));
       config.set("seed=" + std::to_string(t.seed));
       t.scene = sim::read_scene(config);
-      t.scene.threads = spec.threads;
+      t.scene.threads = spec.threads > 0 ? spec.threads : 1;  // "auto": the runner decides at the start
       t.resolved_scene = config.resolved();
       t.scene_file = spec.base_scene.string();
       tasks.push_back(std::move(t));

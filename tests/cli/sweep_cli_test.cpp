@@ -51,6 +51,8 @@ TEST(SweepCli, ThreadedSweepThenRerunSkipsEverything) {
   EXPECT_EQ(names.size(), 8u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 8u) << r.out;
   EXPECT_TRUE(contains(r.out, "8 tasks (4 energy values x 2 seeds); ran 8 (0 failed), skipped 0")) << r.out;
+  EXPECT_TRUE(contains(r.out, "ran 2 task(s) at once on ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "(run.threads = auto)")) << r.out;
   const auto index = JsonParser::parse(testing::read_file(dir / "out" / "sweep.json"));
   EXPECT_EQ(index["tasks"].array().size(), 8u);
   EXPECT_EQ(index["done"].number(), 8.0);
@@ -90,6 +92,12 @@ TEST(SweepCli, BadInputIsRefusedWithTheKeyOrValue) {
   r = shellfrag("sweep " + q(dir / "missing.toml") + " -o " + q(dir / "out"));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(contains(r.err, "missing.toml")) << r.err;
+  for (const char* jobs : {"0", "two", "2x", "2000"}) {
+    r = shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "out") + " --jobs " + jobs);
+    EXPECT_EQ(r.exit_code, 2) << jobs;
+    EXPECT_TRUE(contains(r.err, std::string("--jobs ") + jobs + ": must be auto or an integer")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  }
 }
 
 TEST(SweepCli, ShardsOfAJobArrayTogetherGiveTheWholeSweep) {

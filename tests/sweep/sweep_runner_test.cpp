@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "shellfrag/sweep/sweep_results.hpp"
@@ -98,6 +99,65 @@ TEST(SweepRunner, SerialThreadedAndShardedRunsGiveTheSameFiles) {
   EXPECT_EQ(together, serial);
   // The runs are real break-ups (several fragments), so equal contents are not trivially equal.
   EXPECT_GT(serial.begin()->second.masses.size(), 1u);
+}
+
+// run.threads = "auto": the cores the running tasks leave, shared among those that can start.
+TEST(SweepRunner, AutomaticThreadsFillTheCoresTheRunningTasksLeave) {
+  EXPECT_EQ(threads_for_next_task(3, 2, 2, 0, 0, 800), 3);  // fixed run.threads
+  EXPECT_EQ(threads_for_next_task(0, 2, 2, 0, 0, 800), 1);  // many tasks: one per core
+  EXPECT_EQ(threads_for_next_task(0, 2, 2, 1, 1, 799), 1);
+  EXPECT_EQ(threads_for_next_task(0, 2, 2, 0, 0, 1), 2);      // a task alone gets both cores
+  EXPECT_EQ(threads_for_next_task(0, 2, 1, 0, 0, 800), 2);    // --jobs 1
+  EXPECT_EQ(threads_for_next_task(0, 16, 4, 0, 0, 800), 4);   // --jobs 4 on 16 cores
+  EXPECT_EQ(threads_for_next_task(0, 16, 16, 13, 13, 3), 1);  // the tail: 3 cores for 3 tasks
+  EXPECT_EQ(threads_for_next_task(0, 16, 16, 14, 14, 1), 2);  // the last one takes what is left
+  EXPECT_EQ(threads_for_next_task(0, 2, 2, 1, 2, 1), 1);      // never below one
+  EXPECT_GE(available_cores(), 1);
+}
+
+// What the run files and the summary say the runner chose.
+TEST(SweepRunner, AutomaticJobsRunOneTaskPerCoreAndAloneTasksGetEveryCore) {
+  TempDir dir;
+  auto threads_of = [](const std::filesystem::path& folder) {
+    std::vector<std::int64_t> threads;
+    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+      if (entry.path().extension() != ".h5") continue;
+      const h5::File file = h5::File::open_read(entry.path());
+      threads.push_back(file.open_group("run").int64_attribute_values("threads").value().at(0));
+    }
+    return threads;
+  };
+  const Planned many = plan(dir, testing::tiny_sweep_toml());  // run.threads absent: auto
+  EXPECT_EQ(many.spec.threads, 0);
+  RunOptions o;
+  o.output_dir = dir / "auto";
+  o.cores = 2;
+  o.command = "test";
+  const SweepSummary a = run_sweep(many.spec, many.tasks, o);
+  EXPECT_EQ(a.cores, 2);
+  EXPECT_EQ(a.jobs, 2);  // 8 tasks: two at once
+  EXPECT_EQ(a.ran, 8u);
+  o.output_dir = dir / "serial";
+  o.jobs = 1;  // one at a time: each gets both cores
+  const SweepSummary b = run_sweep(many.spec, many.tasks, o);
+  EXPECT_EQ(b.jobs, 1);
+  EXPECT_EQ(b.most_threads, 2);
+  for (const std::int64_t t : threads_of(dir / "serial")) EXPECT_EQ(t, 2);
+  EXPECT_EQ(run_contents(dir / "auto"), run_contents(dir / "serial"));  // the same bits
+  std::string single = testing::tiny_sweep_toml("", 1, 1) + "[run]\nthreads = 'auto'\n";
+  single.replace(single.find("max = 2000.0"), 12, "max = 200.0");  // one task
+  const Planned one = plan(dir, single);
+  o.output_dir = dir / "one";
+  o.jobs = 0;
+  const SweepSummary c = run_sweep(one.spec, one.tasks, o);
+  EXPECT_EQ(c.jobs, 1);
+  EXPECT_EQ(threads_of(dir / "one"), std::vector<std::int64_t>{2});
+  const Planned fixed = plan(dir, testing::tiny_sweep_toml() + "[run]\nthreads = 1\n");
+  o.output_dir = dir / "fixed";
+  const SweepSummary d = run_sweep(fixed.spec, fixed.tasks, o);
+  EXPECT_EQ(d.jobs, 2);
+  EXPECT_EQ(d.most_threads, 1);
+  for (const std::int64_t t : threads_of(dir / "fixed")) EXPECT_EQ(t, 1);
 }
 
 TEST(SweepRunner, ResumesAfterLostAndBrokenFilesToTheSameResult) {

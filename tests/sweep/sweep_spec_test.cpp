@@ -104,6 +104,10 @@ TEST(SweepSpec, BadSpecsNameKeyAndRange) {
             std::string::npos);
   EXPECT_NE(error_of(scene + "[control]\nmin = 1.0\nmax = 2.0\n[refine]\ncenter = 1.5\n").find("refine.half_width"),
             std::string::npos);
+  EXPECT_NE(error_of(scene + "[control]\nmin = 1.0\nmax = 2.0\n[run]\nthreads = 'many'\n").find("run.threads"),
+            std::string::npos);
+  EXPECT_NE(error_of(scene + "[control]\nmin = 1.0\nmax = 2.0\n[run]\nthreads = 0\n").find("run.threads"),
+            std::string::npos);
 }
 
 }  // namespace

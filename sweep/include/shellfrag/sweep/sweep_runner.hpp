@@ -44,7 +44,12 @@ struct TaskRecord {
 struct RunOptions {
   std::filesystem::path output_dir;
   Shard shard;
-  int jobs = 1;  // tasks at once (local std::thread workers)
+  // Tasks at once (local std::thread workers); 0: "auto", the cores divided by the spec's
+  // run.threads (1 when that is "auto"). Tasks in parallel beat threads in one task: on 2
+  // cores two N = 21000 runs side by side finish in 0.78 of the time of the same two one after
+  // the other on 2 threads each (README, "Load sweeps").
+  int jobs = 0;
+  int cores = 0;  // cores to fill; 0: those this process may run on
   bool retry_failed = false;
   std::string command;  // stored in run files and the index
   // Called (serialised) once per task this invocation finishes, for progress lines.
@@ -59,6 +64,9 @@ struct SweepSummary {
   std::size_t failed = 0;             // of those that ran now
   std::size_t stale_temporaries = 0;  // ".tmp-*" files left by killed writers
   double wall_seconds = 0.0;
+  int cores = 0;                    // the cores the run filled
+  int jobs = 0;                     // the tasks it ran at once
+  int most_threads = 0;             // the most threads a task got
   std::vector<TaskRecord> records;  // one per task of the spec
 };
 
@@ -67,7 +75,18 @@ TaskRecord inspect_task(const std::filesystem::path& dir, const SweepTask& task)
 
 // Runs one task and writes its run file (or its .failed record). Never throws for a failed
 // simulation: the record says so.
-TaskRecord run_task(const std::filesystem::path& dir, const SweepTask& task, const std::string& command);
+// `threads` > 0 replaces the task's scene.threads (the same results with any count).
+TaskRecord run_task(const std::filesystem::path& dir, const SweepTask& task, const std::string& command,
+                    int threads = 0);
+
+// The cores this process may run on (its CPU affinity), at least 1.
+int available_cores();
+
+// Threads for a task that starts now: with a fixed run.threads, that; with "auto", the cores
+// the running tasks do not use, shared among the tasks that can start with it:
+// max(1, (cores - busy_threads) / min(unstarted, jobs - running)).
+int threads_for_next_task(std::int64_t fixed, int cores, int jobs, int running, int busy_threads,
+                          std::size_t unstarted);
 
 // Writes DIR/sweep.json atomically.
 void write_index(const std::filesystem::path& dir, const SweepSpec& spec, const std::vector<SweepTask>& tasks,

@@ -21,7 +21,8 @@
 //   count = 5               # R realizations of disorder, seeds first .. first + R - 1
 //   first = 1
 //   [run]
-//   threads = 1             # OpenMP threads per task (results do not depend on it)
+//   threads = "auto"        # OpenMP threads per task, or "auto" (the default): the cores
+//                           # the running tasks leave (results do not depend on it)
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -56,7 +57,7 @@ struct SweepSpec {
   ControlGrid grid;
   std::int64_t seed_count = 1;  // R
   std::uint64_t first_seed = 1;
-  std::int64_t threads = 1;  // per task
+  std::int64_t threads = 0;  // per task; 0: "auto" (RunOptions)
   std::string resolved;      // TOML text of every sweep key with the value used
 };
 
