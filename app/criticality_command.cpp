@@ -20,6 +20,7 @@
 #include "shellfrag/compare/critical_point.hpp"
 #include "shellfrag/compare/critical_point_bootstrap.hpp"
 #include "shellfrag/compare/data_collapse.hpp"
+#include "shellfrag/compare/realization_jumps.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
@@ -140,6 +141,8 @@ void run_criticality(const CriticalityOptions& o) {
   const auto averages = control_averages(events);
   const CriticalPoint fit = find_critical_point(averages, copt);
   const CriticalBootstrap boot = bootstrap_critical_point(events, fit, copt, o.bootstrap, o.seed);
+  const double critical_err = critical_error(fit, boot);
+  const RealizationJumps jumps = realization_jumps(events, copt.max_step);
 
   // Data collapse over the control values of the line above the critical point.
   std::vector<double> controls;
@@ -259,7 +262,9 @@ void run_criticality(const CriticalityOptions& o) {
   j.end_array();
   j.key("critical").begin_object();
   j.key("value").value(fit.critical);
-  j.key("error").value(boot.critical.sd);
+  j.key("error").value(critical_err);
+  j.key("bootstrap_error").value(boot.critical.sd);
+  j.key("grid_resolution").value(fit.grid_resolution);
   j.key("low").value(boot.critical.low);
   j.key("high").value(boot.critical.high);
   j.key("method").value(fit.both_branches ? "straightest log <Mmax/Mtot> vs log|X0 - Xc| on both sides of Xc"
@@ -298,6 +303,16 @@ void run_criticality(const CriticalityOptions& o) {
              "; unresolved if only a wider step between neighbours drops that much; "
              "continuous otherwise");
   j.key("largest_drop").value(fit.largest_drop);
+  j.key("realization_drop").begin_object();
+  j.key("mean").value(jumps.drop.mean);
+  j.key("error").value(jumps.drop.error);
+  j.key("seeds").value(jumps.drop.count);
+  j.key("largest").value(jumps.largest);
+  j.key("definition")
+      .value(
+          "per seed, the largest drop of its own Mmax/Mtot between two of its control values within the "
+          "criterion's step; mean over seeds (about 1: each shell jumps; small: each comes apart gradually)");
+  j.end_object();
   j.key("drop_low").value(fit.largest_drop_low);
   j.key("drop_high").value(fit.largest_drop_high);
   j.key("drop_sigma").value(fit.largest_drop_sigma);
@@ -424,8 +439,12 @@ void run_criticality(const CriticalityOptions& o) {
   }
   // At the bracket's edge every replicate lands on the edge too: no error to show.
   std::cout << "  critical point: " << (pressure ? "Pc" : "Ec") << " = "
-            << (fit.at_bracket_edge ? significant(fit.critical, 4) : with_error(fit.critical, boot.critical.sd)) << " "
+            << (fit.at_bracket_edge ? significant(fit.critical, 4) : with_error(fit.critical, critical_err)) << " "
             << unit << " (bracket " << significant(fit.bracket_low, 5) << ".." << significant(fit.bracket_high, 5)
+            << (fit.grid_resolution > 0 && !fit.at_bracket_edge
+                    ? "; the jump is located only to this step: its " + significant(fit.grid_resolution, 3) +
+                          " (uniform in it) with the bootstrap's " + significant(boot.critical.sd, 3)
+                    : "")
             << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed, no error; try --bracket" : "")
             << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
             << significant(fit.peak_average_mass, 5) << "\n";
@@ -438,6 +457,11 @@ void run_criticality(const CriticalityOptions& o) {
   }
   std::cout << "; largest step " << significant(fit.largest_drop, 3) << " from " << significant(fit.largest_drop_low, 5)
             << " to " << significant(fit.largest_drop_high, 5) << ")\n";
+  if (jumps.drop.count > 0) {
+    std::cout << "  each realization: its Mmax/Mtot drops by " << with_error(jumps.drop.mean, jumps.drop.error)
+              << " within " << significant(copt.max_step, 3) << " of the load (mean over " << jumps.drop.count
+              << " seeds; largest " << significant(jumps.largest, 3) << ")\n";
+  }
   const auto row = [&](const char* name, double v, const BootstrapSpread& s, const LineFit& line) {
     std::cout << "  " << name << " = " << with_error(v, s.sd) << "  (paper " << with_error(paper(name), NAN) << "; "
               << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";

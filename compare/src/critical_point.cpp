@@ -198,6 +198,8 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
     }
   }
   r.critical = f1 < f2 ? c1 : c2;
+  // A jump is located only to the grid step that holds it: c anywhere in it, uniformly.
+  if (!continuous) r.grid_resolution = (hi - lo) / std::sqrt(12.0);
   if (objective(upper, lower, use_lower, r.critical) > r.scan_ssr[best]) r.critical = r.scan_c[best];
 
   const double c = r.critical;

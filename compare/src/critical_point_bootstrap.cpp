@@ -123,4 +123,10 @@ CriticalBootstrap bootstrap_critical_point(std::span<const EventObservables> eve
   return out;
 }
 
+double critical_error(const CriticalPoint& fit, const CriticalBootstrap& boot) {
+  const double sd = boot.critical.sd;
+  if (!std::isfinite(sd)) return fit.grid_resolution > 0.0 ? fit.grid_resolution : sd;
+  return std::hypot(sd, fit.grid_resolution);
+}
+
 }  // namespace shellfrag

@@ -11,6 +11,17 @@
 namespace shellfrag::report {
 namespace {
 
+// "; each realization drops by 0.92 ± 0.03 (4 seeds)" from transition.realization_drop (absent
+// in files of older versions: nothing).
+std::string realization_drop_text(const JsonValue& transition) {
+  if (!transition.has("realization_drop")) return "";
+  const JsonValue& r = transition["realization_drop"];
+  if (!(r["seeds"].number_or_nan() > 0)) return "";
+  return "; each realization's own M<sub>max</sub>/M<sub>tot</sub> drops by " +
+         with_error(r["mean"].number_or_nan(), r["error"].number_or_nan()) + " within that step (mean over " +
+         shortest_decimal(r["seeds"].number()) + " seeds)";
+}
+
 using Column = std::vector<double>;
 
 struct Controls {
@@ -215,7 +226,8 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
     << ", of &lt;M<sub>2</sub>/M<sub>1</sub>&gt; at " << significant(crit["peak_average_mass"].number(), 5)
     << ". Transition: <b>" << html_escape(doc["transition"]["kind"].string()) << "</b> ("
     << html_escape(doc["transition"]["criterion"].string()) << "; largest drop "
-    << significant(doc["transition"]["largest_drop"].number_or_nan(), 3) << "). Errors: bootstrap over seeds, "
+    << significant(doc["transition"]["largest_drop"].number_or_nan(), 3) << ")"
+    << realization_drop_text(doc["transition"]) << ". Errors: bootstrap over seeds, "
     << gp_num(doc["bootstrap_replicates"].number()) << " replicates.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>this sweep</th><th>paper</th></tr>\n";
   const auto row = [&](const std::string& name, const std::string& ours, double paper) {

@@ -87,9 +87,19 @@ ReportSection paper_section(const JsonValue& impact, const std::string& impact_s
     << html_escape(pressure_source) << " (N = " << pressure["nodes"].number()
     << "). Paper: Wittel et al., PRE 71, 016108 (2005). &sigma; = (ours - paper) / the two errors combined.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>paper</th><th>ours</th><th>&sigma;</th></tr>\n";
-  h << "<tr><td>transition (impact)</td><td>continuous</td><td>" << html_escape(impact_kind) << "</td><td>"
+  // The kind, with how far each realization drops within the criterion's step where known.
+  const auto kind_cell = [](const JsonValue& doc) {
+    std::string cell = html_escape(doc["transition"]["kind"].string());
+    if (doc["transition"].has("realization_drop") &&
+        doc["transition"]["realization_drop"]["seeds"].number_or_nan() > 0) {
+      const JsonValue& r = doc["transition"]["realization_drop"];
+      cell += " (each realization drops " + with_error(r["mean"].number_or_nan(), r["error"].number_or_nan()) + ")";
+    }
+    return cell;
+  };
+  h << "<tr><td>transition (impact)</td><td>continuous</td><td>" << kind_cell(impact) << "</td><td>"
     << (impact_kind == "continuous" ? "agrees" : "differs") << "</td></tr>\n";
-  h << "<tr><td>transition (pressure)</td><td>abrupt</td><td>" << html_escape(pressure_kind) << "</td><td>"
+  h << "<tr><td>transition (pressure)</td><td>abrupt</td><td>" << kind_cell(pressure) << "</td><td>"
     << (pressure_kind == "abrupt" ? "agrees" : "differs") << "</td></tr>\n";
   h << "<tr><td>critical point (impact)</td><td>-</td><td>"
     << with_error(impact["critical"]["value"].number_or_nan(), impact["critical"]["error"].number_or_nan(), 3) << " "

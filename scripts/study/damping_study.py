@@ -9,6 +9,8 @@ within 10% of each other, critical point, alpha, beta, gamma, delta, tau (collap
 the mean wall time per run and how many runs hit max_time.
 
   scripts/study/damping_study.py data/study/damping-n2000.toml [--runs out/study] [--jobs 2]
+  scripts/study/damping_study.py data/study/damping-n2000.toml --reanalyse   (criticality again
+      on the run folders already there, e.g. after a change of criticality; no sweep)
 
 The study file (TOML) lists cases:
   [defaults] nodes, seeds, impact = [lo, hi], pressure = [lo, hi], coarse_points
@@ -92,9 +94,10 @@ def means_from_index(folder):
 
 
 def realization_step(folder, max_step=0.1):
-    """Mean over seeds of each realization's largest drop of Mmax/Mtot between neighbouring
+    """Mean over seeds of each realization's largest drop of Mmax/Mtot between two of its
     control values at most max_step apart: ~1 when every realization jumps (abrupt), small
-    when each one degrades gradually, whatever the seed-to-seed spread of the jump."""
+    when each one degrades gradually, whatever the seed-to-seed spread of the jump. The same
+    number as criticality's transition.realization_drop (used where criticality has no fit)."""
     with open(os.path.join(folder, "sweep.json")) as f:
         tasks = json.load(f)["tasks"]
     by_seed = {}
@@ -104,11 +107,15 @@ def realization_step(folder, max_step=0.1):
     drops = []
     for points in by_seed.values():
         points.sort()
-        best = 0.0
-        for (x0, y0), (x1, y1) in zip(points, points[1:]):
-            if (x1 - x0) / (0.5 * (x0 + x1)) <= max_step:
-                best = max(best, y0 - y1)
-        drops.append(best)
+        best = None
+        for a in range(len(points)):
+            for b in range(a + 1, len(points)):
+                (x0, y0), (x1, y1) = points[a], points[b]
+                if (x1 - x0) > max_step * 0.5 * (x0 + x1):
+                    break
+                best = y0 - y1 if best is None else max(best, y0 - y1)
+        if best is not None:
+            drops.append(best)
     return round(sum(drops) / len(drops), 3) if drops else None
 
 
@@ -151,7 +158,7 @@ def fmt(v, err=None, digits=3):
     return s
 
 
-def run_case(case, d, runs, jobs, log):
+def run_case(case, d, runs, jobs, log, reanalyse=False):
     nodes = case.get("nodes", d["nodes"])
     seeds = case.get("seeds", d["seeds"])
     lo, hi = case.get("range", d[case["loading"]])
@@ -161,6 +168,8 @@ def run_case(case, d, runs, jobs, log):
     spec = os.path.join(folder, "sweep.toml")
     start = time.time()
     points = case.get("coarse_points", d["coarse_points"])
+    if reanalyse:  # criticality again on the runs already there: no sweep
+        return analyse(case, d, folder, nodes, seeds, tag, log, start)
     # Stage 1: coarse log grid.
     with open(spec, "w") as f:
         f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, points))
@@ -182,6 +191,11 @@ def run_case(case, d, runs, jobs, log):
         with open(spec, "w") as f:
             f.write(sweep_spec(case, nodes, seeds, 1, lo, hi, points, (center, half, fine)))
         run([SHELLFRAG, "sweep", spec, "-o", folder, "--jobs", str(jobs)], log)
+    return analyse(case, d, folder, nodes, seeds, tag, log, start)
+
+
+def analyse(case, d, folder, nodes, seeds, tag, log, start):
+    """criticality on the case's folder, and the table row from it."""
     try:
         run([SHELLFRAG, "criticality", folder, "--no-plots", "--bootstrap", str(d.get("bootstrap", 100))], log)
         with open(os.path.join(folder, "criticality.json")) as f:
@@ -213,7 +227,8 @@ def run_case(case, d, runs, jobs, log):
         "runs": len(tasks), "transition": c["transition"]["kind"],
         "largest_step": round(step, 3), "step_from": s0, "step_to": s1,
         "width_80_20": transition_width(c["controls"]),
-        "realization_step": realization_step(folder),
+        "realization_step": round(c["transition"]["realization_drop"]["mean"], 3)
+        if c["transition"].get("realization_drop", {}).get("seeds", 0) else realization_step(folder),
         "Xc": c["critical"]["value"], "Xc_err": c["critical"]["error"],
         "alpha": e["alpha"]["value"], "alpha_err": e["alpha"]["error"],
         "beta": e["beta"]["value"], "beta_err": e["beta"]["error"],
@@ -252,6 +267,8 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", default="", help="run only cases whose tag contains this text")
     ap.add_argument("--table-only", action="store_true", help="rewrite the Markdown table from the CSV, run nothing")
+    ap.add_argument("--reanalyse", action="store_true",
+                    help="rerun criticality on the cases' existing run folders (no sweep) and rewrite their rows")
     args = ap.parse_args()
     with open(args.study, "rb") as f:
         study = tomllib.load(f)
@@ -273,8 +290,13 @@ def main():
         tag = case_tag(case, case.get("nodes", d["nodes"]))
         if args.only and args.only not in tag:
             continue
-        row = run_case(case, d, args.runs, args.jobs, log)
-        rows = [r for r in rows if r["case"] != tag] + [row]
+        if args.reanalyse and not os.path.isdir(os.path.join(args.runs, tag)):
+            continue
+        row = run_case(case, d, args.runs, args.jobs, log, args.reanalyse)
+        if args.reanalyse:  # keep what the sweep cost
+            old = next((r for r in rows if r["case"] == tag), {})
+            row["study_wall_s"] = old.get("study_wall_s", row["study_wall_s"])
+        rows = [r if r["case"] != tag else row for r in rows] if any(r["case"] == tag for r in rows) else rows + [row]
         g = row.get
         print(f"{tag}: {g('transition')}, step {g('largest_step')}, width {g('width_80_20')}, "
               f"per-realization step {g('realization_step')}, Xc {fmt(g('Xc'), g('Xc_err'))}, "

@@ -220,6 +220,11 @@ TEST(CriticalityCli, AnalysesATinySweepIntoJsonAndCsv) {
   if (std::isfinite(b.alpha.sd)) same(j["exponents"]["alpha"]["error"].number(), b.alpha.sd);
   EXPECT_EQ(j["transition"]["kind"].string(), std::string(transition_name(p.transition)));
   EXPECT_EQ(j["transition"]["kind"].string(), "unresolved");
+  // The unresolved jump is placed only to its grid step, and each realization's own drop is
+  // reported beside the kind (here no two control values lie within 10%: no seed has one).
+  same(j["critical"]["grid_resolution"].number(), (p.bracket_high - p.bracket_low) / std::sqrt(12.0));
+  same(j["critical"]["error"].number(), critical_error(p, b));
+  EXPECT_EQ(j["transition"]["realization_drop"]["seeds"].number(), 0.0);
   EXPECT_EQ(j["run_files"].number(), 12.0);
   EXPECT_EQ(j["missing_tasks"].number(), 0.0);
   EXPECT_EQ(j["exponents"]["alpha"]["paper"].number(), 0.66);

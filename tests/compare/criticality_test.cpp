@@ -10,6 +10,7 @@
 #include "shellfrag/compare/critical_point.hpp"
 #include "shellfrag/compare/critical_point_bootstrap.hpp"
 #include "shellfrag/compare/random_masses.hpp"
+#include "shellfrag/compare/realization_jumps.hpp"
 #include "shellfrag/core/errors.hpp"
 
 namespace shellfrag {
@@ -251,6 +252,73 @@ TEST(CriticalPoint, ClassifiesAbruptContinuousAndUnresolved) {
   const CriticalPoint p = find_critical_point(control_averages(smooth), o);
   EXPECT_EQ(p.transition, TransitionKind::continuous);
   EXPECT_LT(p.largest_drop, 0.1);
+}
+
+// An abrupt jump is located only to its grid step: c carries (hi - lo) / sqrt(12) beside the
+// bootstrap (which, with the bracket held, sees only the fit); a continuous one does not.
+TEST(CriticalPoint, AJumpCarriesTheUncertaintyOfItsGridStep) {
+  const auto events = synthetic(kPressureGrid, Load::pressure, 4, 0.05, 3);
+  CriticalOptions o;
+  const CriticalPoint p = find_critical_point(control_averages(events), o);
+  ASSERT_EQ(p.transition, TransitionKind::abrupt);
+  EXPECT_DOUBLE_EQ(p.grid_resolution, (1020.0 - 980.0) / std::sqrt(12.0));
+  const CriticalBootstrap boot = bootstrap_critical_point(events, p, o, 50, 1);
+  EXPECT_DOUBLE_EQ(critical_error(p, boot), std::hypot(boot.critical.sd, p.grid_resolution));
+  EXPECT_GE(critical_error(p, boot), p.grid_resolution);
+  const auto impact = synthetic(kImpactGrid, Load::impact, 4, 0.05, 3);
+  const CriticalPoint q = find_critical_point(control_averages(impact), o);
+  ASSERT_EQ(q.transition, TransitionKind::continuous);
+  EXPECT_EQ(q.grid_resolution, 0.0);
+  const CriticalBootstrap qb = bootstrap_critical_point(impact, q, o, 50, 1);
+  EXPECT_DOUBLE_EQ(critical_error(q, qb), qb.critical.sd);
+  CriticalBootstrap none;  // no bootstrap error (one seed): the step's alone, or NaN
+  EXPECT_DOUBLE_EQ(critical_error(p, none), p.grid_resolution);
+  EXPECT_TRUE(std::isnan(critical_error(q, none)));
+}
+
+// Each seed jumps from whole to shattered at its own load: the seed average falls gradually,
+// but every realization drops by 1 within one step. Shells that come apart gradually drop
+// little per step.
+TEST(RealizationJumps, TellJumpingShellsFromAveragedOnes) {
+  std::vector<EventObservables> jumping, gradual;
+  for (int step = 0; step <= 40; ++step) {
+    const double x = 800.0 + 10.0 * step;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      EventObservables e;
+      e.control = x;
+      e.seed = seed;
+      e.largest_fraction = x < 900.0 + 40.0 * static_cast<double>(seed) ? 1.0 : 0.01;
+      jumping.push_back(e);
+      e.largest_fraction = 1.0 / (1.0 + std::exp((x - 1000.0 - 10.0 * static_cast<double>(seed)) / 100.0));
+      gradual.push_back(e);
+    }
+  }
+  const RealizationJumps j = realization_jumps(jumping, 0.1);
+  EXPECT_EQ(j.seeds, 4u);
+  EXPECT_EQ(j.drop.count, 4u);
+  EXPECT_DOUBLE_EQ(j.drop.mean, 0.99);
+  EXPECT_DOUBLE_EQ(j.largest, 0.99);
+  EXPECT_EQ(j.drop.error, 0.0);
+  // The seed average of the jumping shells: four steps of 0.2475, none as large as 0.5.
+  CriticalOptions o;
+  const CriticalPoint mean = find_critical_point(control_averages(jumping), o);
+  EXPECT_LT(mean.largest_drop, 0.5);
+  const RealizationJumps g = realization_jumps(gradual, 0.1);
+  EXPECT_LT(g.drop.mean, 0.3);
+  EXPECT_GT(g.drop.mean, 0.2);  // 100 of 1000 over a logistic of width 100: about 0.25
+  // Only control values within max_step count: a grid 20% apart has no pair.
+  std::vector<EventObservables> sparse;
+  for (const double x : {500.0, 700.0, 900.0}) {
+    EventObservables e;
+    e.control = x;
+    e.seed = 1;
+    e.largest_fraction = x < 800 ? 1.0 : 0.0;
+    sparse.push_back(e);
+  }
+  const RealizationJumps s = realization_jumps(sparse, 0.1);
+  EXPECT_EQ(s.seeds, 1u);
+  EXPECT_EQ(s.drop.count, 0u);
+  EXPECT_TRUE(std::isnan(s.largest));
 }
 
 TEST(CriticalPoint, RefusesWhatItCannotFit) {

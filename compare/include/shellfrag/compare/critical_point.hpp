@@ -66,6 +66,12 @@ LineFit fit_log_line(std::span<const double> x, std::span<const double> y, doubl
 
 struct CriticalPoint {
   double critical = 0.0;  // c: P_c [Pa] or E_c [J]
+  // Abrupt and unresolved transitions: the jump lies somewhere in the bracket's grid step and
+  // the straightness of the upper line alone cannot place it there (its bootstrap spread can be
+  // 1e-13 of c), so c carries the step's own uncertainty, (hi - lo) / sqrt(12) (uniform in the
+  // step); 0 for a continuous transition. The stated error of c combines it with the bootstrap
+  // (critical_error in critical_point_bootstrap.hpp).
+  double grid_resolution = 0.0;
   double bracket_low = 0.0, bracket_high = 0.0;
   bool at_bracket_edge = false;          // best c in the first or last scan cell: not bracketed
   bool both_branches = false;            // the lower line took part in the straightness

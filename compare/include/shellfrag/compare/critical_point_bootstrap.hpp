@@ -51,6 +51,10 @@ inline constexpr const char* kOneSeedReason = "no bootstrap error: 1 seed per co
 
 BootstrapSpread spread(std::vector<double> values);
 
+// The error of c: sqrt(bootstrap sd^2 + grid_resolution^2) (critical_point.hpp); NaN when the
+// bootstrap has none and the fit no grid step to give.
+double critical_error(const CriticalPoint& fit, const CriticalBootstrap& boot);
+
 CriticalBootstrap bootstrap_critical_point(std::span<const EventObservables> events, const CriticalPoint& fit,
                                            const CriticalOptions& options, std::size_t replicates, std::uint64_t seed);
 
