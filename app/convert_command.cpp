@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::app {
@@ -39,6 +40,7 @@ void set_provenance(Provenance& provenance, const std::string& key, const std::s
 
 void run_convert(const ConvertOptions& options) {
   const SampleFormat output_format = output_format_for(options.output);  // usage error first
+  refuse_overwriting_inputs({{"input", options.input}}, {{"-o", options.output}});
   SampleFile file = read_mass_sample(options.input, options.read);
   MassSample& sample = file.sample;
   if (options.unit) sample.unit = *options.unit;

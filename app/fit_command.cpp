@@ -16,6 +16,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/compare/fragment_moments.hpp"
@@ -480,9 +481,9 @@ void add_fit_command(CLI::App& app) {
   sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
   sub->add_flag("--discrete", o->discrete, "Treat masses as integers (default when every mass is one)");
   sub->add_flag("--continuous", o->continuous, "Treat masses as real numbers");
-  sub->add_option("--xmin", o->xmin, "Fix xmin instead of scanning it by the KS distance")->check(CLI::PositiveNumber);
+  sub->add_option("--xmin", o->xmin, "Fix xmin instead of scanning it by the KS distance")->check(finite_positive());
   sub->add_option("--xmax", o->xmax, "Upper bound of the bounded power law (default: the largest mass)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   sub->add_option("--min-tail", o->min_tail, "Fewest masses at or above a candidate xmin")
       ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 40))
       ->capture_default_str();
@@ -506,7 +507,7 @@ void add_fit_command(CLI::App& app) {
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
       ->capture_default_str();
   sub->add_option("--significance", o->significance, "Level below which a likelihood-ratio test decides")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_in(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--group", o->read.hdf5_group, "HDF5 group holding the samples")->capture_default_str();
   sub->add_option("--column", o->read.csv_column, "CSV column holding the masses")->capture_default_str();

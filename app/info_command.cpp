@@ -9,6 +9,7 @@
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
 
@@ -64,6 +65,7 @@ void print_image(const std::string& path) {
 }
 
 void run_info(const InfoOptions& options) {
+  require_regular_file(options.file);
   if (h5::has_hdf5_signature(options.file)) {
     const h5::File file = h5::File::open_read(options.file);
     if (!file.has(options.read.hdf5_group)) {

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/sha256.hpp"
 #include "shellfrag/core/version.hpp"
@@ -60,6 +61,7 @@ void run_render_scan(const RenderOptions& o) {
   if (lower_extension(truth) != ".h5" && lower_extension(truth) != ".hdf5") {
     throw UsageError("--truth " + truth + ": the truth file is HDF5; use the extension .h5 or .hdf5");
   }
+  refuse_overwriting_inputs({{"run", o.run}}, {{"-o", o.output}, {"--truth", truth}});
   validate(o.settings);
   const ShellGeometry shell = read_shell_geometry(o.run);
   AtomicFile png(o.output), truth_file(truth);  // fail now on a missing folder

@@ -13,6 +13,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
@@ -189,7 +190,7 @@ void add_report_command(CLI::App& app) {
   sub->add_option("--permutations", o->fit.permutations, "Permutations of the two-sample tests (default 999)")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--bins-per-decade", o->fit.bins_per_decade, "Log bins per decade (default 5)")
-      ->check(CLI::Range(0.5, 100.0));
+      ->check(finite_in(0.5, 100.0));
   sub->add_option("--seed", o->fit.seed, "Seed of every resampling (default 1)");
   sub->add_option("--threads", o->fit.threads,
                   "Threads of the resampling (default: all cores; results do not depend on it)");

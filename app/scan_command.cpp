@@ -16,6 +16,7 @@
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/experiment.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
@@ -152,6 +153,11 @@ void run_scan(const ScanOptions& o) {
   experiment.command = command_line();
   const ScanSettings& settings = experiment.settings;
   const ImageInputs inputs = collect_image_inputs(o.inputs);
+  std::vector<NamedPath> read;
+  for (const auto& file : inputs.files) read.push_back({"image", file});
+  read.push_back({"--config", o.config});
+  if (settings.illumination == Illumination::flat) read.push_back({"--flat", settings.flat_file});
+  refuse_overwriting_inputs(read, {{"-o", o.output}, {"--csv", o.csv}});
 
   std::optional<GreyImage> flat;
   if (settings.illumination == Illumination::flat) flat = read_grey_image(settings.flat_file, FileResolution::ignore);

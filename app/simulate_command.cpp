@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/run_file.hpp"
 #include "shellfrag/sim/simulation.hpp"
@@ -47,6 +48,12 @@ void run_simulate(const SimulateOptions& options) {
   scene.threads = options.threads;
   std::string output = options.output;
   if (output.empty()) output = std::filesystem::path(options.scene).stem().string() + ".h5";
+  const std::string ext = std::filesystem::path(output).extension().string();
+  if (ext != ".h5" && ext != ".hdf5") {
+    throw UsageError("-o " + output + ": a run file is HDF5 (with an .xdmf sidecar); use the extension .h5 or .hdf5");
+  }
+  refuse_overwriting_inputs({{"scene", options.scene}},
+                            {{"-o", output}, {"-o (its XDMF sidecar)", sim::xdmf_path(output)}});
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const sim::SimulationResult result =

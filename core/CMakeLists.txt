@@ -6,6 +6,7 @@ add_library(shellfrag_core
   src/atomic_file.cpp
   src/config.cpp
   src/errors.cpp
+  src/file_guards.cpp
   src/json_value.cpp
   src/json_writer.cpp
   src/nearest_name.cpp

@@ -17,6 +17,12 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "hid_t is carried as std::i
 // HDF5 prints its error stack to stderr on every failed call; our messages replace it.
 // Thread-safe HDF5 keeps this setting per thread, so every thread that calls HDF5 sets it once.
 void silence_hdf5_errors() {
+  // Before the library's first use: no HDF5 clean-up pass at exit. A file whose close failed
+  // (disk full: the last flush fails) stays in HDF5's table, and closing it again from the
+  // atexit handler crashes (segfault in H5F__close_cb) after our clear error was printed.
+  // Every file is closed by its owner (File::close, Handle), so the pass has nothing else to do.
+  static const bool no_atexit = [] { return H5dont_atexit() >= 0; }();
+  (void)no_atexit;
   thread_local const bool done = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
@@ -395,9 +401,15 @@ std::int64_t open_identifier_count() {
 
 bool has_hdf5_signature(const std::filesystem::path& path) {
   static constexpr std::array<char, 8> signature = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  // A regular file only (a device such as /dev/zero seeks and reads forever), and offsets
+  // inside it.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  const auto size = static_cast<std::streamoff>(std::filesystem::file_size(path, ec));
+  if (ec) return false;
   std::ifstream in(path, std::ios::binary);
   std::array<char, 8> head{};
-  for (std::streamoff offset = 0; in.seekg(offset) && in.read(head.data(), head.size());
+  for (std::streamoff offset = 0; offset + 8 <= size && in.seekg(offset) && in.read(head.data(), head.size());
        offset = offset ? 2 * offset : 512) {
     if (head == signature) return true;
   }

@@ -32,6 +32,7 @@ double sum_of_masses(std::span<const double> masses) {
   double compensation = 0.0;
   for (const double m : masses) {
     const double t = sum + m;
+    if (std::isinf(t)) return t;  // past the largest double: inf, not inf - inf = nan
     compensation += std::abs(sum) >= std::abs(m) ? (sum - t) + m : (m - t) + sum;
     sum = t;
   }
@@ -54,10 +55,13 @@ void validate(const MassSample& sample, std::string_view where) {
                        problem);
     }
   }
+  const double sum = sum_of_masses(sample.masses);
+  if (std::isinf(sum)) {
+    throw InputError(at + ": the masses sum beyond the largest double (1.8e308); rescale them (another unit)");
+  }
   if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0) {
     throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) + " must be finite and >= 0");
   }
-  const double sum = sum_of_masses(sample.masses);
   if (!total_mass_covers(sample.total_mass, sum)) {
     throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) +
                      " is less than the sum of the fragment masses (" + shortest_decimal(sum) + ")");

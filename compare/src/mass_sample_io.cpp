@@ -8,6 +8,7 @@
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/version.hpp"
 
 namespace shellfrag {
@@ -76,8 +77,7 @@ SampleFormat detect_format(const std::filesystem::path& path) {
 }
 
 SampleFile read_mass_sample(const std::filesystem::path& path, const SampleReadOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such file");
+  require_regular_file(path);
   switch (detect_format(path)) {
     case SampleFormat::hdf5:
       return read_hdf5_sample(path, options.hdf5_group);

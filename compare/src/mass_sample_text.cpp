@@ -44,8 +44,9 @@ std::optional<double> parse_number(std::string_view token) {
   return value;
 }
 
-// Splits one CSV line at commas outside double quotes; fields are trimmed and unquoted.
-std::vector<std::string> split_csv(std::string_view line) {
+// Splits one CSV line at commas outside double quotes; fields are trimmed and unquoted. A quote
+// left open is an error (a quoted field across lines is not supported: it would swallow rows).
+std::vector<std::string> split_csv(std::string_view line, const std::string& where) {
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false;
@@ -65,6 +66,7 @@ std::vector<std::string> split_csv(std::string_view line) {
       field += c;
     }
   }
+  if (quoted) throw InputError(where + ": a double quote is not closed on this line");
   fields.emplace_back(trim(field));
   return fields;
 }
@@ -149,7 +151,7 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
     std::string_view token = body;
     std::vector<std::string> fields;
     if (layout == TextLayout::csv) {
-      fields = split_csv(body);
+      fields = split_csv(body, where);
       if (!mass_index) {  // the header row
         for (std::size_t i = 0; i < fields.size(); ++i) {
           if (lowercase(fields[i]) == lowercase(csv_column)) mass_index = i;

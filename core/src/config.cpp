@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/nearest_name.hpp"
 #include "shellfrag/core/number_text.hpp"
 
@@ -53,14 +54,16 @@ std::string_view trim(std::string_view s) {
 
 bool NumberRange::contains(double x) const {
   if (std::isnan(x)) return false;
+  if (std::isinf(x) && !(allow_infinity && x > 0 && std::isinf(max))) return false;
   const bool above_min = min_open ? x > min : x >= min;
   const bool below_max = max_open ? x < max : x <= max;
   return above_min && below_max;
 }
 
 std::string NumberRange::describe() const {
+  const bool max_included = std::isinf(max) ? allow_infinity : !max_open;
   return std::string(min_open || std::isinf(min) ? "(" : "[") + shortest_decimal(min) + ", " + shortest_decimal(max) +
-         (max_open || std::isinf(max) ? ")" : "]");
+         (max_included ? "]" : ")");
 }
 
 struct Config::State {
@@ -102,18 +105,74 @@ Config::~Config() = default;
 
 Config Config::from_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path.string() + ": no such configuration file");
-  }
+  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": no such configuration file");
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path.string() + ": cannot read configuration file");
   return from_string(text, path.string());
 }
 
+namespace {
+
+// Limits that no real configuration comes near, checked before toml++ parses the text: its
+// parser recurses once per dotted key part and per nested array or inline table, so a
+// 200 KB key of 40000 parts would overflow the stack (a crash, not an error).
+constexpr std::size_t kMaxConfigBytes = 4u << 20;
+constexpr std::size_t kMaxKeyParts = 64;
+constexpr std::size_t kMaxNesting = 64;
+
+void check_toml_limits(std::string_view text, const std::string& source) {
+  if (text.size() > kMaxConfigBytes) {
+    throw InputError(source + ": " + std::to_string(text.size()) + " bytes; a configuration has at most " +
+                     std::to_string(kMaxConfigBytes) + " bytes");
+  }
+  std::size_t line = 1, parts = 1, depth = 0;
+  char quote = 0;        // the open string's quote character, 0 outside strings
+  bool in_key = true;    // before the line's '=' (a key or a [table] header)
+  bool comment = false;  // after '#' until the end of the line
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      parts = 1;
+      in_key = depth == 0 && quote == 0;  // a new key starts unless inside an array or string
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote != 0) {
+      if (c == '\\' && quote == '"') {
+        ++i;  // an escaped character
+      } else if (c == quote) {
+        quote = 0;
+      }
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      comment = true;
+    } else if (c == '=' && depth == 0) {
+      in_key = false;
+    } else if (c == '.' && in_key && ++parts > kMaxKeyParts) {
+      throw InputError(source + ":" + std::to_string(line) + ": a key of more than " + std::to_string(kMaxKeyParts) +
+                       " dotted parts");
+    } else if ((c == '[' || c == '{') && ++depth > kMaxNesting) {
+      throw InputError(source + ":" + std::to_string(line) + ": arrays or tables nested more than " +
+                       std::to_string(kMaxNesting) + " deep");
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 Config Config::from_string(std::string_view toml_text, std::string source_name) {
   auto state = std::make_unique<State>();
   state->source = std::move(source_name);
+  check_toml_limits(toml_text, state->source);
   try {
     state->document = toml::parse(toml_text, state->source);
   } catch (const toml::parse_error& e) {
@@ -136,6 +195,8 @@ void Config::set(std::string_view assignment) {
     throw UsageError("--set '" + std::string(assignment) + "': expected key=value, e.g. --set mesh.nodes=2000");
   }
   const std::string value(trim(assignment.substr(eq + 1)));
+  check_toml_limits(key + " = " + value, "--set " + std::string(assignment.substr(0, std::min<std::size_t>(eq, 40))) +
+                                             (eq > 40 ? "..." : ""));
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);

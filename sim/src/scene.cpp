@@ -92,7 +92,8 @@ Scene read_scene(Config& config) {
   const std::array<std::string, 2> stops{"final", "quiet"};
   s.stop_rule = config.choice("time.stop", "final", stops) == "final" ? StopRule::final_state : StopRule::quiet;
 
-  s.energy_tolerance = config.number("monitor.energy_tolerance", s.energy_tolerance, positive);
+  s.energy_tolerance =
+      config.number("monitor.energy_tolerance", s.energy_tolerance, NumberRange::positive_or_infinite());
   s.observe_every = config.integer("output.observe_every", s.observe_every, 1, 1'000'000'000);
   s.snapshot_every = config.integer("output.snapshot_every", s.snapshot_every, 0, 1'000'000'000);
   config.finish();

@@ -19,21 +19,25 @@
 
 namespace shellfrag {
 
-// An interval of allowed real values, e.g. NumberRange::positive() = (0, inf).
+// An interval of allowed real values, e.g. NumberRange::positive() = (0, inf). An infinite
+// bound is never a value ("[0, inf)" refuses inf, as it says) unless allow_infinity, for the
+// few keys where inf means "no limit" (monitor.energy_tolerance = inf: "(0, inf]").
 struct NumberRange {
   static constexpr double inf = std::numeric_limits<double>::infinity();
   double min = -inf;
   double max = inf;
   bool min_open = false;  // true: min itself is not allowed
   bool max_open = false;
+  bool allow_infinity = false;  // +inf allowed when max is inf
 
   static NumberRange any() { return {}; }
   static NumberRange positive() { return {0.0, inf, true, false}; }
+  static NumberRange positive_or_infinite() { return {0.0, inf, true, false, true}; }
   static NumberRange non_negative() { return {0.0, inf, false, false}; }
   static NumberRange closed(double lo, double hi) { return {lo, hi, false, false}; }
 
   [[nodiscard]] bool contains(double x) const;
-  [[nodiscard]] std::string describe() const;  // "(0, inf)", "[0, 1]"
+  [[nodiscard]] std::string describe() const;  // "(0, inf)", "[0, 1]", "(0, inf]"
 };
 
 class Config {

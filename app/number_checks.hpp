@@ -1,0 +1,39 @@
+#pragma once
+// CLI11 checks for real-valued options that also refuse nan and inf (CLI::PositiveNumber and
+// CLI::Range let nan through: every comparison with it is false).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "shellfrag/core/number_text.hpp"
+
+namespace shellfrag::app {
+
+// A finite number in [lo, hi] ((lo, hi] when lo_open; hi = the largest double: no upper bound).
+inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
+  const bool unbounded = hi == std::numeric_limits<double>::max();
+  const std::string range =
+      unbounded ? std::string(lo_open ? "> " : ">= ") + shortest_decimal(lo)
+                : std::string(lo_open ? "in (" : "in [") + shortest_decimal(lo) + ", " + shortest_decimal(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, lo_open, range](std::string& text) -> std::string {
+        double x = 0.0;
+        std::size_t used = 0;
+        try {
+          x = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size() || !std::isfinite(x) || x < lo || (lo_open && x == lo) || x > hi) {
+          return "must be a finite number " + range + ", got " + text;
+        }
+        return "";
+      },
+      "FINITE " + range);
+}
+
+// A finite number > 0.
+inline CLI::Validator finite_positive() { return finite_in(0.0, std::numeric_limits<double>::max(), true); }
+
+}  // namespace shellfrag::app

@@ -1,0 +1,30 @@
+#pragma once
+// Checks that every command makes before it reads or writes anything:
+//   - an input is an existing regular file (a folder, /dev/zero or a FIFO is refused by name,
+//     not read forever);
+//   - no output is one of the inputs or another output of the same command (the same file
+//     under any spelling: relative, absolute, through links), so that a mistyped option
+//     cannot overwrite a scan, a scene or a run file, or make two outputs clobber each other.
+// Both throw one-line errors naming the paths: InputError for inputs, UsageError for outputs.
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shellfrag {
+
+// InputError "PATH: no such file" or "PATH: not a regular file (a directory|a device|...)".
+void require_regular_file(const std::filesystem::path& path);
+
+// A named path of a command line: the option that gave it ("-o", "--csv", "scene") and the path.
+struct NamedPath {
+  std::string option;
+  std::filesystem::path path;
+};
+
+// UsageError when an output is the same file as an input or as another output (empty paths
+// are skipped). Compared by their absolute, normalised form with links resolved as far as
+// the file exists.
+void refuse_overwriting_inputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
+}  // namespace shellfrag

@@ -1,0 +1,174 @@
+// A corpus of hostile inputs, run as a user would: every case must exit with its code and one
+// line naming what was wrong, leave no file and no temporary behind, and leave the inputs
+// byte for byte as they were. The cases are the kinds that crashed, hung, overwrote an input or
+// were accepted before: devices read forever, outputs that are inputs, nan and inf where a
+// finite number is meant, a quote left open, masses whose sum overflows, keys and arrays nested
+// deep enough to overflow the parser's stack, a disk that fills while a file is written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "support/run_shellfrag.hpp"
+#include "support/temp_dir.hpp"
+
+namespace shellfrag {
+namespace {
+
+using testing::contains;
+using testing::q;
+using testing::Result;
+using testing::shellfrag;
+using testing::TempDir;
+
+namespace fs = std::filesystem;
+
+std::string source(const std::string& relative) { return std::string(SHELLFRAG_SOURCE_DIR) + "/" + relative; }
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+// Every regular file of the folder with its size and a hash of its bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string bytes = testing::read_file(entry.path());
+    files[fs::relative(entry.path(), dir).string()] =
+        std::to_string(bytes.size()) + " bytes, hash " + std::to_string(std::hash<std::string>{}(bytes));
+  }
+  return files;
+}
+
+// What differs between two snapshots, by name.
+std::string differences(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+  std::string out;
+  for (const auto& [name, what] : a) {
+    const auto it = b.find(name);
+    if (it == b.end())
+      out += " removed " + name + ";";
+    else if (it->second != what)
+      out += " changed " + name + ";";
+  }
+  for (const auto& [name, what] : b) {
+    if (!a.contains(name)) out += " new " + name + ";";
+  }
+  return out;
+}
+
+// The inputs every case may use, in one folder (the cases run inside it).
+class HostileInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::copy_file(source("data/scans/egg-1.png"), dir_ / "img.png");
+    fs::copy_file(source("data/scenes/impact-small.toml"), dir_ / "s.toml");
+    write(dir_ / "m.txt", "1\n2\n3\n4\n5\n");
+    write(dir_ / "scan.toml", "# scan settings: all defaults\n");
+    write(dir_ / "q.csv", "mass,label\n3,\"a\n4,b\n");
+    write(dir_ / "big.txt", "1e308\n1.5e308\n1.7e308\n1.6e308\n");
+    std::string deep = "a";
+    for (int k = 0; k < 40000; ++k) deep += ".a";
+    write(dir_ / "deep-key.toml", deep + " = 1\n");
+    write(dir_ / "deep-table.toml", "[" + deep + "]\nx = 1\n");
+    write(dir_ / "deep-array.toml", "x = " + std::string(50000, '[') + std::string(50000, ']') + "\n");
+    fs::create_directories(dir_ / "folder");
+    // A small run file for render-scan.
+    const Result r = shellfrag("simulate " + q(dir_ / "s.toml") + " -o " + q(dir_ / "r.h5") +
+                               " --set mesh.nodes=150 --set time.max_time=0.003 --set load.energy=2000");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    before_ = snapshot(dir_.path());
+  }
+
+  // Runs `shellfrag ARGS` in the folder (optionally under a shell prefix such as a file-size
+  // limit) and checks the exit code, the one-line message and that nothing changed.
+  void expect_refused(const std::string& args, int code, const std::string& message, const std::string& prefix = "") {
+    SCOPED_TRACE(args);
+    const fs::path base = dir_.path().parent_path() / dir_.path().filename();  // beside the folder, not in it
+    const fs::path err = base.string() + ".stderr", script = base.string() + ".sh";
+    write(script, "cd " + q(dir_.path()) + "\n" + prefix + "'" + std::string(SHELLFRAG_EXE) + "' " + args +
+                      " >/dev/null 2>" + q(err) + "\n");
+    const int status = std::system(("bash " + q(script)).c_str());
+    const int exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const std::string text = testing::read_file(err);
+    fs::remove(err);
+    fs::remove(script);
+    EXPECT_EQ(exit_code, code) << text;
+    EXPECT_TRUE(contains(text, message)) << text;
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+    const std::string changed = differences(before_, snapshot(dir_.path()));
+    EXPECT_TRUE(changed.empty()) << "files:" << changed;
+  }
+
+  TempDir dir_;
+  std::map<std::string, std::string> before_;
+};
+
+TEST_F(HostileInput, DevicesAndFoldersAreRefusedNotReadForever) {
+  expect_refused("info /dev/zero", 1, "/dev/zero: not a regular file (a character device)");
+  expect_refused("fit /dev/zero", 1, "/dev/zero: not a regular file");
+  expect_refused("convert /dev/zero -o z.txt", 1, "/dev/zero: not a regular file");
+  expect_refused("fit /dev/null", 1, "/dev/null: not a regular file");
+  expect_refused("info folder", 1, "folder: not a regular file (a directory)");
+  expect_refused("simulate folder -o x.h5", 1, "folder: not a regular file (a directory)");
+}
+
+TEST_F(HostileInput, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeAnythingRuns) {
+  expect_refused("scan img.png -o same.h5 --csv same.h5", 2, "--csv same.h5: is also the output of -o");
+  expect_refused("scan img.png -o exp.h5 --csv img.png", 2, "--csv img.png: is the input img.png");
+  expect_refused("scan img.png -o exp.h5 --csv folder/../img.png", 2, "is the input img.png");
+  expect_refused("scan img.png --config scan.toml -o e.h5 --csv scan.toml", 2, "is the input scan.toml");
+  expect_refused("convert m.txt -o m.txt", 2, "-o m.txt: is the input m.txt");
+  expect_refused("convert m.txt -o ./m.txt", 2, "is the input m.txt");
+  expect_refused("render-scan r.h5 -o egg.png --truth r.h5", 2, "--truth r.h5: is the input r.h5");
+  expect_refused("simulate s.toml -o s.toml", 2, "use the extension .h5 or .hdf5");
+  expect_refused("simulate s.toml -o run.txt", 2, "-o run.txt: a run file is HDF5");
+}
+
+TEST_F(HostileInput, NanAndInfinityAreNotNumbersInRange) {
+  expect_refused("fit m.txt --xmin nan", 2, "--xmin: must be a finite number > 0, got nan");
+  expect_refused("fit m.txt --xmin inf", 2, "--xmin: must be a finite number > 0, got inf");
+  expect_refused("fit m.txt --xmax -1", 2, "--xmax: must be a finite number > 0, got -1");
+  expect_refused("fit m.txt --significance nan", 2, "--significance: must be a finite number in [0, 1]");
+  expect_refused("simulate s.toml -o x.h5 --set load.energy=inf", 1, "'load.energy' = inf is out of range");
+  expect_refused("simulate s.toml -o x.h5 --set time.max_time=nan", 1, "time.max_time");
+}
+
+TEST_F(HostileInput, BrokenTextSamplesAreErrorsNotOtherMasses) {
+  expect_refused("fit q.csv", 1, "q.csv:2: a double quote is not closed on this line");
+  expect_refused("info big.txt", 1, "big.txt: the masses sum beyond the largest double");
+  expect_refused("convert big.txt -o b.h5", 1, "the masses sum beyond the largest double");
+}
+
+TEST_F(HostileInput, DeepKeysAndArraysAreErrorsNotStackOverflows) {
+  expect_refused("simulate deep-key.toml -o x.h5", 1, "deep-key.toml:1: a key of more than 64 dotted parts");
+  expect_refused("simulate deep-table.toml -o x.h5", 1, "deep-table.toml:1: a key of more than 64 dotted parts");
+  expect_refused("simulate deep-array.toml -o x.h5", 1, "arrays or tables nested more than 64 deep");
+  expect_refused("sweep deep-key.toml -o out", 1, "a key of more than 64 dotted parts");
+  expect_refused("scan img.png --config deep-key.toml -o e.h5", 1, "a key of more than 64 dotted parts");
+  std::string deep = "a";
+  for (int k = 0; k < 40000; ++k) deep += ".a";
+  expect_refused("simulate s.toml -o x.h5 --set " + deep + "=1", 1, "a key of more than 64 dotted parts");
+  expect_refused("simulate s.toml -o x.h5 --set 'mesh.nodes=" + std::string(100, '[') + std::string(100, ']') + "'", 1,
+                 "nested more than 64 deep");
+}
+
+// A full disk (here a file-size limit: writes past it fail with EFBIG, the signal ignored):
+// the error, exit 1, no temporary left, and no crash at exit (HDF5's exit clean-up used to
+// close the file it could not close again, and segfaulted).
+TEST_F(HostileInput, AFullDiskIsAnErrorNotACrash) {
+  const std::string limit = "trap '' XFSZ\nulimit -f 40\n";
+  expect_refused("simulate s.toml -o run.h5", 1, "run.h5", limit);
+  expect_refused("scan img.png -o e.h5", 1, "e.h5: writing the HDF5 file failed", limit);
+  expect_refused("convert m.txt -o c.h5", 1, "c.h5", "trap '' XFSZ\nulimit -f 1\n");
+}
+
+}  // namespace
+}  // namespace shellfrag
