@@ -301,6 +301,8 @@ std::optional<std::string> Group::string_attribute(std::string_view name) const 
   if (H5Tis_variable_str(type.id()) > 0) {
     Handle memory_type = check(H5Tcopy(H5T_C_S1), at, "cannot create string type");
     H5Tset_size(memory_type.id(), H5T_VARIABLE);
+    // The file's character set (h5py writes UTF-8): HDF5 converts no string between sets.
+    H5Tset_cset(memory_type.id(), H5Tget_cset(type.id()));
     char* text = nullptr;
     if (H5Aread(attribute.id(), memory_type.id(), &text) < 0) throw InputError(at + ": cannot read attribute");
     std::string value = text != nullptr ? text : "";

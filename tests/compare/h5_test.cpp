@@ -1,6 +1,7 @@
 #include "shellfrag/compare/h5.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <vector>
 
@@ -79,6 +80,41 @@ TEST(H5, WrongAttributeTypeIsAnInputError) {
   const File file = File::open_read(dir / "t.h5");
   EXPECT_THROW((void)file.string_attribute("n"), InputError);
   EXPECT_THROW((void)file.number_attribute("s"), InputError);
+}
+
+// What h5py writes for `d.attrs['unit'] = 'g'`: a variable-length UTF-8 string. HDF5 converts
+// no string between character sets, so it must be read in its own (it was refused).
+TEST(H5, VariableLengthUtf8StringAttributesAsH5pyWritesThemAreRead) {
+  testing::TempDir dir;
+  const std::string path = (dir / "py.h5").string();
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t group = H5Gcreate2(file, "fragments", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attribute = H5Acreate2(group, "unit", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* text = "\xC2\xB5g";  // "µg"
+    ASSERT_GE(H5Awrite(attribute, type, &text), 0);
+    const double masses[] = {1.0, 2.0, 3.0};
+    const hsize_t n = 3;
+    const hid_t data_space = H5Screate_simple(1, &n, nullptr);
+    const hid_t data = H5Dcreate2(group, "mass", H5T_IEEE_F64LE, data_space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(H5Dwrite(data, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, masses), 0);
+    H5Dclose(data);
+    H5Sclose(data_space);
+    H5Aclose(attribute);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Gclose(group);
+    H5Fclose(file);
+  }
+  const File file = File::open_read(path);
+  EXPECT_EQ(file.open_group("fragments").string_attribute("unit"), "\xC2\xB5g");
+  const SampleFile sample = read_mass_sample(path);
+  EXPECT_EQ(sample.sample.unit, "\xC2\xB5g");
+  EXPECT_EQ(sample.sample.masses.size(), 3u);
 }
 
 TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
