@@ -1,10 +1,13 @@
 #include "shellfrag/core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <system_error>
@@ -39,6 +42,48 @@ void flush_to_disk(const std::filesystem::path& path, const std::filesystem::pat
   }
 }
 
+// The temporaries alive in this process, so that SIGINT, SIGTERM and SIGHUP remove them
+// before the process dies of the signal (Ctrl-C during a write left a .tmp-* file behind).
+// Async-signal-safe: fixed slots of C strings, unlink(2) in the handler. More files at once
+// than slots are still removed by their destructors, just not on a signal.
+constexpr std::size_t kSlots = 64;
+std::array<std::atomic<char*>, kSlots> live_temporaries{};
+
+extern "C" void remove_temporaries_and_die(int signal_number) {
+  for (auto& slot : live_temporaries) {
+    if (char* path = slot.load()) ::unlink(path);
+  }
+  ::signal(signal_number, SIG_DFL);  // then die of the signal, as without us
+  ::raise(signal_number);
+}
+
+void install_signal_handlers() {
+  static const bool installed = [] {
+    for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) ::signal(s, remove_temporaries_and_die);
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
+int register_temporary(const std::filesystem::path& path) {
+  install_signal_handlers();
+  char* copy = ::strdup(path.c_str());
+  for (std::size_t k = 0; k < kSlots; ++k) {
+    char* expected = nullptr;
+    if (copy != nullptr && live_temporaries[k].compare_exchange_strong(expected, copy)) return static_cast<int>(k);
+  }
+  std::free(copy);
+  return -1;
+}
+
+void unregister_temporary(int slot) {
+  if (slot < 0) return;
+  std::free(live_temporaries[static_cast<std::size_t>(slot)].exchange(nullptr));
+}
+
 }  // namespace
 
 AtomicFile::AtomicFile(std::filesystem::path final_path)
@@ -48,6 +93,12 @@ AtomicFile::AtomicFile(std::filesystem::path final_path)
   if (!std::filesystem::is_directory(dir, ec)) {
     throw InputError(final_.string() + ": cannot write here, directory '" + dir.string() + "' does not exist");
   }
+  // Found now, not after the work: a folder under the final name cannot be replaced by a file
+  // (run.xdmf or report.json as a folder left the first of two outputs written).
+  if (std::filesystem::is_directory(final_, ec)) {
+    throw InputError(final_.string() + ": is a folder; cannot write a file under its name");
+  }
+  slot_ = register_temporary(temp_);
 }
 
 AtomicFile::~AtomicFile() {
@@ -55,6 +106,7 @@ AtomicFile::~AtomicFile() {
     std::error_code ignored;
     std::filesystem::remove(temp_, ignored);
   }
+  unregister_temporary(slot_);
 }
 
 void AtomicFile::commit() {

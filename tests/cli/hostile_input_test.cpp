@@ -80,6 +80,7 @@ class HostileInput : public ::testing::Test {
     write(dir_ / "deep-table.toml", "[" + deep + "]\nx = 1\n");
     write(dir_ / "deep-array.toml", "x = " + std::string(50000, '[') + std::string(50000, ']') + "\n");
     fs::create_directories(dir_ / "folder");
+    fs::create_directories(dir_ / "folder.xdmf");
     // A small run file for render-scan.
     const Result r = shellfrag("simulate " + q(dir_ / "s.toml") + " -o " + q(dir_ / "r.h5") +
                                " --set mesh.nodes=150 --set time.max_time=0.003 --set load.energy=2000");
@@ -130,6 +131,8 @@ TEST_F(HostileInput, AnOutputThatIsAnInputOrAnotherOutputIsRefusedBeforeAnything
   expect_refused("render-scan r.h5 -o egg.png --truth r.h5", 2, "--truth r.h5: is the input r.h5");
   expect_refused("simulate s.toml -o s.toml", 2, "use the extension .h5 or .hdf5");
   expect_refused("simulate s.toml -o run.txt", 2, "-o run.txt: a run file is HDF5");
+  // The second of two outputs cannot be written: found before the first is (no run.h5 left).
+  expect_refused("simulate s.toml -o folder.h5", 1, "folder.xdmf: is a folder");
 }
 
 TEST_F(HostileInput, NanAndInfinityAreNotNumbersInRange) {

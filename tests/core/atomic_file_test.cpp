@@ -1,6 +1,9 @@
 #include "shellfrag/core/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <stdexcept>
 
@@ -62,6 +65,38 @@ TEST(AtomicFile, MissingDirectoryIsAnInputErrorNamingIt) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no-such-dir"), std::string::npos) << e.what();
+  }
+}
+
+// A folder under the final name is found before any work, not at the rename.
+TEST(AtomicFile, AFolderUnderTheFinalNameIsAnInputErrorAtOnce) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "run.xdmf");
+  try {
+    AtomicFile out(dir / "run.xdmf");
+    FAIL() << "accepted a folder";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.xdmf: is a folder"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(dir.entry_count(), 1u);
+}
+
+// SIGTERM (or Ctrl-C) while a result is being written: the temporary is removed and the
+// process still dies of the signal. In a child, so that the signal kills only it.
+TEST(AtomicFile, ASignalDuringTheWriteRemovesTheTemporary) {
+  TempDir dir;
+  for (const int signal_number : {SIGTERM, SIGINT}) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      AtomicFile out(dir / "result.txt");
+      write_file(out.temp_path(), "half of it");
+      ::raise(signal_number);
+      ::_exit(0);  // not reached
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+    EXPECT_EQ(dir.entry_count(), 0u) << "signal " << signal_number;
   }
 }
 

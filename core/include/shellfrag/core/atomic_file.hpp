@@ -7,7 +7,10 @@
 //   out.commit();                      // rename(2): atomic within one file system
 //
 // If commit() is never reached (exception, early return) the destructor removes the
-// temporary file. The final file, if it existed before, is untouched until commit().
+// temporary file; so does SIGINT, SIGTERM or SIGHUP (handlers installed with the first
+// AtomicFile where the signal had its default action; the process then dies of the signal).
+// The final file, if it existed before, is untouched until commit(). A final name that is an
+// existing folder is an InputError at construction.
 #include <filesystem>
 
 namespace shellfrag {
@@ -30,6 +33,7 @@ class AtomicFile {
   std::filesystem::path final_;
   std::filesystem::path temp_;
   bool committed_ = false;
+  int slot_ = -1;  // in the table of temporaries removed on a signal; -1 none
 };
 
 }  // namespace shellfrag
