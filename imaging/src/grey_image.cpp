@@ -31,36 +31,106 @@ void silence_opencv_log() {
   (void)done;
 }
 
-// libpng reports a damaged PNG on stderr itself ("libpng error: Read Error") before OpenCV
-// returns an empty image; our one-line error replaces it. Points fd 2 at /dev/null while
-// alive; a mutex keeps two decodes from interleaving the swap.
-class MutedStderr {
+// The decoders report damage on stderr themselves: libpng ("libpng error: Read Error") before
+// OpenCV returns an empty image, libjpeg ("Premature end of JPEG file", "Corrupt JPEG data")
+// while OpenCV returns an image padded with grey, which would scan to wrong masses. Points fd 2
+// at a temporary file while alive; text() is what the decoder wrote, which the caller turns
+// into a one-line error. A mutex keeps two decodes from interleaving the swap.
+class CapturedStderr {
  public:
-  MutedStderr() : lock_(mutex()) {
+  CapturedStderr() : lock_(mutex()), capture_(std::tmpfile()) {
     std::fflush(stderr);
     saved_ = ::dup(STDERR_FILENO);
-    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-    if (null >= 0) ::close(null);
+    if (saved_ >= 0 && capture_ != nullptr) ::dup2(::fileno(capture_), STDERR_FILENO);
   }
-  ~MutedStderr() {
+  ~CapturedStderr() {
+    restore();
+    if (capture_ != nullptr) std::fclose(capture_);
+  }
+  CapturedStderr(const CapturedStderr&) = delete;
+  CapturedStderr& operator=(const CapturedStderr&) = delete;
+
+  // Restores stderr and returns what was written meanwhile.
+  std::string text() {
+    restore();
+    std::string out;
+    if (capture_ == nullptr) return out;
+    std::rewind(capture_);
+    char buffer[4096];
+    for (std::size_t n = 0; (n = std::fread(buffer, 1, sizeof buffer, capture_)) > 0 && out.size() < 65536;) {
+      out.append(buffer, n);
+    }
+    return out;
+  }
+
+ private:
+  void restore() {
     std::fflush(stderr);
     if (saved_ >= 0) {
       ::dup2(saved_, STDERR_FILENO);
       ::close(saved_);
+      saved_ = -1;
     }
   }
-  MutedStderr(const MutedStderr&) = delete;
-  MutedStderr& operator=(const MutedStderr&) = delete;
-
- private:
   static std::mutex& mutex() {
     static std::mutex m;
     return m;
   }
   std::lock_guard<std::mutex> lock_;
+  std::FILE* capture_ = nullptr;
   int saved_ = -1;
 };
+
+// The first line of a libjpeg complaint in `text` ("" when none): a JPEG that decodes only
+// with it is truncated or corrupt.
+std::string jpeg_damage(const std::string& text) {
+  for (const char* sign : {"Premature end of JPEG file", "Corrupt JPEG data", "JPEG datastream contains no image"}) {
+    const auto at = text.find(sign);
+    if (at != std::string::npos) return text.substr(at, text.find('\n', at) - at);
+  }
+  return "";
+}
+
+// Whether a JPEG's bytes run to its end-of-image marker. OpenCV decodes from memory with a
+// source that pads a truncated file with grey without a word (libjpeg's own file source
+// warns), and the padding scans as a wrong piece. Walks the marker segments by their lengths
+// (an EXIF thumbnail's markers stay inside its APP1 segment), and the entropy-coded data of
+// each scan up to the next marker (FF followed by anything but 00 or a restart marker).
+bool jpeg_reaches_its_end(const std::vector<unsigned char>& b) {
+  const std::size_t n = b.size();
+  std::size_t pos = 2;  // after SOI
+  while (pos + 1 < n) {
+    if (b[pos] != 0xFF) return false;                 // not at a marker: damaged
+    while (pos + 1 < n && b[pos + 1] == 0xFF) ++pos;  // fill bytes
+    if (pos + 1 >= n) return false;
+    const unsigned char marker = b[pos + 1];
+    if (marker == 0xD9) return true;  // EOI
+    if (marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7)) {
+      pos += 2;
+      continue;
+    }
+    if (pos + 3 >= n) return false;
+    const std::size_t length = (static_cast<std::size_t>(b[pos + 2]) << 8) | b[pos + 3];
+    if (length < 2 || pos + 2 + length > n) return false;
+    pos += 2 + length;
+    if (marker == 0xDA) {  // SOS: entropy-coded data up to the next marker
+      while (pos + 1 < n && !(b[pos] == 0xFF && b[pos + 1] != 0x00 && !(b[pos + 1] >= 0xD0 && b[pos + 1] <= 0xD7))) {
+        ++pos;
+      }
+    }
+  }
+  return false;
+}
+
+// Pages of a multi-image file (TIFF); 1 for the others or when OpenCV cannot tell.
+std::size_t image_count(const std::filesystem::path& path) {
+  try {
+    const CapturedStderr quiet;
+    return cv::imcount(path.string());
+  } catch (const cv::Exception&) {
+    return 1;
+  }
+}
 
 // CRC-32 of PNG chunks (ISO 3309, polynomial 0xEDB88320), over chunk type and data.
 std::uint32_t png_crc(const unsigned char* data, std::size_t n) {
@@ -165,11 +235,23 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
     if (in.bad()) throw InputError(name + ": cannot read image file" + errno_reason());
   }
   cv::Mat raw;
+  std::string complaints;
   try {
-    const MutedStderr quiet;
+    CapturedStderr decoder;
     raw = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    complaints = decoder.text();
   } catch (const cv::Exception& e) {
     throw InputError(name + ": cannot decode image (" + e.msg + ")");
+  }
+  if (bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8 && !jpeg_reaches_its_end(bytes)) {
+    throw InputError(name + ": truncated JPEG (its data end before the end-of-image marker)");
+  }
+  if (const std::string damage = jpeg_damage(complaints); !damage.empty()) {
+    throw InputError(name + ": truncated or corrupt JPEG (libjpeg: " + damage + ")");
+  }
+  // One image per file: the later pages of a multi-page TIFF would be silently left out.
+  if (const std::size_t pages = image_count(path); pages > 1) {
+    throw InputError(name + ": " + std::to_string(pages) + " pages; scan reads one image per file (split the pages)");
   }
   if (raw.empty() || raw.rows == 0 || raw.cols == 0) {
     throw InputError(name + ": cannot decode image (truncated, corrupt or zero-size)");

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
 #include "shellfrag/core/errors.hpp"
 #include "support/temp_dir.hpp"
 
@@ -62,6 +66,44 @@ TEST(GreyImage, TruncatedPngIsRejected) {
   testing::write_file(dir / "cut.png", bytes.substr(0, bytes.size() / 3));
   const std::string message = read_error(dir / "cut.png");
   EXPECT_NE(message.find("cut.png"), std::string::npos) << message;
+}
+
+// A page with two dark pieces, as JPEG (baseline, and progressive with restart markers).
+cv::Mat two_pieces() {
+  cv::Mat m(48, 64, CV_8U, cv::Scalar(230));
+  cv::circle(m, {20, 24}, 9, cv::Scalar(70), -1);
+  cv::rectangle(m, {40, 10}, {56, 30}, cv::Scalar(70), -1);
+  return m;
+}
+
+// OpenCV decodes a cut JPEG from memory without a word, padding it with grey (a truncated
+// scan gave other fragments with exit 0): refused, whatever the cut; whole files are read.
+TEST(GreyImage, TruncatedJpegIsRejected) {
+  testing::TempDir dir;
+  ASSERT_TRUE(cv::imwrite((dir / "base.jpg").string(), two_pieces(), {cv::IMWRITE_JPEG_QUALITY, 95}));
+  ASSERT_TRUE(cv::imwrite((dir / "prog.jpg").string(), two_pieces(),
+                          {cv::IMWRITE_JPEG_PROGRESSIVE, 1, cv::IMWRITE_JPEG_RST_INTERVAL, 1}));
+  for (const std::string name : {"base.jpg", "prog.jpg"}) {
+    EXPECT_EQ(read_grey_image(dir / name).width, 64) << name;
+    const std::string bytes = testing::read_file(dir / name);
+    for (const double keep : {0.3, 0.6, 0.9}) {
+      const auto cut = dir / ("cut-" + name);
+      testing::write_file(cut, bytes.substr(0, static_cast<std::size_t>(keep * static_cast<double>(bytes.size()))));
+      const std::string message = read_error(cut);
+      EXPECT_NE(message.find("truncated"), std::string::npos) << name << " cut at " << keep << ": " << message;
+    }
+    testing::write_file(dir / ("cut-" + name), bytes.substr(0, bytes.size() - 2));  // only the EOI marker gone
+    EXPECT_NE(read_error(dir / ("cut-" + name)).find("truncated JPEG"), std::string::npos) << name;
+  }
+}
+
+// One image per file: the later pages of a multi-page TIFF are not silently dropped.
+TEST(GreyImage, MultiPageTiffIsRejected) {
+  testing::TempDir dir;
+  const std::vector<cv::Mat> pages{two_pieces(), two_pieces()};
+  ASSERT_TRUE(cv::imwritemulti((dir / "two.tif").string(), pages));
+  EXPECT_NE(read_error(dir / "two.tif").find("two.tif: 2 pages; scan reads one image per file"), std::string::npos)
+      << read_error(dir / "two.tif");
 }
 
 TEST(GreyImage, InconsistentImageIsNotWritten) {
