@@ -36,6 +36,13 @@ void write(const fs::path& path, const std::string& text) {
   out << text;
 }
 
+// A key of 40001 dotted parts (200 KB): toml++ recursed once per part and overflowed the stack.
+std::string deep_key() {
+  std::string key = "a";
+  for (int k = 0; k < 40000; ++k) key += ".a";
+  return key;
+}
+
 // Every regular file of the folder with its size and a hash of its bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
@@ -74,10 +81,8 @@ class HostileInput : public ::testing::Test {
     write(dir_ / "scan.toml", "# scan settings: all defaults\n");
     write(dir_ / "q.csv", "mass,label\n3,\"a\n4,b\n");
     write(dir_ / "big.txt", "1e308\n1.5e308\n1.7e308\n1.6e308\n");
-    std::string deep = "a";
-    for (int k = 0; k < 40000; ++k) deep += ".a";
-    write(dir_ / "deep-key.toml", deep + " = 1\n");
-    write(dir_ / "deep-table.toml", "[" + deep + "]\nx = 1\n");
+    write(dir_ / "deep-key.toml", deep_key() + " = 1\n");
+    write(dir_ / "deep-table.toml", "[" + deep_key() + "]\nx = 1\n");
     write(dir_ / "deep-array.toml", "x = " + std::string(50000, '[') + std::string(50000, ']') + "\n");
     fs::create_directories(dir_ / "folder");
     fs::create_directories(dir_ / "folder.xdmf");
@@ -156,9 +161,7 @@ TEST_F(HostileInput, DeepKeysAndArraysAreErrorsNotStackOverflows) {
   expect_refused("simulate deep-array.toml -o x.h5", 1, "arrays or tables nested more than 64 deep");
   expect_refused("sweep deep-key.toml -o out", 1, "a key of more than 64 dotted parts");
   expect_refused("scan img.png --config deep-key.toml -o e.h5", 1, "a key of more than 64 dotted parts");
-  std::string deep = "a";
-  for (int k = 0; k < 40000; ++k) deep += ".a";
-  expect_refused("simulate s.toml -o x.h5 --set " + deep + "=1", 1, "a key of more than 64 dotted parts");
+  expect_refused("simulate s.toml -o x.h5 --set " + deep_key() + "=1", 1, "a key of more than 64 dotted parts");
   expect_refused("simulate s.toml -o x.h5 --set 'mesh.nodes=" + std::string(100, '[') + std::string(100, ']') + "'", 1,
                  "nested more than 64 deep");
 }
