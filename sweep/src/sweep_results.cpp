@@ -38,14 +38,19 @@ SweepResults read_sweep_results(const std::filesystem::path& dir) {
     // when it is complete (run file and its XDMF sidecar, renamed last) and its scene has the
     // listed control value and seed (checked below).
     std::vector<std::filesystem::path> listed;
-    for (const auto& task : index["tasks"].array()) {
-      const auto path = dir / task["name"].string();
-      if (std::filesystem::exists(path) && std::filesystem::exists(sim::xdmf_path(path))) {
-        listed.push_back(path);
-        expected[path.string()] = {task["control"].number(), static_cast<std::uint64_t>(task["seed"].number())};
-      } else {
-        ++out.missing_tasks;
+    try {
+      for (const auto& task : index["tasks"].array()) {
+        const auto path = dir / task["name"].string();
+        if (std::filesystem::exists(path) && std::filesystem::exists(sim::xdmf_path(path))) {
+          listed.push_back(path);
+          expected[path.string()] = {task["control"].number(), static_cast<std::uint64_t>(task["seed"].number())};
+        } else {
+          ++out.missing_tasks;
+        }
       }
+    } catch (const InputError& e) {  // valid JSON of another layout: name the file
+      throw InputError(index_path.string() + ": not a sweep index (" + e.what() +
+                       "); rerun shellfrag sweep to rewrite it, or remove it to analyse every run file");
     }
     std::sort(listed.begin(), listed.end());
     out.skipped_files =

@@ -149,10 +149,30 @@ TEST_F(HostileInput, NanAndInfinityAreNotNumbersInRange) {
   expect_refused("simulate s.toml -o x.h5 --set time.max_time=nan", 1, "time.max_time");
 }
 
+// An error echoes what was wrong, not 5000 characters of it.
+TEST_F(HostileInput, AHugeValueIsEchoedShort) {
+  const std::string number(5000, '1'), word(5000, 'x');
+  expect_refused("simulate s.toml -o x.h5 --set mesh.nodes=" + number, 1, "...(5012 characters)");
+  expect_refused("simulate s.toml -o x.h5 --set load.kind=" + word, 1, "...(");
+  expect_refused("fit m.txt --xmin " + number, 2, "...(5000 characters)");
+  expect_refused(word, 2, "unknown subcommand");
+}
+
 TEST_F(HostileInput, BrokenTextSamplesAreErrorsNotOtherMasses) {
   expect_refused("fit q.csv", 1, "q.csv:2: a double quote is not closed on this line");
   expect_refused("info big.txt", 1, "big.txt: the masses sum beyond the largest double");
   expect_refused("convert big.txt -o b.h5", 1, "the masses sum beyond the largest double");
+}
+
+// A sweep index of another layout names the file, not just "JSON: no key".
+TEST_F(HostileInput, AMalformedSweepIndexIsNamed) {
+  fs::create_directories(dir_ / "sweep-a");
+  fs::create_directories(dir_ / "sweep-b");
+  write(dir_ / "sweep-a" / "sweep.json", "{}\n");
+  write(dir_ / "sweep-b" / "sweep.json", "{\"tasks\": [{\"name\": 3}]}\n");
+  before_ = snapshot(dir_.path());
+  expect_refused("criticality sweep-a --no-plots", 1, "sweep-a/sweep.json: not a sweep index (JSON: no key \"tasks\")");
+  expect_refused("criticality sweep-b --no-plots", 1, "sweep-b/sweep.json: not a sweep index");
 }
 
 TEST_F(HostileInput, DeepKeysAndArraysAreErrorsNotStackOverflows) {
