@@ -131,12 +131,9 @@ std::string describe(const std::string& name, const ImageScan& s) {
 std::string overlay_name(const std::string& image_name) { return image_name + ".overlay.png"; }
 
 // The AtomicFile for an output file named by the user (none for ""): InputError now, not
-// after the scan, when its folder is missing or the name is a folder.
+// after the scan, when its folder is missing or the name is a folder (AtomicFile checks both).
 std::unique_ptr<AtomicFile> destination(const std::string& path) {
-  if (path.empty()) return nullptr;
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file name");
-  return std::make_unique<AtomicFile>(path);
+  return path.empty() ? nullptr : std::make_unique<AtomicFile>(path);
 }
 
 void run_scan(const ScanOptions& o) {

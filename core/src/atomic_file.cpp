@@ -96,7 +96,7 @@ AtomicFile::AtomicFile(std::filesystem::path final_path)
   // Found now, not after the work: a folder under the final name cannot be replaced by a file
   // (run.xdmf or report.json as a folder left the first of two outputs written).
   if (std::filesystem::is_directory(final_, ec)) {
-    throw InputError(final_.string() + ": is a folder; cannot write a file under its name");
+    throw InputError(final_.string() + ": is a folder, not a file name");
   }
   slot_ = register_temporary(temp_);
 }
