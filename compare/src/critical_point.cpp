@@ -43,6 +43,18 @@ std::size_t finite_positive(std::span<const double> y) {
 
 }  // namespace
 
+WindowDrop largest_window_drop(std::span<const double> x, std::span<const double> y, double max_step) {
+  WindowDrop w;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t k = i + 1; k < x.size(); ++k) {
+      if (x[k] - x[i] > max_step * std::abs(0.5 * (x[i] + x[k]))) break;
+      const double d = y[i] - y[k];
+      if (d > w.drop) w.drop = d, w.low = x[i], w.high = x[k];
+    }
+  }
+  return w;
+}
+
 std::string_view transition_name(TransitionKind kind) {
   switch (kind) {
     case TransitionKind::abrupt:
@@ -122,15 +134,15 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
 
   // The largest drop between any two control values at most max_step apart (relative to their
   // midpoint): a jump that finite size or the seed average rounds over several fine steps.
-  r.window_drop = -std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    for (std::size_t k = i + 1; k < a.size(); ++k) {
-      const double mid = 0.5 * (a[i].control + a[k].control);
-      if (a[k].control - a[i].control > options.max_step * std::abs(mid)) break;
-      const double d = a[i].largest_fraction.mean - a[k].largest_fraction.mean;
-      if (d > r.window_drop) r.window_drop = d, r.window_drop_low = a[i].control, r.window_drop_high = a[k].control;
-    }
+  std::vector<double> xs, ys;
+  for (const auto& average : a) {
+    xs.push_back(average.control);
+    ys.push_back(average.largest_fraction.mean);
   }
+  const WindowDrop window = largest_window_drop(xs, ys, options.max_step);
+  r.window_drop = window.drop;
+  r.window_drop_low = window.low;
+  r.window_drop_high = window.high;
   if (r.window_drop >= options.jump) {
     r.transition = TransitionKind::abrupt;
   } else {

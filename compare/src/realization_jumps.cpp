@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "shellfrag/compare/critical_point.hpp"
+
 namespace shellfrag {
 
 RealizationJumps realization_jumps(std::span<const EventObservables> events, double max_step) {
@@ -18,15 +20,13 @@ RealizationJumps realization_jumps(std::span<const EventObservables> events, dou
   std::vector<double> drops;
   for (auto& [seed, points] : by_seed) {
     std::sort(points.begin(), points.end());
-    double best = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      for (std::size_t k = i + 1; k < points.size(); ++k) {
-        const double mid = 0.5 * (points[i].first + points[k].first);
-        if (points[k].first - points[i].first > max_step * std::abs(mid)) break;
-        best = std::max(best, points[i].second - points[k].second);
-      }
+    std::vector<double> x, y;
+    for (const auto& [control, largest] : points) {
+      x.push_back(control);
+      y.push_back(largest);
     }
-    if (std::isfinite(best)) drops.push_back(best);
+    const WindowDrop window = largest_window_drop(x, y, max_step);
+    if (std::isfinite(window.drop)) drops.push_back(window.drop);
   }
   r.drop = mean_with_error(drops);
   r.largest = drops.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(drops.begin(), drops.end());

@@ -61,6 +61,16 @@ struct LineFit {  // log10 y = intercept + slope log10 |x - c|
   double x_low = 0.0, x_high = 0.0;  // control values of the points used
 };
 
+// The largest drop y_i - y_k of a curve between two of its points x_i < x_k at most max_step
+// apart relative to their midpoint, x ascending: the window of the transition criterion (W
+// above; also each realization's drop, realization_jumps.hpp). drop = -inf when no two points
+// are that close.
+struct WindowDrop {
+  double drop = -std::numeric_limits<double>::infinity();
+  double low = 0.0, high = 0.0;  // x_i, x_k of the largest drop
+};
+WindowDrop largest_window_drop(std::span<const double> x, std::span<const double> y, double max_step);
+
 // The least-squares line through (log10 |x - c|, log10 y) of the points (x, y) with finite y > 0.
 LineFit fit_log_line(std::span<const double> x, std::span<const double> y, double c, bool above);
 
