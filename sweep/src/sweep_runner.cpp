@@ -132,20 +132,16 @@ int threads_for_next_task(std::int64_t fixed, int cores, int jobs, int running, 
   return std::max(1, (cores - busy_threads) / static_cast<int>(sharing));
 }
 
-TaskRecord run_task(const fs::path& dir, const SweepTask& original, const std::string& command, int threads) {
-  SweepTask with_threads;
-  if (threads > 0) {
-    with_threads = original;
-    with_threads.scene.threads = threads;
-  }
-  const SweepTask& task = threads > 0 ? with_threads : original;
+TaskRecord run_task(const fs::path& dir, const SweepTask& task, const std::string& command, int threads) {
+  sim::Scene scene = task.scene;
+  if (threads > 0) scene.threads = threads;
   TaskRecord record;
   record.ran_now = true;
   // Only the simulation's own failure makes a .failed record. Output errors (disk full, quota,
   // permission) propagate: the sweep stops, and the task stays pending for the next run.
   std::optional<sim::SimulationResult> result;
   try {
-    result = sim::simulate(task.scene);
+    result = sim::simulate(scene);
   } catch (const std::exception& e) {
     record.status = TaskStatus::failed;
     record.error = e.what();
@@ -155,8 +151,7 @@ TaskRecord run_task(const fs::path& dir, const SweepTask& original, const std::s
                           std::string(kFailedHeader) + "error: " + line + "\n" + task.resolved_scene);
     return record;
   }
-  const sim::RunInfo info{task.resolved_scene, task.scene_file, command, task.seed,
-                          static_cast<int>(task.scene.threads)};
+  const sim::RunInfo info{task.resolved_scene, task.scene_file, command, task.seed, static_cast<int>(scene.threads)};
   {
     const std::lock_guard lock(hdf5_lock());
     sim::write_run_file(dir / task.name, *result, info);
