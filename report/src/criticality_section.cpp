@@ -11,15 +11,12 @@
 namespace shellfrag::report {
 namespace {
 
-// "; each realization drops by 0.92 ± 0.03 (4 seeds)" from transition.realization_drop (absent
-// in files of older versions: nothing).
-std::string realization_drop_text(const JsonValue& transition) {
-  if (!transition.has("realization_drop")) return "";
-  const JsonValue& r = transition["realization_drop"];
-  if (!(r["seeds"].number_or_nan() > 0)) return "";
-  return "; each realization's own M<sub>max</sub>/M<sub>tot</sub> drops by " +
-         with_error(r["mean"].number_or_nan(), r["error"].number_or_nan()) + " within that step (mean over " +
-         shortest_decimal(r["seeds"].number()) + " seeds)";
+// "; each realization's own Mmax/Mtot drops by 0.92 ± 0.03 within that step (mean over 4 seeds)".
+std::string realization_drop_clause(const JsonValue& doc) {
+  const RealizationDropText drop = realization_drop_text(doc);
+  if (drop.value.empty()) return "";
+  return "; each realization's own M<sub>max</sub>/M<sub>tot</sub> drops by " + drop.value +
+         " within that step (mean over " + shortest_decimal(drop.seeds) + " seeds)";
 }
 
 using Column = std::vector<double>;
@@ -226,9 +223,8 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
     << ", of &lt;M<sub>2</sub>/M<sub>1</sub>&gt; at " << significant(crit["peak_average_mass"].number(), 5)
     << ". Transition: <b>" << html_escape(doc["transition"]["kind"].string()) << "</b> ("
     << html_escape(doc["transition"]["criterion"].string()) << "; largest drop "
-    << significant(doc["transition"]["largest_drop"].number_or_nan(), 3) << ")"
-    << realization_drop_text(doc["transition"]) << ". Errors: bootstrap over seeds, "
-    << gp_num(doc["bootstrap_replicates"].number()) << " replicates.</p>\n";
+    << significant(doc["transition"]["largest_drop"].number_or_nan(), 3) << ")" << realization_drop_clause(doc)
+    << ". Errors: bootstrap over seeds, " << gp_num(doc["bootstrap_replicates"].number()) << " replicates.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>this sweep</th><th>paper</th></tr>\n";
   const auto row = [&](const std::string& name, const std::string& ours, double paper) {
     h << "<tr><td>" << name << "</td><td>" << ours << "</td><td>"
@@ -279,6 +275,14 @@ ReportSection criticality_section(const JsonValue& doc, const std::string& sourc
     j.end_object();
   };
   return s;
+}
+
+RealizationDropText realization_drop_text(const JsonValue& criticality) {
+  const JsonValue& transition = criticality["transition"];
+  if (!transition.has("realization_drop")) return {};
+  const JsonValue& r = transition["realization_drop"];
+  if (!(r["seeds"].number_or_nan() > 0)) return {};
+  return {with_error(r["mean"].number_or_nan(), r["error"].number_or_nan()), r["seeds"].number()};
 }
 
 }  // namespace shellfrag::report

@@ -7,6 +7,7 @@
 #include "report_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/html.hpp"
 
 namespace shellfrag::report {
@@ -89,13 +90,9 @@ ReportSection paper_section(const JsonValue& impact, const std::string& impact_s
   h << "<table>\n<tr><th>quantity</th><th>paper</th><th>ours</th><th>&sigma;</th></tr>\n";
   // The kind, with how far each realization drops within the criterion's step where known.
   const auto kind_cell = [](const JsonValue& doc) {
-    std::string cell = html_escape(doc["transition"]["kind"].string());
-    if (doc["transition"].has("realization_drop") &&
-        doc["transition"]["realization_drop"]["seeds"].number_or_nan() > 0) {
-      const JsonValue& r = doc["transition"]["realization_drop"];
-      cell += " (each realization drops " + with_error(r["mean"].number_or_nan(), r["error"].number_or_nan()) + ")";
-    }
-    return cell;
+    const std::string drop = realization_drop_text(doc).value;
+    return html_escape(doc["transition"]["kind"].string()) +
+           (drop.empty() ? "" : " (each realization drops " + drop + ")");
   };
   h << "<tr><td>transition (impact)</td><td>continuous</td><td>" << kind_cell(impact) << "</td><td>"
     << (impact_kind == "continuous" ? "agrees" : "differs") << "</td></tr>\n";

@@ -164,6 +164,20 @@ TEST(CriticalitySection, WithoutCollapseCurvesThereIsNoCollapseFigure) {
   EXPECT_EQ(figures.size(), 6u);
 }
 
+// Each realization's drop, read once for the criticality section and the paper table: shown
+// when measured, nothing for files of older versions or without two loads within the step.
+TEST(CriticalitySection, RealizationDropIsShownWhereMeasured) {
+  const auto drop = [](const std::string& transition) {
+    return realization_drop_text(parse_json("{\"transition\": " + transition + "}", "c.json"));
+  };
+  const RealizationDropText measured =
+      drop("{\"kind\": \"abrupt\", \"realization_drop\": {\"mean\": 0.92, \"error\": 0.03, \"seeds\": 4}}");
+  EXPECT_EQ(measured.value, "0.92 &plusmn; 0.03");
+  EXPECT_EQ(measured.seeds, 4.0);
+  EXPECT_EQ(drop("{\"kind\": \"abrupt\"}").value, "");
+  EXPECT_EQ(drop("{\"realization_drop\": {\"mean\": null, \"error\": null, \"seeds\": 0}}").value, "");
+}
+
 TEST(CriticalitySection, AMissingFieldNamesTheFile) {
   try {
     (void)criticality_figures(parse_json(R"({"controls": []})", "bad.json"), "bad.json");

@@ -31,4 +31,13 @@ std::vector<NamedFigure> criticality_figures(const JsonValue& criticality, const
 // id "criticality"; html = summary paragraph, results table, the figures inline.
 ReportSection criticality_section(const JsonValue& criticality, const std::string& source);
 
+// Each realization's drop of criticality.json, "0.92 &plusmn; 0.03" (HTML), and the seeds it is
+// the mean over; "" and 0 when the file has none (older versions) or no seed had two loads
+// within the criterion's step.
+struct RealizationDropText {
+  std::string value;
+  double seeds = 0.0;
+};
+RealizationDropText realization_drop_text(const JsonValue& criticality);
+
 }  // namespace shellfrag::report
