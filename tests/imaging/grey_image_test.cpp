@@ -97,6 +97,19 @@ TEST(GreyImage, TruncatedJpegIsRejected) {
   }
 }
 
+// Damage that keeps the end-of-image marker: libjpeg's own complaint (captured from its stderr)
+// refuses the file.
+TEST(GreyImage, CorruptJpegIsRejected) {
+  testing::TempDir dir;
+  ASSERT_TRUE(cv::imwrite((dir / "base.jpg").string(), two_pieces(), {cv::IMWRITE_JPEG_QUALITY, 95}));
+  const std::string bytes = testing::read_file(dir / "base.jpg");
+  ASSERT_EQ(bytes.substr(bytes.size() - 2), "\xFF\xD9");
+  testing::write_file(dir / "extra.jpg", bytes.substr(0, bytes.size() - 2) + "\x12\x34\x56\x78\xFF\xD9");
+  const std::string message = read_error(dir / "extra.jpg");
+  EXPECT_NE(message.find("extra.jpg: truncated or corrupt JPEG (libjpeg: Corrupt JPEG data"), std::string::npos)
+      << message;
+}
+
 // One image per file: the later pages of a multi-page TIFF are not silently dropped.
 TEST(GreyImage, MultiPageTiffIsRejected) {
   testing::TempDir dir;
