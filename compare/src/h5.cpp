@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 
 namespace shellfrag::h5 {
 namespace {
@@ -372,8 +373,7 @@ File File::create(const std::filesystem::path& path, std::string display_name) {
 
 File File::open_read(const std::filesystem::path& path) {
   silence_hdf5_errors();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  require_regular_file(path);
   if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path.string() + ": not an HDF5 file (or its header is corrupt)");
   const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file (truncated or corrupt?)");

@@ -14,6 +14,7 @@
 
 #include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
 
@@ -72,8 +73,7 @@ std::vector<std::string> split_csv(std::string_view line, const std::string& whe
 }
 
 std::string read_whole_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path.string() + ": no such file");
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open for reading");
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
