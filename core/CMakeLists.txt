@@ -9,8 +9,10 @@ add_library(shellfrag_core
   src/file_guards.cpp
   src/json_value.cpp
   src/json_writer.cpp
+  src/memory_budget.cpp
   src/nearest_name.cpp
   src/number_text.cpp
+  src/utf8.cpp
   src/version.cpp
   src/sha256.cpp
   ${SHELLFRAG_VERSION_CPP})

@@ -15,6 +15,7 @@
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/nearest_name.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/utf8.hpp"
 
 namespace shellfrag {
 namespace {
@@ -71,7 +72,7 @@ struct Config::State {
   toml::table document;
   toml::table resolved;                           // keys asked for, with the values used
   std::vector<std::string> asked;                 // in the order asked
-  std::map<std::string, std::string> overridden;  // key -> "--set" text, for messages
+  std::map<std::string, std::string> overridden;  // key -> what the user typed ("--set k=v", "--seed 3")
 
   const toml::node* find(std::string_view key) const { return document.at_path(key).node(); }
 
@@ -93,7 +94,7 @@ struct Config::State {
   // "scene.toml: key 'mesh.nodes'" or "--set mesh.nodes=..." for messages.
   std::string where(std::string_view key) const {
     const auto it = overridden.find(std::string(key));
-    if (it != overridden.end()) return "--set " + it->second + ": key '" + std::string(key) + "'";
+    if (it != overridden.end()) return it->second + ": key '" + std::string(key) + "'";
     return source + ": key '" + std::string(key) + "'";
   }
 };
@@ -188,13 +189,18 @@ Config Config::empty(std::string source_name) {
   return Config(std::move(state));
 }
 
-void Config::set(std::string_view assignment) {
+void Config::set(std::string_view assignment, std::string_view given_as) {
   const auto eq = assignment.find('=');
   const std::string key(trim(assignment.substr(0, eq)));
   if (eq == std::string_view::npos || key.empty()) {
     throw UsageError("--set '" + std::string(assignment) + "': expected key=value, e.g. --set mesh.nodes=2000");
   }
   const std::string value(trim(assignment.substr(eq + 1)));
+  // TOML text is UTF-8; a raw byte would be stored in the resolved configuration as another
+  // character than the one given.
+  if (!is_valid_utf8(assignment)) {
+    throw UsageError("--set " + key.substr(0, std::min<std::size_t>(key.size(), 40)) + ": not valid UTF-8 text");
+  }
   check_toml_limits(key + " = " + value, "--set " + std::string(assignment.substr(0, std::min<std::size_t>(eq, 40))) +
                                              (eq > 40 ? "..." : ""));
   toml::table parsed;
@@ -213,7 +219,7 @@ void Config::set(std::string_view assignment) {
     }
   }
   table->insert_or_assign(parts.back(), *parsed.get("v"));
-  state_->overridden[key] = std::string(assignment);
+  state_->overridden[key] = given_as.empty() ? "--set " + std::string(assignment) : std::string(given_as);
 }
 
 double Config::number(std::string_view key, double fallback, NumberRange range) {

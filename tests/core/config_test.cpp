@@ -111,6 +111,16 @@ TEST(Config, MalformedSetIsAUsageError) {
   EXPECT_THROW(config.set("=5"), UsageError);
 }
 
+// Found by fuzz_config: a bare word with Latin-1 bytes was kept as a string, and the resolved
+// configuration then stored other characters than the ones given.
+TEST(Config, SetRefusesTextThatIsNotUtf8) {
+  Config config = Config::empty("s.toml");
+  const std::string message = message_of<UsageError>([&] { config.set("name=\"q\"\xA8\xA8"); });
+  EXPECT_NE(message.find("--set name: not valid UTF-8"), std::string::npos) << message;
+  config.set("name=Kr\xC3\xB6plin");
+  EXPECT_EQ(config.text("name", ""), "Kr\xC3\xB6plin");
+}
+
 TEST(Config, SyntaxErrorNamesFileLineAndColumn) {
   testing::TempDir dir;
   testing::write_file(dir / "bad.toml", "[mesh]\nnodes = = 3\n");

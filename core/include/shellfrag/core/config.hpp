@@ -55,7 +55,9 @@ class Config {
 
   // Applies a "key=value" override; value in TOML syntax (1e-3, true, "text"); a value that
   // is not valid TOML is taken as a string. Throws UsageError when there is no '=' or no key.
-  void set(std::string_view assignment);
+  // `given_as` is what the user typed when an option stands for the key ("--seed -1"), so that
+  // messages name it; by default "--set KEY=VALUE".
+  void set(std::string_view assignment, std::string_view given_as = {});
 
   // Getters: `fallback` when the key is absent; InputError (naming source, key, value and
   // the allowed range or choices) when present but of the wrong type or out of range.
