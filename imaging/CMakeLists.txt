@@ -4,6 +4,7 @@ find_package(OpenCVImaging REQUIRED)
 add_library(shellfrag_imaging
   src/grey_image.cpp
   src/image_resolution.cpp
+  src/image_layout.cpp
   src/image_inputs.cpp
   src/scan_settings.cpp
   src/threshold.cpp

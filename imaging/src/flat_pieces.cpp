@@ -56,7 +56,9 @@ std::vector<std::vector<Vec3>> voronoi_cells(const ShellGeometry& shell) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 u = unit(shell.positions[i]);
-    const auto [e1, e2] = tangent_basis(u);
+    const auto basis = tangent_basis(u);  // not a structured binding: Clang 14 cannot capture one
+    const Vec3& e1 = basis.first;
+    const Vec3& e2 = basis.second;
     auto& cell = cells[i];
     std::sort(cell.begin(), cell.end(), [&](const Vec3& p, const Vec3& q) {
       return std::atan2(dot(p, e2), dot(p, e1)) < std::atan2(dot(q, e2), dot(q, e1));

@@ -16,8 +16,10 @@
 #include <stdexcept>
 
 #include "cv_image.hpp"
+#include "image_layout.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/memory_budget.hpp"
 
 namespace shellfrag::imaging {
 namespace {
@@ -120,6 +122,17 @@ bool jpeg_reaches_its_end(const std::vector<unsigned char>& b) {
     }
   }
   return false;
+}
+
+// OpenCV's own decoder limits (CV_IO_MAX_IMAGE_PIXELS, CV_IO_MAX_IMAGE_WIDTH/HEIGHT defaults),
+// checked first so that a larger image is refused with our message, not an assertion text.
+constexpr std::uint64_t max_decoded_pixels = std::uint64_t{1} << 30;
+constexpr std::uint64_t max_decoded_side = std::uint64_t{1} << 20;
+
+// The first line of an OpenCV message, without its trailing newline.
+std::string first_line(const std::string& text) {
+  const auto end = text.find_first_of("\r\n");
+  return text.substr(0, end);
 }
 
 // Pages of a multi-image file (TIFF); 1 for the others or when OpenCV cannot tell.
@@ -234,6 +247,18 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (in.bad()) throw InputError(name + ": cannot read image file" + errno_reason());
   }
+  // The size is read from the header before anything is decoded: a small file can claim a
+  // huge image (a decompression bomb), which is refused here with its numbers.
+  std::string size_text = "the image";
+  if (const auto layout = read_image_layout(bytes)) {
+    size_text = std::to_string(layout->width) + " x " + std::to_string(layout->height) + " px";
+    if (layout->width > max_decoded_side || layout->height > max_decoded_side ||
+        layout->width * layout->height > max_decoded_pixels) {
+      throw InputError(name + ": " + size_text +
+                       " is larger than the decoder reads (at most 2^30 pixels, 2^20 per side)");
+    }
+    require_memory(decode_bytes(*layout), name + ": " + size_text);
+  }
   cv::Mat raw;
   std::string complaints;
   try {
@@ -241,7 +266,9 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
     raw = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
     complaints = decoder.text();
   } catch (const cv::Exception& e) {
-    throw InputError(name + ": cannot decode image (" + e.msg + ")");
+    throw InputError(name + ": cannot decode image (" + first_line(e.msg) + ")");
+  } catch (const std::bad_alloc&) {
+    throw InputError(name + ": out of memory while decoding " + size_text);
   }
   if (bytes.size() >= 2 && bytes[0] == 0xFF && bytes[1] == 0xD8 && !jpeg_reaches_its_end(bytes)) {
     throw InputError(name + ": truncated JPEG (its data end before the end-of-image marker)");

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "byte_reader.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
@@ -13,35 +14,6 @@ namespace {
 
 constexpr double metres_per_inch = 0.0254;
 constexpr double cm_per_inch = 2.54;
-
-// Bounds-checked reads; `ok` turns false on the first read past the end.
-struct Bytes {
-  std::span<const unsigned char> data;
-  bool big_endian = true;
-  bool ok = true;
-
-  [[nodiscard]] bool has(std::size_t offset, std::size_t n) const {
-    return offset <= data.size() && n <= data.size() - offset;
-  }
-  std::uint32_t u8(std::size_t at) {
-    if (!has(at, 1)) return ok = false, 0;
-    return data[at];
-  }
-  std::uint32_t u16(std::size_t at) {
-    if (!has(at, 2)) return ok = false, 0;
-    return big_endian ? (std::uint32_t{data[at]} << 8) | data[at + 1] : (std::uint32_t{data[at + 1]} << 8) | data[at];
-  }
-  std::uint32_t u32(std::size_t at) {
-    if (!has(at, 4)) return ok = false, 0;
-    const std::uint32_t hi = u16(big_endian ? at : at + 2);
-    const std::uint32_t lo = u16(big_endian ? at + 2 : at);
-    return (hi << 16) | lo;
-  }
-};
-
-bool starts_with(std::span<const unsigned char> bytes, const char* magic, std::size_t n) {
-  return bytes.size() >= n && std::memcmp(bytes.data(), magic, n) == 0;
-}
 
 std::optional<Resolution> checked(double dpi_x, double dpi_y, std::string source, const std::string& name) {
   for (const double dpi : {dpi_x, dpi_y}) {
@@ -52,7 +24,7 @@ std::optional<Resolution> checked(double dpi_x, double dpi_y, std::string source
 }
 
 // PNG: 8-byte signature, then chunks (length, type, data, CRC); pHYs must precede IDAT.
-std::optional<Resolution> png_resolution(Bytes b, const std::string& name) {
+std::optional<Resolution> png_resolution(ByteReader b, const std::string& name) {
   for (std::size_t at = 8; b.has(at, 8);) {
     const std::uint32_t length = b.u32(at);
     const char* type = reinterpret_cast<const char*>(b.data.data() + at + 4);
@@ -69,7 +41,7 @@ std::optional<Resolution> png_resolution(Bytes b, const std::string& name) {
 }
 
 // TIFF: byte order mark, 42, offset of the first IFD; IFD = count, 12-byte entries.
-std::optional<Resolution> tiff_resolution(Bytes b, const std::string& name) {
+std::optional<Resolution> tiff_resolution(ByteReader b, const std::string& name) {
   b.big_endian = b.data[0] == 'M';
   const std::size_t ifd = b.u32(4);
   const std::uint32_t entries = b.u16(ifd);
@@ -97,7 +69,7 @@ std::optional<Resolution> tiff_resolution(Bytes b, const std::string& name) {
 }
 
 // JPEG: SOI, then marker segments; JFIF APP0 = "JFIF\0", version, units, Xdensity, Ydensity.
-std::optional<Resolution> jpeg_resolution(Bytes b, const std::string& name) {
+std::optional<Resolution> jpeg_resolution(ByteReader b, const std::string& name) {
   for (std::size_t at = 2; b.has(at, 4) && b.data[at] == 0xFF;) {
     const std::uint32_t marker = b.data[at + 1];
     if (marker == 0xDA || marker == 0xD9) break;  // start of scan, end of image
@@ -116,7 +88,7 @@ std::optional<Resolution> jpeg_resolution(Bytes b, const std::string& name) {
 }
 
 // BMP: BITMAPFILEHEADER (14 bytes), then BITMAPINFOHEADER with the pixels per metre at 24/28.
-std::optional<Resolution> bmp_resolution(Bytes b, const std::string& name) {
+std::optional<Resolution> bmp_resolution(ByteReader b, const std::string& name) {
   b.big_endian = false;
   const std::uint32_t header = b.u32(14);
   if (!b.ok || header < 40) return std::nullopt;  // an old OS/2 header carries none
@@ -139,7 +111,7 @@ std::string dpi_range_text() {
 }
 
 std::optional<Resolution> parse_resolution(std::span<const unsigned char> bytes, const std::string& name) {
-  const Bytes b{bytes};
+  const ByteReader b{bytes};
   if (starts_with(bytes, "\x89PNG\r\n\x1a\n", 8)) return png_resolution(b, name);
   if (starts_with(bytes, "II*\0", 4) || starts_with(bytes, "MM\0*", 4)) return tiff_resolution(b, name);
   if (starts_with(bytes, "\xFF\xD8", 2)) return jpeg_resolution(b, name);

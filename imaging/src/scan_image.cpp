@@ -9,6 +9,7 @@
 #include "cv_image.hpp"
 #include "pipeline_stages.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/memory_budget.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::imaging {
@@ -66,6 +67,13 @@ std::int64_t ImageScan::pixels(ObjectKind kind) const {
 
 ImageScan scan_image(const GreyImage& image, const ScanSettings& settings, const GreyImage* flat,
                      const std::string& name) {
+  // The working set beyond the grey values: the illumination-corrected copy, the mask, the
+  // 32-bit label image and OpenCV's buffers. Measured: `scan` of a 2622 x 2736 px page peaks
+  // at 119 MB resident, about 16.5 bytes per pixel with the 2 of the grey values.
+  constexpr double scan_bytes_per_pixel = 14.5;
+  const double pixel_count = static_cast<double>(image.width) * static_cast<double>(image.height);
+  require_memory(pixel_count * scan_bytes_per_pixel,
+                 name + ": scanning " + std::to_string(image.width) + " x " + std::to_string(image.height) + " px");
   ImageScan scan;
   StageClock clock(scan.stage_seconds);
   scan.width = image.width;
