@@ -14,6 +14,7 @@ add_library(shellfrag_compare
   src/fragment_moments.cpp
   src/gsl_support.cpp
   src/h5.cpp
+  src/h5_global_heap.cpp
   src/mass_sample.cpp
   src/mass_sample_hdf5.cpp
   src/mass_sample_io.cpp

@@ -23,9 +23,11 @@ std::vector<ControlAverage> control_averages(std::span<const EventObservables> e
   for (const auto& e : events) groups[e.control].push_back(&e);
   std::vector<ControlAverage> out;
   std::vector<double> v;
-  for (const auto& [control, group] : groups) {
+  for (const auto& entry : groups) {
+    // Not a structured binding: Clang 14 (the fuzzing build) cannot capture one in a lambda.
+    const auto& group = entry.second;
     ControlAverage a;
-    a.control = control;
+    a.control = entry.first;
     a.events = group.size();
     const auto field = [&](double EventObservables::*member) {
       v.clear();

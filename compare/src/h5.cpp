@@ -7,8 +7,10 @@
 #include <cstring>
 #include <fstream>
 
+#include "h5_global_heap.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
+#include "shellfrag/core/memory_budget.hpp"
 
 namespace shellfrag::h5 {
 namespace {
@@ -71,6 +73,16 @@ void write_dataset(hid_t parent, const std::string& where, std::string_view name
   }
 }
 
+// The path the file of `object` was opened under (a message may name it otherwise).
+std::filesystem::path opened_path(hid_t object) {
+  const ssize_t length = H5Fget_name(object, nullptr, 0);
+  if (length <= 0) return {};
+  std::string name(static_cast<std::size_t>(length) + 1, '\0');
+  H5Fget_name(object, name.data(), name.size());
+  name.resize(static_cast<std::size_t>(length));
+  return name;
+}
+
 template <typename T>
 std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_view name, hid_t memory_type) {
   const std::string n(name);
@@ -83,6 +95,8 @@ std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_
   Handle space = check(H5Dget_space(dataset.id()), where, "cannot read the dataspace");
   const hssize_t count = H5Sget_simple_extent_npoints(space.id());
   if (count < 0) throw InputError(where + ": cannot read the dataset size");
+  // A compressed or corrupt dataset can claim far more values than its file holds.
+  require_memory(static_cast<double>(count) * sizeof(T), where + ": a dataset of " + std::to_string(count) + " values");
   std::vector<T> values;
   try {
     values.resize(static_cast<std::size_t>(count));
@@ -300,6 +314,9 @@ std::optional<std::string> Group::string_attribute(std::string_view name) const 
     throw InputError(at + ": attribute is not a single string");
   }
   if (H5Tis_variable_str(type.id()) > 0) {
+    if (const std::string damage = global_heap_damage(opened_path(self_.id())); !damage.empty()) {
+      throw InputError(at + ": corrupt file: " + damage);
+    }
     Handle memory_type = check(H5Tcopy(H5T_C_S1), at, "cannot create string type");
     H5Tset_size(memory_type.id(), H5T_VARIABLE);
     // The file's character set (h5py writes UTF-8): HDF5 converts no string between sets.

@@ -117,6 +117,42 @@ TEST(H5, VariableLengthUtf8StringAttributesAsH5pyWritesThemAreRead) {
   EXPECT_EQ(sample.sample.masses.size(), 3u);
 }
 
+// Found by fuzz_mass_sample_hdf5: libhdf5 1.10 loops forever on a global heap object of size
+// 0 while it reads a variable-length string. The reader walks the collections first.
+TEST(H5, AGlobalHeapThatWouldHangLibhdf5IsRefused) {
+  testing::TempDir dir;
+  const std::string path = (dir / "py.h5").string();
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attribute = H5Acreate2(file, "unit", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* text = "g";
+    ASSERT_GE(H5Awrite(attribute, type, &text), 0);
+    H5Aclose(attribute);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+  }
+  EXPECT_EQ(File::open_read(path).string_attribute("unit"), "g");  // intact: read as before
+  // The first object of the collection becomes free space (index 0) of size 0.
+  std::string bytes = testing::read_file(path);
+  const auto at = bytes.find("GCOL");
+  ASSERT_NE(at, std::string::npos);
+  for (std::size_t k = 0; k < 16; ++k) bytes[at + 16 + k] = '\0';
+  testing::write_file(path, bytes);
+  try {
+    (void)File::open_read(path).string_attribute("unit");
+    FAIL() << "read a string through a looping global heap";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("py.h5:/@unit: corrupt file: the global heap collection at byte " +
+                                         std::to_string(at) + " holds an object of size 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
   testing::TempDir dir;
   testing::write_file(dir / "text.h5", "not hdf5 at all\n");
