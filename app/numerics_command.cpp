@@ -309,7 +309,9 @@ void run_numerics(const NumericsOptions& o) {
     if (!out) throw InputError((dir / name).string() + ": cannot write" + errno_reason());
     written.push_back(name);
   }
-  for (auto& f : files) f->commit();
+  std::vector<AtomicFile*> all;
+  for (auto& f : files) all.push_back(f.get());
+  AtomicFile::commit_together(all);
   std::cout << "wrote " << dir.string() << "/: ";
   for (std::size_t k = 0; k < written.size(); ++k) std::cout << (k ? ", " : "") << written[k];
   std::cout << "\n";

@@ -9,6 +9,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
@@ -73,8 +74,8 @@ void run_render_scan(const RenderOptions& o) {
   write_grey_image(scan.image, png.temp_path(), o.compression, comment);
   write_scan_truth(scan, o.settings, shell, {command_line(), settings_toml(o.settings), o.output, run_sha256},
                    truth_file.temp_path(), truth);
-  png.commit();
-  truth_file.commit();
+  AtomicFile* const both[] = {&png, &truth_file};
+  AtomicFile::commit_together(both);
 
   const RenderSettings& s = o.settings;
   std::int64_t total = 0, below = 0, below_px = 0, holes = 0;
@@ -140,7 +141,7 @@ void add_render_scan_command(CLI::App& app) {
                   "Relative brightness drop across the page, uneven lamp (default 0)");
   sub->add_option("--noise", o->settings.noise, "Gaussian scanner noise sigma in grey levels (default 0)");
   sub->add_option("--dust-specks", o->settings.dust_specks, "Number of dust specks on the page (default 0)");
-  sub->add_option("--seed", o->settings.seed, "Seed of the noise and the specks (default 1)");
+  sub->add_option("--seed", o->settings.seed, "Seed of the noise and the specks (default 1)")->check(seed_value());
   sub->add_option("--compression", o->compression, "PNG compression level 0-9 (default 6; 9: smallest, slowest)")
       ->check(CLI::Range(0, 9));
   sub->callback([o] { run_render_scan(*o); });

@@ -58,12 +58,12 @@ Config build_config(const ScanOptions& o) {
     if (!dpi_problem(*o.dpi).empty()) {
       throw UsageError("--dpi " + shortest_decimal(*o.dpi) + ": out of range, allowed " + dpi_range_text());
     }
-    config.set("dpi=" + shortest_decimal(*o.dpi));
+    config.set("dpi=" + shortest_decimal(*o.dpi), "--dpi " + shortest_decimal(*o.dpi));
   }
-  if (o.foreground) config.set("foreground=" + toml_string(*o.foreground));
+  if (o.foreground) config.set("foreground=" + toml_string(*o.foreground), "--foreground " + *o.foreground);
   if (o.threshold) {
     if (*o.threshold == "otsu" || *o.threshold == "adaptive") {
-      config.set("threshold.method=" + toml_string(*o.threshold));
+      config.set("threshold.method=" + toml_string(*o.threshold), "--threshold " + *o.threshold);
     } else {
       std::size_t used = 0;
       double t = 0;
@@ -75,12 +75,16 @@ Config build_config(const ScanOptions& o) {
       if (used != o.threshold->size() || !std::isfinite(t)) {
         throw UsageError("--threshold '" + *o.threshold + "': expected otsu, adaptive or a grey value");
       }
-      config.set("threshold.method=\"fixed\"");
-      config.set("threshold.value=" + shortest_decimal(t));
+      config.set("threshold.method=\"fixed\"", "--threshold " + *o.threshold);
+      config.set("threshold.value=" + shortest_decimal(t), "--threshold " + *o.threshold);
     }
   }
-  if (o.adaptive_block) config.set("threshold.block=" + std::to_string(*o.adaptive_block));
-  if (o.adaptive_offset) config.set("threshold.offset=" + shortest_decimal(*o.adaptive_offset));
+  if (o.adaptive_block)
+    config.set("threshold.block=" + std::to_string(*o.adaptive_block),
+               "--adaptive-block " + std::to_string(*o.adaptive_block));
+  if (o.adaptive_offset)
+    config.set("threshold.offset=" + shortest_decimal(*o.adaptive_offset),
+               "--adaptive-offset " + shortest_decimal(*o.adaptive_offset));
   if (o.flat && o.background) {
     throw UsageError("--flat and --background-correction exclude each other (one illumination correction)");
   }
@@ -89,13 +93,19 @@ Config build_config(const ScanOptions& o) {
     config.set("illumination.flat=" + toml_string(*o.flat));
   }
   if (o.background) config.set("illumination.method=\"background\"");
-  if (o.background_radius) config.set("illumination.radius=" + std::to_string(*o.background_radius));
-  if (o.connectivity) config.set("labelling.connectivity=" + std::to_string(*o.connectivity));
+  if (o.background_radius)
+    config.set("illumination.radius=" + std::to_string(*o.background_radius),
+               "--background-radius " + std::to_string(*o.background_radius));
+  if (o.connectivity)
+    config.set("labelling.connectivity=" + std::to_string(*o.connectivity),
+               "--connectivity " + std::to_string(*o.connectivity));
   if (o.no_fill_holes) config.set("labelling.fill_holes=false");
   if (o.exclude_border) config.set("labelling.exclude_border=true");
-  if (o.dust) config.set("dust=" + std::to_string(*o.dust));
+  if (o.dust) config.set("dust=" + std::to_string(*o.dust), "--dust " + std::to_string(*o.dust));
   if (o.split) config.set("split.enabled=true");
-  if (o.split_fraction) config.set("split.peak_fraction=" + shortest_decimal(*o.split_fraction));
+  if (o.split_fraction)
+    config.set("split.peak_fraction=" + shortest_decimal(*o.split_fraction),
+               "--split-fraction " + shortest_decimal(*o.split_fraction));
   for (const auto& assignment : o.set) config.set(assignment);
   return config;
 }
@@ -192,9 +202,12 @@ void run_scan(const ScanOptions& o) {
       out.flush();
       if (!out) throw InputError(o.csv + ": cannot write" + errno_reason());
     }
-    if (h5_file) h5_file->commit();
-    if (csv_file) csv_file->commit();
-    for (auto& overlay : overlays) overlay->commit();
+    std::vector<AtomicFile*> outputs;
+    for (AtomicFile* f : {h5_file.get(), csv_file.get()}) {
+      if (f != nullptr) outputs.push_back(f);
+    }
+    for (auto& overlay : overlays) outputs.push_back(overlay.get());
+    AtomicFile::commit_together(outputs);
   } catch (...) {
     overlays.clear();
     std::error_code ignored;

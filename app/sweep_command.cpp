@@ -94,9 +94,13 @@ void run_sweep_command(const SweepOptions& options) {
               << summary.most_threads << " thread(s) per task"
               << (spec.threads > 0 ? " (run.threads)" : " (run.threads = auto)") << "\n";
   }
+  if (summary.removed_temporaries > 0) {
+    std::cout << "removed " << summary.removed_temporaries << " temporary file(s) .tmp-* in " << options.output
+              << " left by killed writers of this machine\n";
+  }
   if (summary.stale_temporaries > 0) {
     std::cout << "note: " << summary.stale_temporaries << " temporary file(s) .tmp-* in " << options.output
-              << " left by killed writers; delete them when no sweep is running there\n";
+              << " of other machines or live processes; delete them when no sweep is running there\n";
   }
   std::cout << "wrote " << (std::filesystem::path(options.output) / "sweep.json").string() << "\n";
   std::size_t failed_total = 0;

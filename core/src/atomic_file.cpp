@@ -6,24 +6,44 @@
 
 #include <array>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "shellfrag/core/errors.hpp"
 
 namespace shellfrag {
 namespace {
 
+// This machine's name as it goes into a temporary's name: letters, digits, '-' and '.' only
+// (anything else becomes '_'), so that the name parses back (remove_dead_writers_temporaries).
+const std::string& host_tag() {
+  static const std::string tag = [] {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return std::string("host");
+    std::string t(name);
+    for (char& c : t) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '.') c = '_';
+    }
+    return t;
+  }();
+  return tag;
+}
+
 std::filesystem::path temporary_name_beside(const std::filesystem::path& final_path) {
   static std::atomic<unsigned> counter{0};
   // Same directory as the final file, so that rename(2) stays within one file system.
   // Hidden (leading dot) so that a half-written file does not look like a result; the final
   // name stays at the end, so that tools choosing a format by extension (OpenCV) still can.
-  const std::string name =
-      ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + final_path.filename().string();
+  // The host and process id tell whose it is: remove_dead_writers_temporaries() removes only
+  // those of this host's processes that no longer exist (sweep shards may share a folder
+  // across machines).
+  const std::string name = ".tmp-" + host_tag() + "~" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                           "-" + final_path.filename().string();
   return final_path.parent_path() / name;
 }
 
@@ -115,6 +135,58 @@ void AtomicFile::commit() {
     throw InputError(final_.string() + ": cannot rename the finished temporary file into place" + errno_reason());
   }
   committed_ = true;
+}
+
+void AtomicFile::commit_together(std::span<AtomicFile* const> files) {
+  // Everything that can fail slowly (the data reaching the disk) happens before any rename.
+  for (AtomicFile* f : files) flush_to_disk(f->temp_, f->final_);
+  // A result that existed before is kept under a hard link until every rename has succeeded,
+  // so that a failed rename can put the earlier ones back.
+  std::vector<std::filesystem::path> backups(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const auto backup = temporary_name_beside(files[i]->final_);
+    if (::link(files[i]->final_.c_str(), backup.c_str()) == 0) backups[i] = backup;
+  }
+  const auto drop_backups = [&] {
+    for (const auto& b : backups) {
+      if (!b.empty()) ::unlink(b.c_str());
+    }
+  };
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    AtomicFile& f = *files[i];
+    errno = 0;
+    if (::rename(f.temp_.c_str(), f.final_.c_str()) == 0) continue;
+    const std::string reason = errno_reason();
+    for (std::size_t j = 0; j < i; ++j) {  // undo the renames done: old content back, or none
+      if (!backups[j].empty()) {
+        if (::rename(backups[j].c_str(), files[j]->final_.c_str()) == 0) backups[j].clear();
+      } else {
+        ::unlink(files[j]->final_.c_str());
+      }
+    }
+    drop_backups();
+    throw InputError(f.final_.string() + ": cannot rename the finished temporary file into place" + reason +
+                     (i > 0 ? " (the other outputs of this command were rolled back)" : ""));
+  }
+  drop_backups();
+  for (AtomicFile* f : files) f->committed_ = true;
+}
+
+std::size_t remove_dead_writers_temporaries(const std::filesystem::path& folder) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  const std::string prefix = ".tmp-" + host_tag() + "~";
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || !entry.is_regular_file(ec)) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (pid <= 0 || *end != '-' || pid == ::getpid()) continue;
+    // kill(pid, 0) only asks: ESRCH means no such process (EPERM: alive, someone else's).
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace shellfrag

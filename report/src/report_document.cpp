@@ -118,8 +118,8 @@ void write_report(const std::filesystem::path& dir, const ReportDocument& docume
     AtomicFile json(dir / "report.json");
     write_text(html.temp_path(), document.html, (dir / "report.html").string());
     write_text(json.temp_path(), document.json, (dir / "report.json").string());
-    html.commit();
-    json.commit();
+    AtomicFile* const both[] = {&html, &json};
+    AtomicFile::commit_together(both);
   } catch (...) {
     if (!existed) std::filesystem::remove(dir, ec);  // only if empty
     throw;

@@ -224,8 +224,8 @@ void write_run_file(const std::filesystem::path& path, const SimulationResult& r
     xdmf.close();
     if (!xdmf) throw InputError(sidecar.final_path().string() + ": cannot write");
   }
-  out.commit();
-  sidecar.commit();
+  AtomicFile* const both[] = {&out, &sidecar};
+  AtomicFile::commit_together(both);
 }
 
 }  // namespace shellfrag::sim

@@ -235,6 +235,9 @@ SweepStart prepare_sweep(const std::vector<SweepTask>& tasks, const RunOptions& 
       start.to_run.push_back(t.index);
     }
   }
+  // What killed writers of this host left is removed; others' (a live sweep, another machine
+  // on a shared folder) only counted.
+  s.removed_temporaries = remove_dead_writers_temporaries(options.output_dir);
   for (const auto& entry : fs::directory_iterator(options.output_dir)) {
     if (entry.path().filename().string().rfind(".tmp-", 0) == 0) ++s.stale_temporaries;
   }

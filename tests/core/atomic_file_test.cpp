@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "shellfrag/core/errors.hpp"
 #include "support/temp_dir.hpp"
@@ -98,6 +99,72 @@ TEST(AtomicFile, ASignalDuringTheWriteRemovesTheTemporary) {
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
     EXPECT_EQ(dir.entry_count(), 0u) << "signal " << signal_number;
   }
+}
+
+// A SIGKILLed writer cannot clean up; the next sweep in the folder removes what it left, but
+// never a live process's temporary or another machine's (a folder shared by sweep shards).
+TEST(AtomicFile, TemporariesOfDeadWritersOfThisHostAreRemovedOthersStay) {
+  TempDir dir;
+  std::string own_name;
+  {
+    AtomicFile probe(dir / "run.h5");
+    own_name = probe.temp_path().filename().string();  // ".tmp-<host>~<pid>-<n>-run.h5"
+  }
+  const auto tilde = own_name.find('~');
+  ASSERT_NE(tilde, std::string::npos) << own_name;
+  const std::string host_prefix = own_name.substr(0, tilde + 1);
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // reaped: the pid names no process now
+  const std::string dead = host_prefix + std::to_string(child) + "-0-run-a.h5";
+  const std::string live = host_prefix + std::to_string(::getppid()) + "-0-run-b.h5";
+  const std::string other_host = ".tmp-elsewhere~" + std::to_string(child) + "-0-run-c.h5";
+  const std::string old_layout = ".tmp-" + std::to_string(child) + "-0-run-d.h5";
+  for (const auto& name : {dead, live, other_host, old_layout}) write_file(dir / name, "partial");
+  EXPECT_EQ(remove_dead_writers_temporaries(dir.path()), 1u);
+  EXPECT_FALSE(std::filesystem::exists(dir / dead));
+  for (const auto& name : {live, other_host, old_layout}) EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+}
+
+// report.html + report.json, a run file + its sidecar: when the second rename fails, the first
+// output is rolled back (before, report.json as a folder left report.html written).
+TEST(AtomicFile, CommitTogetherIsAllOrNothing) {
+  for (const bool existed_before : {false, true}) {
+    SCOPED_TRACE(existed_before ? "replacing an earlier result" : "a new result");
+    TempDir dir;
+    if (existed_before) write_file(dir / "report.html", "old html");
+    {
+      AtomicFile html(dir / "report.html"), json(dir / "report.json");
+      write_file(html.temp_path(), "new html");
+      write_file(json.temp_path(), "new json");
+      std::filesystem::create_directories(dir / "report.json" / "in-the-way");  // appears after the check
+      AtomicFile* const both[] = {&html, &json};
+      try {
+        AtomicFile::commit_together(both);
+        FAIL() << "committed over a folder";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("report.json: cannot rename"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("rolled back"), std::string::npos) << e.what();
+      }
+    }
+    if (existed_before) {
+      EXPECT_EQ(read_file(dir / "report.html"), "old html");
+    } else {
+      EXPECT_FALSE(std::filesystem::exists(dir / "report.html"));
+    }
+    EXPECT_EQ(dir.entry_count(), existed_before ? 2u : 1u);  // no temporary, no backup left
+  }
+  TempDir dir;
+  write_file(dir / "b.txt", "old b");
+  AtomicFile a(dir / "a.txt"), b(dir / "b.txt");
+  write_file(a.temp_path(), "new a");
+  write_file(b.temp_path(), "new b");
+  AtomicFile* const both[] = {&a, &b};
+  AtomicFile::commit_together(both);
+  EXPECT_EQ(read_file(dir / "a.txt"), "new a");
+  EXPECT_EQ(read_file(dir / "b.txt"), "new b");
+  EXPECT_EQ(dir.entry_count(), 2u);
 }
 
 TEST(AtomicFile, CommitWithoutTemporaryFileFails) {

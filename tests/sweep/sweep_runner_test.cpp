@@ -3,10 +3,13 @@
 #include "shellfrag/sweep/sweep_runner.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fstream>
 
 #include "shellfrag/compare/h5.hpp"
+#include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "shellfrag/sweep/sweep_results.hpp"
@@ -171,13 +174,26 @@ TEST(SweepRunner, ResumesAfterLostAndBrokenFilesToTheSameResult) {
   // Killed between the two renames: the run file without its sidecar.
   std::filesystem::remove(dir / "out" / std::filesystem::path(p.tasks[2].name).replace_extension(".xdmf"));
   std::filesystem::resize_file(dir / "out" / p.tasks[4].name, 100);
-  write_file(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5", "partial");
+  write_file(dir / "out" / ".tmp-99999-0-energy-200_seed-1.h5", "partial");  // not ours to judge: stays
+  // What a SIGKILLed writer of this host left: removed by the resumed sweep.
+  std::string dead_writer;
+  {
+    const AtomicFile probe(dir / "out" / "x.h5");
+    const std::string own = probe.temp_path().filename().string();
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ::waitpid(child, nullptr, 0);
+    dead_writer = own.substr(0, own.find('~') + 1) + std::to_string(child) + "-0-" + p.tasks[3].name;
+  }
+  write_file(dir / "out" / dead_writer, "partial");
   std::filesystem::copy_file(dir / "out" / p.tasks[0].name, dir / "out" / p.tasks[6].name,
                              std::filesystem::copy_options::overwrite_existing);
   const SweepSummary s = run(p, dir / "out", 2);
   EXPECT_EQ(s.ran, 4u);
   EXPECT_EQ(s.skipped, 4u);
   EXPECT_EQ(s.stale_temporaries, 1u);
+  EXPECT_EQ(s.removed_temporaries, 1u);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / dead_writer));
   EXPECT_TRUE(s.records[1].ran_now && s.records[2].ran_now && s.records[4].ran_now && s.records[6].ran_now);
   EXPECT_FALSE(s.records[0].ran_now);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / std::filesystem::path(p.tasks[2].name).replace_extension(".xdmf")));

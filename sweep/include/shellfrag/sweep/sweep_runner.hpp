@@ -61,8 +61,9 @@ struct SweepSummary {
   std::size_t selected = 0;  // in this shard
   std::size_t skipped = 0;   // already done (or failed, without retry) before this run
   std::size_t ran = 0;
-  std::size_t failed = 0;             // of those that ran now
-  std::size_t stale_temporaries = 0;  // ".tmp-*" files left by killed writers
+  std::size_t failed = 0;               // of those that ran now
+  std::size_t removed_temporaries = 0;  // ".tmp-*" files of this host's dead writers, removed
+  std::size_t stale_temporaries = 0;    // ".tmp-*" files left: other hosts' or live writers' ones
   double wall_seconds = 0.0;
   int cores = 0;                    // the cores the run filled
   int jobs = 0;                     // the tasks it ran at once
