@@ -15,6 +15,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/control_averages.hpp"
 #include "shellfrag/compare/critical_point.hpp"
@@ -513,7 +514,7 @@ void add_criticality_command(CLI::App& app) {
   sub->add_option("--window", o->window,
                   "Fit only control values X0 with |X0 - m| <= W m, m = midpoint of the bracket");
   sub->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates over seeds")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of the bootstrap")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed of the bootstrap")->check(seed_value())->capture_default_str();
   sub->add_option("--bins-per-decade", o->bins_per_decade, "Log bins of F(m) for the collapse")->capture_default_str();
   sub->add_option("--min-nodes", o->min_nodes, "Collapse and MLE use masses >= this many mean node masses")
       ->capture_default_str();

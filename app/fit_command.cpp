@@ -437,6 +437,9 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
 
 void run_fit(const FitOptions& o) {
   if (o.discrete && o.continuous) throw UsageError("--discrete and --continuous exclude each other");
+  if (o.xmin > 0 && o.xmax <= o.xmin) {  // both given (each is NaN when not)
+    throw UsageError("--xmax " + shortest_decimal(o.xmax) + ": must be above --xmin " + shortest_decimal(o.xmin));
+  }
   if (!(o.confidence > 0 && o.confidence < 1)) {
     throw UsageError("--confidence " + shortest_decimal(o.confidence) + " must lie in (0, 1)");
   }
@@ -494,9 +497,8 @@ void add_fit_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--gof", o->gof, "Replicates for the goodness-of-fit p-value (0: none)")->capture_default_str();
   sub->add_option("--confidence", o->confidence, "Confidence level of the intervals")->capture_default_str();
-  // Up to 2^53, so that the seed stored in JSON reads back exactly in any JSON reader.
   sub->add_option("--seed", o->seed, "Seed of the bootstrap and permutations (stored in the output)")
-      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53))
+      ->check(seed_value())
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
       ->capture_default_str();

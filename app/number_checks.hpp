@@ -3,6 +3,7 @@
 // CLI::Range let nan through: every comparison with it is false).
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 
@@ -35,5 +36,21 @@ inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
 
 // A finite number > 0.
 inline CLI::Validator finite_positive() { return finite_in(0.0, std::numeric_limits<double>::max(), true); }
+
+// A seed: a whole number in [0, 2^53], written in decimal digits only. Up to 2^53 so that the
+// seed stored in JSON reads back exactly in any JSON reader; digits only because CLI11 reads
+// "-1" into an unsigned option as 2^64 - 1 without a word.
+inline CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.size() <= 16 && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoull(text) > (std::uint64_t{1} << 53)) {
+          return "must be a whole number in [0, 2^53], got " + text;
+        }
+        return "";
+      },
+      "SEED in [0, 2^53]");
+}
 
 }  // namespace shellfrag::app

@@ -191,7 +191,7 @@ void add_report_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--bins-per-decade", o->fit.bins_per_decade, "Log bins per decade (default 5)")
       ->check(finite_in(0.5, 100.0));
-  sub->add_option("--seed", o->fit.seed, "Seed of every resampling (default 1)");
+  sub->add_option("--seed", o->fit.seed, "Seed of every resampling (default 1)")->check(seed_value());
   sub->add_option("--threads", o->fit.threads,
                   "Threads of the resampling (default: all cores; results do not depend on it)");
   sub->add_option("--delta", o->delta, "Exponent delta of the rescaled plot F(m) M^delta (default 1.6, the paper's)");

@@ -26,7 +26,7 @@ struct SimulateOptions {
   std::string scene;
   std::string output;
   std::vector<std::string> set;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> seed;  // signed: "--seed -1" is refused by the scene, not wrapped
   int threads = 1;
 };
 
@@ -43,7 +43,7 @@ void run_simulate(const SimulateOptions& options) {
   }
   Config config = Config::from_file(options.scene);
   for (const auto& assignment : options.set) config.set(assignment);
-  if (options.seed) config.set("seed=" + std::to_string(*options.seed));
+  if (options.seed) config.set("seed=" + std::to_string(*options.seed), "--seed " + std::to_string(*options.seed));
   sim::Scene scene = sim::read_scene(config);
   scene.threads = options.threads;
   std::string output = options.output;

@@ -8,6 +8,7 @@
 
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/integrator.hpp"
 
 namespace shellfrag::sim {
@@ -18,7 +19,9 @@ Scene read_scene(Config& config) {
   s.seed = static_cast<std::uint64_t>(config.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
 
   s.nodes = config.integer("mesh.nodes", s.nodes, 8, 50'000'000);
-  s.radius = config.number("mesh.radius", s.radius, positive);
+  // A micrometre to a kilometre: beyond, products such as k = E h and the node masses leave
+  // the range of doubles ("mesh.radius = 1e300" failed as a degenerate triangle).
+  s.radius = config.number("mesh.radius", s.radius, NumberRange::closed(1e-6, 1e3));
   const std::array<std::string, 2> processes{"uniform", "hard_core"};
   s.points =
       config.choice("mesh.points", "uniform", processes) == "uniform" ? PointProcess::uniform : PointProcess::hard_core;
@@ -88,6 +91,13 @@ Scene read_scene(Config& config) {
   }
   s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
   s.max_time = config.number("time.max_time", s.max_time, positive);
+  // A step count that no machine finishes is a wrong dt or max_time, not an instability
+  // ("time.dt = 1e-300" failed as a non-finite position with the advice to lower dt).
+  constexpr double max_steps = 1e10;
+  if (s.dt > 0.0 && s.max_time / s.dt > max_steps) {
+    throw InputError(config.source() + ": time.max_time / time.dt = " + shortest_decimal(s.max_time) + " / " +
+                     shortest_decimal(s.dt) + " s is more than 1e10 steps; raise time.dt or lower time.max_time");
+  }
   s.quiet_time = config.number("time.quiet_time", s.quiet_time, positive);
   const std::array<std::string, 2> stops{"final", "quiet"};
   s.stop_rule = config.choice("time.stop", "final", stops) == "final" ? StopRule::final_state : StopRule::quiet;
