@@ -15,6 +15,7 @@ endfunction()
 shellfrag_test(core_tests
   SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
           core/json_writer_test.cpp core/sha256_test.cpp core/json_value_test.cpp
+          core/utf8_test.cpp core/memory_budget_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
@@ -40,7 +41,7 @@ shellfrag_test(sim_tests
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test
 shellfrag_test(imaging_tests
-  SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/scan_image_test.cpp
+  SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/image_layout_test.cpp imaging/scan_image_test.cpp
           imaging/experiment_test.cpp imaging/square_filter_test.cpp
           imaging/render_scan_test.cpp
   LIBS shellfrag_imaging)

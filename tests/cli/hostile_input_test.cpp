@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -43,10 +44,29 @@ std::string deep_key() {
   return key;
 }
 
-// Every regular file of the folder with its size and a hash of its bytes.
+// A PNG of the given header (IHDR) and a token of image data: a decoder believes its size.
+std::string png_claiming(std::uint32_t width, std::uint32_t height) {
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+                       static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    // The CRC is not checked before the size is read; zeros do.
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + std::string(4, '\0');
+  };
+  const std::string ihdr = be32(width) + be32(height) + std::string{8, 0, 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", std::string("x\x9c\x03\x00", 4)) +
+         chunk("IEND", "");
+}
+
+// Every file and folder of the folder, with the size and a hash of each file's bytes.
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_directory()) {
+      files[fs::relative(entry.path(), dir).string()] = "folder";  // an empty output folder counts
+      continue;
+    }
     if (!entry.is_regular_file()) continue;
     const std::string bytes = testing::read_file(entry.path());
     files[fs::relative(entry.path(), dir).string()] =
@@ -84,6 +104,10 @@ class HostileInput : public ::testing::Test {
     write(dir_ / "deep-key.toml", deep_key() + " = 1\n");
     write(dir_ / "deep-table.toml", "[" + deep_key() + "]\nx = 1\n");
     write(dir_ / "deep-array.toml", "x = " + std::string(50000, '[') + std::string(50000, ']') + "\n");
+    write(dir_ / "huge.png", png_claiming(100000, 100000));  // past the decoders' 2^30 pixels
+    write(dir_ / "bomb.png", png_claiming(30000, 30000));    // 0.9 Gpx in 57 bytes
+    write(dir_ / "empty.txt", "");
+    fs::copy_file(source("tests/data/hostile/global-heap-loop.h5"), dir_ / "heap.h5");
     fs::create_directories(dir_ / "folder");
     fs::create_directories(dir_ / "folder.xdmf");
     // A small run file for render-scan.
@@ -194,6 +218,58 @@ TEST_F(HostileInput, AFullDiskIsAnErrorNotACrash) {
   expect_refused("simulate s.toml -o run.h5", 1, "run.h5", limit);
   expect_refused("scan img.png -o e.h5", 1, "e.h5: writing the HDF5 file failed", limit);
   expect_refused("convert m.txt -o c.h5", 1, "c.h5", "trap '' XFSZ\nulimit -f 1\n");
+}
+
+// A file that claims far more pixels or values than memory holds is refused with its numbers
+// before anything is allocated (a 57-byte PNG claimed 0.9 Gpx; a decoder bomb ended in
+// std::bad_alloc or OpenCV's raw assertion text).
+TEST_F(HostileInput, HugeClaimsAreRefusedWithTheirNumbers) {
+  expect_refused("info huge.png", 1, "huge.png: 100000 x 100000 px is larger than the decoder reads");
+  expect_refused("scan huge.png -o e.h5", 1, "huge.png: 100000 x 100000 px is larger than the decoder reads");
+  expect_refused("scan bomb.png -o e.h5", 1, "bomb.png: 30000 x 30000 px needs about 2.7 GB of memory; ",
+                 "export SHELLFRAG_MEMORY_LIMIT=2G\n");
+  expect_refused("info r.h5", 1, "/fragments/mass: a dataset of", "export SHELLFRAG_MEMORY_LIMIT=100\n");
+  expect_refused("scan img.png -o e.h5", 1, "SHELLFRAG_MEMORY_LIMIT = 'lots': expected a positive number of bytes",
+                 "export SHELLFRAG_MEMORY_LIMIT=lots\n");
+}
+
+// Found by fuzzing: libhdf5 1.10 loops forever on a global heap object of size 0 while it reads
+// a variable-length string (h5py's default); the file is the fuzzer's own input.
+TEST_F(HostileInput, AHeapThatWouldHangLibhdf5IsACorruptFile) {
+  const std::string message = "heap.h5:/fragments@unit: corrupt file: the global heap collection at byte 6200";
+  expect_refused("info heap.h5", 1, message, "timeout 60 ");
+  expect_refused("fit heap.h5", 1, message, "timeout 60 ");
+  expect_refused("report --experiment heap.h5 -o rep", 1, message, "timeout 60 ");
+}
+
+// A value that the user typed as an option is named as typed; values whose products overflow, or
+// step counts no machine finishes, are refused for what they are, not as an instability.
+TEST_F(HostileInput, ValuesAreNamedAsTypedAndRefusedForTheirRealCause) {
+  expect_refused("simulate s.toml -o x.h5 --seed -1", 1, "--seed -1: key 'seed' = -1 is out of range");
+  expect_refused("scan img.png -o e.h5 --threshold 99999", 1, "--threshold 99999: key 'threshold.value'");
+  expect_refused("report --experiment m.txt -o rep --seed -3", 2, "--seed: must be a whole number in [0, 2^53]");
+  expect_refused("render-scan r.h5 -o e.png --seed 1e3", 2, "--seed: must be a whole number in [0, 2^53], got 1e3");
+  expect_refused("criticality folder --seed 99999999999999999999", 2, "--seed: must be a whole number");
+  expect_refused("fit m.txt --xmin 2 --xmax 1.5", 2, "--xmax 1.5: must be above --xmin 2");
+  expect_refused("simulate s.toml -o x.h5 --set time.dt=1e-300", 1, "is more than 1e10 steps; raise time.dt");
+  expect_refused("simulate s.toml -o x.h5 --set mesh.radius=1e300", 1, "'mesh.radius' = 1e+300 is out of range");
+  expect_refused("simulate s.toml -o x.h5 --set 'name=\"q\"\xA8\xA8'", 2, "--set name: not valid UTF-8 text");
+  expect_refused("simulate s.toml -o x.h5 --set mesh.nodes=3", 1, "'mesh.nodes' = 3 is out of range, allowed [8,");
+}
+
+// Every subcommand, given what it cannot use: one line, nothing written (not even a folder).
+TEST_F(HostileInput, EverySubcommandRefusesWhatItCannotUseAndWritesNothing) {
+  expect_refused("report -o rep", 2, "give at least one --experiment, --model, --numerics or --criticality");
+  expect_refused("report --model m.txt -o rep", 1, "m.txt: not an HDF5 run file");
+  expect_refused("criticality folder", 1, "folder: no run files");
+  expect_refused("numerics s.toml -o num --set time.dt=-1", 1, "'time.dt' = -1 is out of range, allowed (0, inf)");
+  expect_refused("sweep s.toml -o sw", 1, "s.toml: key 'scene.file' is required");
+  expect_refused("render-scan m.txt -o e.png", 1, "m.txt: not an HDF5 file");
+  expect_refused("render-scan r.h5 -o e.jpg", 2, "render-scan writes PNG");
+  expect_refused("scan folder -o e.h5", 1, "folder: folder holds no image");
+  expect_refused("convert m.txt -o m.xyz", 2, "cannot tell the output format from the extension '.xyz'");
+  expect_refused("fit empty.txt", 1, "empty.txt: empty sample (no masses to fit)");
+  expect_refused("fit img.png", 1, "img.png: binary data, not a text or CSV mass list");
 }
 
 }  // namespace
