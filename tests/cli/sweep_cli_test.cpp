@@ -188,6 +188,61 @@ TEST(SweepCli, MpiOptionWithoutMpiBuildIsAClearError) {
 }
 #endif
 
+// The Slurm recipes (scripts/slurm/), run as Slurm would run them: the array script's body for
+// two shards at once, with the variables Slurm sets, then the analysis script. The union of
+// the shards is the serial sweep, file for file.
+TEST(SlurmRecipes, AJobArrayOfTwoShardsGivesTheSerialSweep) {
+  TempDir dir;
+  write_file(dir / "s.toml", testing::tiny_sweep_toml());
+  ASSERT_EQ(shellfrag("sweep " + q(dir / "s.toml") + " -o " + q(dir / "serial")).exit_code, 0);
+  const std::string scripts = std::string(SHELLFRAG_SOURCE_DIR) + "/scripts/slurm/";
+  const std::string env =
+      "SHELLFRAG='" + std::string(SHELLFRAG_EXE) + "' SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=0 ";
+  const std::string shard =
+      "bash " + q(scripts + "sweep-array.sbatch") + " " + q(dir / "s.toml") + " " + q(dir / "array");
+  // Both shards at once, as two array tasks on two nodes would run.
+  write_file(dir / "array.sh", env + "SLURM_ARRAY_TASK_ID=0 " + shard + " >" + q(dir / "a.out") + " 2>&1 &\n" + env +
+                                   "SLURM_ARRAY_TASK_ID=1 " + shard + " >" + q(dir / "b.out") + " 2>&1 &\n" +
+                                   "wait %1 && wait %2\n");
+  ASSERT_EQ(std::system(("bash " + q(dir / "array.sh")).c_str()), 0)
+      << testing::read_file(dir / "a.out") << testing::read_file(dir / "b.out");
+  EXPECT_TRUE(contains(testing::read_file(dir / "a.out"), "shard 1/2")) << testing::read_file(dir / "a.out");
+  EXPECT_TRUE(contains(testing::read_file(dir / "b.out"), "shard 2/2")) << testing::read_file(dir / "b.out");
+  EXPECT_EQ(run_contents(dir / "array"), run_contents(dir / "serial"));
+  const std::string analysis = "SHELLFRAG='" + std::string(SHELLFRAG_EXE) + "' bash " +
+                               q(scripts + "criticality.sbatch") + " " + q(dir / "array") + " --bootstrap 10 >" +
+                               q(dir / "c.out") + " 2>&1";
+  ASSERT_EQ(std::system(analysis.c_str()), 0) << testing::read_file(dir / "c.out");
+  EXPECT_TRUE(std::filesystem::exists(dir / "array" / "criticality.json"));
+  // Outside a job array the shard script says so instead of sweeping everything.
+  const Result outside =
+      testing::run_command("SHELLFRAG='" + std::string(SHELLFRAG_EXE) + "' bash " + q(scripts + "sweep-array.sbatch") +
+                           " " + q(dir / "s.toml") + " " + q(dir / "none"));
+  EXPECT_NE(outside.exit_code, 0);
+  EXPECT_TRUE(contains(outside.err, "not a task of a Slurm job array")) << outside.err;
+}
+
+// submit.sh queues the analysis after the whole array (afterok on the array's job id); a
+// stand-in sbatch on PATH records what it was given.
+TEST(SlurmRecipes, SubmitQueuesTheAnalysisAfterTheWholeArray) {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "bin");
+  write_file(dir / "bin" / "sbatch",
+             "#!/usr/bin/env bash\necho \"$*\" >> " + q(dir / "calls") +
+                 "\nif [[ \"$*\" == *--array* ]]; then echo '4242;cluster'; else echo 4243; fi\n");
+  std::filesystem::permissions(dir / "bin" / "sbatch", std::filesystem::perms::owner_all);
+  const Result r = testing::run_command("PATH=" + q(dir / "bin") + ":$PATH bash " +
+                                        q(std::string(SHELLFRAG_SOURCE_DIR) + "/scripts/slurm/submit.sh") +
+                                        " sweep.toml out 20 --bootstrap 500");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "sweep array: job 4242;cluster (20 shards); criticality: job 4243")) << r.out;
+  const std::string calls = testing::read_file(dir / "calls");
+  EXPECT_TRUE(contains(calls, "--parsable --array=1-20 ")) << calls;
+  EXPECT_TRUE(contains(calls, "sweep-array.sbatch sweep.toml out\n")) << calls;
+  EXPECT_TRUE(contains(calls, "--parsable --dependency=afterok:4242 ")) << calls;
+  EXPECT_TRUE(contains(calls, "criticality.sbatch out --bootstrap 500\n")) << calls;
+}
+
 TEST(CriticalityCli, AnalysesATinySweepIntoJsonAndCsv) {
   TempDir dir;
   write_file(dir / "s.toml", "[scene]\nfile = '" + std::string(SHELLFRAG_SOURCE_DIR) +

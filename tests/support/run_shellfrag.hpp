@@ -18,11 +18,11 @@ struct Result {
   std::string err;  // stderr
 };
 
-// Runs `shellfrag ARGS` through the shell (arguments are quoted by the caller).
-inline Result shellfrag(const std::string& args) {
+// Runs a shell command line (arguments quoted by the caller), capturing stdout and stderr.
+inline Result run_command(const std::string& command_line) {
   TempDir dir;
   const auto err_path = dir / "stderr";
-  const std::string command = "'" + std::string(SHELLFRAG_EXE) + "' " + args + " 2>'" + err_path.string() + "'";
+  const std::string command = "{ " + command_line + "; } 2>'" + err_path.string() + "'";
   Result result;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -34,6 +34,9 @@ inline Result shellfrag(const std::string& args) {
   result.err = read_file(err_path);
   return result;
 }
+
+// Runs `shellfrag ARGS` through the shell (arguments are quoted by the caller).
+inline Result shellfrag(const std::string& args) { return run_command("'" + std::string(SHELLFRAG_EXE) + "' " + args); }
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
