@@ -24,6 +24,7 @@
 #include "shellfrag/compare/realization_jumps.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -104,6 +105,7 @@ std::string with_error(double v, double e) {
 }
 
 void run_criticality(const CriticalityOptions& o) {
+  require_output_folder(o.output.empty() ? o.dir : o.output);
   if (o.bootstrap > 100000) throw UsageError("--bootstrap " + std::to_string(o.bootstrap) + ": at most 100000");
   if (!(o.window > 0)) throw UsageError("--window " + shortest_decimal(o.window) + ": must be > 0");
   if (!(o.bins_per_decade > 0) || o.bins_per_decade > 100) {

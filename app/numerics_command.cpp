@@ -18,6 +18,7 @@
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -144,6 +145,7 @@ void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
 void run_numerics(const NumericsOptions& o) {
   if (o.threads < 1 || o.threads > 1024)
     throw UsageError("--threads " + std::to_string(o.threads) + ": must be in [1, 1024]");
+  require_output_folder(o.output);
   sim::WorkPrecisionOptions options;
   options.levels = o.levels;
   options.reference_levels = o.reference_levels;

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "number_checks.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
 #include "shellfrag/report/criticality_section.hpp"
@@ -64,6 +65,7 @@ void run_report(const ReportOptions& o) {
   if (o.experiments.empty() && o.models.empty() && o.numerics.empty() && o.criticality.empty()) {
     throw UsageError("report: give at least one --experiment, --model, --numerics or --criticality file");
   }
+  require_output_folder(o.output);
   // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
   if (!(std::isfinite(o.delta) && o.delta > 0 && o.delta <= 5)) {
     throw UsageError("--delta " + shortest_decimal(o.delta) + ": out of range, allowed (0, 5]");

@@ -45,6 +45,21 @@ void require_regular_file(const std::filesystem::path& path) {
   }
 }
 
+void require_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (std::filesystem::path p = dir; !p.empty(); p = p.parent_path()) {
+    const auto status = std::filesystem::status(p, ec);
+    if (status.type() == std::filesystem::file_type::not_found) {
+      if (p == p.parent_path()) break;
+      continue;
+    }
+    if (status.type() != std::filesystem::file_type::directory) {
+      throw InputError(p.string() + ": exists and is not a folder" + (p == dir ? "" : " (above " + dir.string() + ")"));
+    }
+    break;
+  }
+}
+
 void refuse_overwriting_inputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     const NamedPath& out = outputs[k];

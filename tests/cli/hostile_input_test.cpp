@@ -270,6 +270,10 @@ TEST_F(HostileInput, EverySubcommandRefusesWhatItCannotUseAndWritesNothing) {
   expect_refused("convert m.txt -o m.xyz", 2, "cannot tell the output format from the extension '.xyz'");
   expect_refused("fit empty.txt", 1, "empty.txt: empty sample (no masses to fit)");
   expect_refused("fit img.png", 1, "img.png: binary data, not a text or CSV mass list");
+  // An output folder that is a file is found before minutes of work, not after.
+  expect_refused("numerics s.toml -o m.txt", 1, "m.txt: exists and is not a folder");
+  expect_refused("criticality folder -o m.txt/sub", 1, "m.txt: exists and is not a folder (above m.txt/sub)");
+  expect_refused("report --model r.h5 -o s.toml", 1, "s.toml: exists and is not a folder");
 }
 
 }  // namespace

@@ -16,6 +16,11 @@ namespace shellfrag {
 // InputError "PATH: no such file" or "PATH: not a regular file (a directory|a device|...)".
 void require_regular_file(const std::filesystem::path& path);
 
+// For an output folder, checked before the work (a study of minutes used to end in "cannot
+// create directory"): InputError "DIR: exists and is not a folder" when DIR or the nearest of
+// its ancestors that exists is not a folder. Creates nothing.
+void require_output_folder(const std::filesystem::path& dir);
+
 // A named path of a command line: the option that gave it ("-o", "--csv", "scene") and the path.
 struct NamedPath {
   std::string option;
