@@ -29,6 +29,8 @@ shellfrag_test(compare_stats_tests
           compare/two_sample_test.cpp compare/criticality_test.cpp compare/data_collapse_test.cpp
   LIBS shellfrag_compare)
 target_compile_definitions(compare_stats_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The HDF5 tests read the fuzzer's inputs in tests/data/hostile/.
+target_compile_definitions(compare_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # Some tests build foreign HDF5 files (other tools' layouts) with the C API directly.
 target_include_directories(compare_tests SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(compare_tests PRIVATE ${HDF5_C_LIBRARIES})

@@ -247,6 +247,9 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (in.bad()) throw InputError(name + ": cannot read image file" + errno_reason());
   }
+  // The metadata first: an absurd resolution is refused before a decode of minutes.
+  GreyImage image;
+  if (resolution == FileResolution::read) image.resolution = parse_resolution(bytes, name);
   // The size is read from the header before anything is decoded: a small file can claim a
   // huge image (a decompression bomb), which is refused here with its numbers.
   std::string size_text = "the image";
@@ -286,8 +289,6 @@ GreyImage read_grey_image(const std::filesystem::path& path, FileResolution reso
   if (raw.depth() != CV_8U && raw.depth() != CV_16U) {
     throw InputError(name + ": unsupported sample type (only 8- and 16-bit unsigned images)");
   }
-  GreyImage image;
-  if (resolution == FileResolution::read) image.resolution = parse_resolution(bytes, name);
   bytes = {};
   image.width = raw.cols;
   image.height = raw.rows;

@@ -1,6 +1,8 @@
 #include "image_layout.hpp"
 
+#include <array>
 #include <cstdlib>
+#include <utility>
 
 #include "byte_reader.hpp"
 
@@ -35,6 +37,7 @@ std::optional<ImageLayout> tiff_layout(ByteReader b) {
   const std::uint32_t entries = b.u16(ifd);
   if (!b.ok) return std::nullopt;
   ImageLayout layout;
+  std::array<bool, 4> seen{};  // width, height, bits per sample, samples per pixel
   for (std::uint32_t i = 0; i < entries && b.ok; ++i) {
     const std::size_t entry = ifd + 2 + 12 * std::size_t{i};
     const std::uint32_t tag = b.u16(entry);
@@ -44,10 +47,13 @@ std::optional<ImageLayout> tiff_layout(ByteReader b) {
     const std::size_t size = type == 3 ? 2 : 4;
     const std::size_t at = count * size <= 4 ? entry + 8 : b.u32(entry + 8);
     const std::uint32_t value = type == 3 ? b.u16(at) : b.u32(at);
-    if (tag == 256) layout.width = value;
-    if (tag == 257) layout.height = value;
-    if (tag == 258) layout.bytes_per_sample = value > 8 ? 2 : 1;
-    if (tag == 277) layout.channels = value >= 3 ? (value >= 4 ? 4 : 3) : 1;
+    // The first of duplicate tags counts, as in libtiff (fuzz_image: a second ImageWidth of 0
+    // hid a 38160 x 18700 px image from this check).
+    const auto first = [&](int k) { return !std::exchange(seen[k], true); };
+    if (tag == 256 && first(0)) layout.width = value;
+    if (tag == 257 && first(1)) layout.height = value;
+    if (tag == 258 && first(2)) layout.bytes_per_sample = value > 8 ? 2 : 1;
+    if (tag == 277 && first(3)) layout.channels = value >= 3 ? (value >= 4 ? 4 : 3) : 1;
   }
   if (!b.ok || layout.width == 0 || layout.height == 0) return std::nullopt;
   return layout;

@@ -108,6 +108,7 @@ class HostileInput : public ::testing::Test {
     write(dir_ / "bomb.png", png_claiming(30000, 30000));    // 0.9 Gpx in 57 bytes
     write(dir_ / "empty.txt", "");
     fs::copy_file(source("tests/data/hostile/global-heap-loop.h5"), dir_ / "heap.h5");
+    fs::copy_file(source("tests/data/hostile/vlen-index-crash.h5"), dir_ / "crash.h5");
     fs::create_directories(dir_ / "folder");
     fs::create_directories(dir_ / "folder.xdmf");
     // A small run file for render-scan.
@@ -240,6 +241,8 @@ TEST_F(HostileInput, AHeapThatWouldHangLibhdf5IsACorruptFile) {
   expect_refused("info heap.h5", 1, message, "timeout 60 ");
   expect_refused("fit heap.h5", 1, message, "timeout 60 ");
   expect_refused("report --experiment heap.h5 -o rep", 1, message, "timeout 60 ");
+  // A corrupt heap index crashed libhdf5 (SIGSEGV); the read now runs in a child process.
+  expect_refused("info crash.h5", 1, "crash.h5:/fragments@unit: cannot read attribute (corrupt file? ", "timeout 60 ");
 }
 
 // A value that the user typed as an option is named as typed; values whose products overflow, or

@@ -153,6 +153,26 @@ TEST(H5, AGlobalHeapThatWouldHangLibhdf5IsRefused) {
   }
 }
 
+// Found by fuzz_mass_sample_hdf5 (the files are its inputs): a variable-length string whose
+// heap index is corrupt crashed libhdf5 (SIGSEGV in H5HG_read), one whose length is corrupt made
+// it allocate 4 GiB for 20 s. The read runs in a child process: a one-line error, no crash.
+TEST(H5, CorruptVariableLengthStringsAreErrorsNotCrashes) {
+  for (const char* name : {"vlen-index-crash.h5", "vlen-length-4gib.h5"}) {
+    SCOPED_TRACE(name);
+    const auto path = std::filesystem::path(SHELLFRAG_SOURCE_DIR) / "tests/data/hostile" / name;
+    try {
+      (void)read_mass_sample(path);
+      FAIL() << "read a corrupt string";
+    } catch (const InputError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find(std::string(name) + ":/fragments@unit: cannot read attribute (corrupt file? "),
+          std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);  // nothing left open in this process
+  }
+}
+
 TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
   testing::TempDir dir;
   testing::write_file(dir / "text.h5", "not hdf5 at all\n");
