@@ -15,7 +15,7 @@ add_library(shellfrag_compare
   src/gsl_support.cpp
   src/h5.cpp
   src/h5_global_heap.cpp
-  src/h5_isolated_read.cpp
+  src/isolated_call.cpp
   src/mass_sample.cpp
   src/mass_sample_hdf5.cpp
   src/mass_sample_io.cpp

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "h5_global_heap.hpp"
-#include "h5_isolated_read.hpp"
+#include "isolated_call.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/memory_budget.hpp"
@@ -322,10 +322,16 @@ std::optional<std::string> Group::string_attribute(std::string_view name) const 
     H5Tset_size(memory_type.id(), H5T_VARIABLE);
     // The file's character set (h5py writes UTF-8): HDF5 converts no string between sets.
     H5Tset_cset(memory_type.id(), H5Tget_cset(type.id()));
-    std::string failure;
-    auto value = read_variable_string_isolated(attribute.id(), memory_type.id(), failure);
-    if (!value) throw InputError(at + ": cannot read attribute (corrupt file? " + failure + ")");
-    return *value;
+    // In a child process (isolated_call.hpp): libhdf5 crashes on a corrupt string descriptor.
+    return run_isolated(
+        [&] {
+          char* text = nullptr;
+          if (H5Aread(attribute.id(), memory_type.id(), &text) < 0) throw InputError(at + ": cannot read attribute");
+          std::string value = text != nullptr ? text : "";
+          H5free_memory(text);
+          return value;
+        },
+        at + ": cannot read attribute");
   }
   const std::size_t size = H5Tget_size(type.id());
   std::string buffer(size, '\0');

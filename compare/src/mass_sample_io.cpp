@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
 
+#include "isolated_call.hpp"
 #include "mass_sample_text.hpp"
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
@@ -20,7 +25,83 @@ std::string extension_of(const std::filesystem::path& path) {
   return ext;
 }
 
-SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string& group_path) {
+// A SampleFile as bytes, for the trip from the reader process to its parent: lengths and
+// doubles in this machine's byte order (both ends are the same program).
+class Bytes {
+ public:
+  void put(std::uint64_t v) { text_.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void put(double v) { text_.append(reinterpret_cast<const char*>(&v), sizeof v); }
+  void put(const std::string& v) {
+    put(static_cast<std::uint64_t>(v.size()));
+    text_ += v;
+  }
+  [[nodiscard]] std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
+  template <class T>
+  T get() {
+    T v{};
+    if (bytes_.size() - at_ < sizeof v) throw std::logic_error("isolated HDF5 read: short message");
+    std::memcpy(&v, bytes_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+  std::string text() {
+    const auto n = get<std::uint64_t>();
+    if (bytes_.size() - at_ < n) throw std::logic_error("isolated HDF5 read: short message");
+    std::string v = bytes_.substr(at_, n);
+    at_ += n;
+    return v;
+  }
+
+ private:
+  const std::string& bytes_;
+  std::size_t at_ = 0;
+};
+
+std::string encode(const SampleFile& f) {
+  Bytes b;
+  b.put(static_cast<std::uint64_t>(f.sample.masses.size()));
+  for (const double m : f.sample.masses) b.put(m);
+  b.put(f.sample.unit);
+  b.put(f.sample.total_mass);
+  b.put(f.sample.resolution_limit);
+  b.put(static_cast<std::uint64_t>(f.sample.provenance.size()));
+  for (const auto& [key, value] : f.sample.provenance) {
+    b.put(key);
+    b.put(value);
+  }
+  b.put(f.written_by);
+  b.put(static_cast<std::uint64_t>(f.total_mass_stated));
+  return b.take();
+}
+
+SampleFile decode(const std::string& bytes) {
+  Reader r(bytes);
+  SampleFile f;
+  f.format = SampleFormat::hdf5;
+  f.sample.masses.resize(r.get<std::uint64_t>());
+  for (double& m : f.sample.masses) m = r.get<double>();
+  f.sample.unit = r.text();
+  f.sample.total_mass = r.get<double>();
+  f.sample.resolution_limit = r.get<double>();
+  const auto entries = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < entries; ++k) {
+    std::string key = r.text();
+    f.sample.provenance.emplace_back(std::move(key), r.text());
+  }
+  f.written_by = r.text();
+  f.total_mass_stated = r.get<std::uint64_t>() != 0;
+  return f;
+}
+
+SampleFile read_hdf5_sample_here(const std::filesystem::path& path, const std::string& group_path) {
   const h5::File file = h5::File::open_read(path);
   if (!file.has(group_path)) {
     std::string groups;
@@ -33,6 +114,12 @@ SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string
   result.written_by = file.string_attribute("written_by").value_or("");
   result.sample = read_mass_sample(file.open_group(group_path), &result.total_mass_stated);
   return result;
+}
+
+// HDF5 files come from any tool, and libhdf5 1.10 crashes or hangs on some corrupt ones: the
+// read runs in a child process (isolated_call.hpp), whose result comes back as bytes.
+SampleFile read_hdf5_sample(const std::filesystem::path& path, const std::string& group_path) {
+  return decode(run_isolated([&] { return encode(read_hdf5_sample_here(path, group_path)); }, path.string()));
 }
 
 void write_hdf5_sample(const MassSample& sample, const AtomicFile& out, std::string_view group_path) {

@@ -242,7 +242,7 @@ TEST_F(HostileInput, AHeapThatWouldHangLibhdf5IsACorruptFile) {
   expect_refused("fit heap.h5", 1, message, "timeout 60 ");
   expect_refused("report --experiment heap.h5 -o rep", 1, message, "timeout 60 ");
   // A corrupt heap index crashed libhdf5 (SIGSEGV); the read now runs in a child process.
-  expect_refused("info crash.h5", 1, "crash.h5:/fragments@unit: cannot read attribute (corrupt file? ", "timeout 60 ");
+  expect_refused("info crash.h5", 1, "crash.h5:/fragments@unit: cannot read attribute", "timeout 60 ");
 }
 
 // A value that the user typed as an option is named as typed; values whose products overflow, or

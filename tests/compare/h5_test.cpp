@@ -164,9 +164,8 @@ TEST(H5, CorruptVariableLengthStringsAreErrorsNotCrashes) {
       (void)read_mass_sample(path);
       FAIL() << "read a corrupt string";
     } catch (const InputError& e) {
-      EXPECT_NE(
-          std::string(e.what()).find(std::string(name) + ":/fragments@unit: cannot read attribute (corrupt file? "),
-          std::string::npos)
+      EXPECT_NE(std::string(e.what()).find(std::string(name) + ":/fragments@unit: cannot read attribute"),
+                std::string::npos)
           << e.what();
     }
     EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);  // nothing left open in this process
