@@ -66,14 +66,9 @@ void print_image(const std::string& path) {
 
 void run_info(const InfoOptions& options) {
   require_regular_file(options.file);
-  if (h5::has_hdf5_signature(options.file)) {
-    const h5::File file = h5::File::open_read(options.file);
-    if (!file.has(options.read.hdf5_group)) {
-      const std::string kind = file.string_attribute("shellfrag_kind").value_or("");
-      throw InputError(options.file + ": HDF5 file" + (kind.empty() ? "" : " of kind '" + kind + "'") +
-                       " without a mass sample at '" + options.read.hdf5_group + "' (choose one with --group)");
-    }
-  } else if (imaging::looks_like_image(options.file)) {
+  // An HDF5 file is opened only by the sample reader, in its child process (libhdf5 crashes on
+  // some corrupt files); its error names the groups there are when --group is wrong.
+  if (!h5::has_hdf5_signature(options.file) && imaging::looks_like_image(options.file)) {
     print_image(options.file);
     return;
   }
