@@ -2,6 +2,8 @@
 // stability limits of each scene (sim/work_precision.hpp). Writes DIR/ladder.csv,
 // DIR/orders.csv, DIR/stability.csv, DIR/numerics.json and DIR/work_precision-NAME.svg
 // (drawn from the JSON by the report's numerics section: the same figure as in report.html).
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -180,8 +182,10 @@ void run_numerics(const NumericsOptions& o) {
   std::vector<sim::WorkPrecisionStudy> studies;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
     std::cout << "== " << o.scenes[k] << "\n" << std::flush;
+    // Progress on a terminal only: logs and pipes (CI) get the results alone.
+    static const bool terminal = ::isatty(STDERR_FILENO) != 0;
     auto progress = [&](const std::string& line) {
-      if (!o.quiet) std::cerr << "  " << line << "\n";
+      if (!o.quiet && terminal) std::cerr << "  " << line << "\n";
     };
     studies.push_back(sim::run_work_precision(scenes[k], names[k], options, progress));
     const auto& s = studies.back();
@@ -342,7 +346,7 @@ void add_numerics_command(CLI::App& app) {
   sub->add_option("--stability-steps", o->stability_steps, "Steps per stability try (10-1e7)")->capture_default_str();
   sub->add_flag("--stability-only", o->stability_only, "Only the stability table and the run at dt = auto (no ladder)");
   sub->add_flag("--no-fracture", o->no_fracture, "Ladder without the after-fracture observables (one seed)");
-  sub->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr");
+  sub->add_flag("-q,--quiet", o->quiet, "No progress lines on stderr (they appear on a terminal only)");
   sub->callback([o] { run_numerics(*o); });
 }
 
