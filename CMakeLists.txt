@@ -17,6 +17,9 @@ option(SHELLFRAG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(SHELLFRAG_WERROR "Treat compiler warnings as errors" OFF)
 option(SHELLFRAG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHELLFRAG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# libFuzzer harnesses of the input readers (fuzz/): Clang only, every library built with
+# -fsanitize=fuzzer-no-link plus ASan and UBSan; scripts/fuzz.sh configures and runs them.
+option(SHELLFRAG_FUZZ "Build the libFuzzer harnesses (needs Clang)" OFF)
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(shellfrag_warnings INTERFACE)
@@ -26,6 +29,14 @@ target_compile_options(shellfrag_warnings INTERFACE -Wall -Wextra -Wpedantic
 # (GCC bug 105329, a false positive fixed in GCC 13); it fires on correct code only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(shellfrag_warnings INTERFACE -Wno-restrict)
+endif()
+if(SHELLFRAG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SHELLFRAG_FUZZ needs Clang (libFuzzer): configure with CXX=clang++-14 CC=clang-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(SHELLFRAG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -54,4 +65,7 @@ if(SHELLFRAG_BUILD_TESTS)
 endif()
 if(SHELLFRAG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SHELLFRAG_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up and runs every test: the Release build (build/), then the same suite
-# built with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/).
+# built with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/), then 60 s of each
+# libFuzzer harness of the input readers (build-fuzz/, Clang; scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -14,3 +15,6 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 scripts/setup.sh --sanitize
 echo "== tests: AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/)"
 ctest --test-dir build-asan --output-on-failure -j "$jobs"  # options built in: cmake/sanitizer_defaults.cpp
+
+echo "== fuzzing: each input reader for 60 s on its committed corpus (build-fuzz/)"
+scripts/fuzz.sh --seconds 60 --seed 1
