@@ -44,18 +44,8 @@ done
 
 # What the harnesses need beyond the build's packages: Clang 14 and its libFuzzer runtime.
 packages=(clang-14 libclang-rt-14-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "fuzz: installing ${missing[*]}" >&2
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source scripts/lib/install_missing.sh
+install_missing "${packages[@]}"
 
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_FUZZ=ON \
   -DSHELLFRAG_BUILD_TESTS=OFF -DSHELLFRAG_BUILD_BENCH=OFF -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}" >/dev/null

@@ -21,21 +21,8 @@ packages=(
   openmpi-bin libopenmpi-dev   # sweep --mpi
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}" >&2
-  sudo=""
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { echo "setup: need root or sudo to install ${missing[*]}" >&2; exit 1; }
-    sudo="sudo"
-  fi
-  export DEBIAN_FRONTEND=noninteractive
-  $sudo apt-get update -qq
-  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+source scripts/lib/install_missing.sh
+install_missing "${packages[@]}"
 
 build_dir=build
 cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
