@@ -16,6 +16,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
+#include "output_files.hpp"
 #include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/control_averages.hpp"
 #include "shellfrag/compare/critical_point.hpp"
@@ -56,17 +57,6 @@ struct PaperValue {
 };
 constexpr PaperValue kPaper[] = {
     {"alpha", 0.66, 0.66}, {"beta", NAN, 0.5}, {"gamma", 0.8, 0.79}, {"delta", 1.6, 1.6}, {"tau", 1.55, 1.35}};
-
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw InputError(path.string() + ": cannot write" + errno_reason());
-  }
-  out.commit();
-}
 
 void write_mean(JsonWriter& j, const char* name, const MeanWithError& m) {
   j.key(name).begin_object();
@@ -204,14 +194,10 @@ void run_criticality(const CriticalityOptions& o) {
 
   // --- criticality.json
   // Output folder: DIR unless -o (a read-only shared results folder can be analysed elsewhere).
+  // Every output is renamed into place at the end, all or none (a full disk left an empty
+  // folder, or criticality.json without its tables).
   const std::filesystem::path dir(o.output.empty() ? o.dir : o.output);
-  {
-    std::error_code error;
-    std::filesystem::create_directories(dir, error);
-    if (error || !std::filesystem::is_directory(dir)) {
-      throw InputError(dir.string() + ": cannot create the output folder: " + error.message());
-    }
-  }
+  OutputFiles outputs(dir);
   std::ostringstream text;
   JsonWriter j(text);
   const auto paper = [&](const char* name) {
@@ -377,7 +363,7 @@ void run_criticality(const CriticalityOptions& o) {
   j.end_object();
   j.end_object();
   text << '\n';
-  write_atomically(dir / "criticality.json", text.str());
+  outputs.add("criticality.json", text.str());
 
   // --- CSV tables
   std::ostringstream csv;
@@ -393,14 +379,14 @@ void run_criticality(const CriticalityOptions& o) {
         << ',' << num(a.average_mass.mean) << ',' << num(a.average_mass.error) << ',' << num(a.fragments.mean) << ','
         << num(a.fragments.error) << '\n';
   }
-  write_atomically(dir / "criticality-controls.csv", csv.str());
+  outputs.add("criticality-controls.csv", csv.str());
   std::ostringstream ccsv;
   ccsv << provenance << "control,average_mass,u,density,used\n";
   for (const auto& c : collapse.curves)
     for (std::size_t i = 0; i < c.u.size(); ++i)
       ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << ','
            << (c.used ? 1 : 0) << '\n';
-  write_atomically(dir / "criticality-collapse.csv", ccsv.str());
+  outputs.add("criticality-collapse.csv", ccsv.str());
 
   // --- figures (the report section's), drawn by gnuplot
   std::size_t figures = 0;
@@ -408,12 +394,14 @@ void run_criticality(const CriticalityOptions& o) {
   if (o.plots && report::gnuplot_available()) {
     const JsonValue doc = parse_json(text.str(), (dir / "criticality.json").string());
     for (const auto& f : report::criticality_figures(doc, (dir / "criticality.json").string())) {
-      report::write_svg_file(f.figure, dir / ("criticality-" + f.stem + ".svg"));
+      outputs.add("criticality-" + f.stem + ".svg", "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" +
+                                                        report::render_svg(f.figure) + "\n");
       ++figures;
     }
   } else if (o.plots) {
     figure_note = "note: gnuplot not found (Debian: gnuplot-nox): no figures drawn\n";
   }
+  outputs.commit();
 
   // --- summary
   std::cout << "criticality of " << o.dir << ": " << (pressure ? "pressure" : "impact")

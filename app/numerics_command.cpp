@@ -17,6 +17,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "output_files.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -55,15 +56,6 @@ std::string csv_text(const std::string& s) {
   std::string q = "\"";
   for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
-}
-
-void write_text(const std::filesystem::path& path, const std::string& text,
-                std::vector<std::unique_ptr<AtomicFile>>& files) {
-  files.push_back(std::make_unique<AtomicFile>(path));
-  std::ofstream out(files.back()->temp_path(), std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw InputError(path.string() + ": cannot write" + errno_reason());
 }
 
 void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
@@ -293,14 +285,11 @@ void run_numerics(const NumericsOptions& o) {
   }
   // Everything is written to temporary names and renamed together at the end (the folder is
   // made only now: a study that fails leaves nothing behind).
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir.string() + ": cannot create directory (" + ec.message() + ")");
-  std::vector<std::unique_ptr<AtomicFile>> files;
-  write_text(dir / "ladder.csv", ladder.str(), files);
-  write_text(dir / "orders.csv", orders.str(), files);
-  write_text(dir / "stability.csv", stability.str(), files);
-  write_text(dir / "numerics.json", json_text.str(), files);
+  OutputFiles files(dir);
+  files.add("ladder.csv", ladder.str());
+  files.add("orders.csv", orders.str());
+  files.add("stability.csv", stability.str());
+  files.add("numerics.json", json_text.str());
   std::vector<std::string> written{"ladder.csv", "orders.csv", "stability.csv", "numerics.json"};
   const JsonValue doc = parse_json(json_text.str(), (dir / "numerics.json").string());
   for (const auto& scene : doc["scenes"].array()) {
@@ -308,16 +297,11 @@ void run_numerics(const NumericsOptions& o) {
     const auto figure = report::work_precision_figure(study);
     if (!figure) continue;
     const std::string name = "work_precision-" + study["scene"].string() + ".svg";
-    files.push_back(std::make_unique<AtomicFile>(dir / name));
-    std::ofstream out(files.back()->temp_path(), std::ios::binary);
-    out << "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" << report::render_svg(*figure) << '\n';
-    out.close();
-    if (!out) throw InputError((dir / name).string() + ": cannot write" + errno_reason());
+    files.add(name,
+              "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" + report::render_svg(*figure) + "\n");
     written.push_back(name);
   }
-  std::vector<AtomicFile*> all;
-  for (auto& f : files) all.push_back(f.get());
-  AtomicFile::commit_together(all);
+  files.commit();
   std::cout << "wrote " << dir.string() << "/: ";
   for (std::size_t k = 0; k < written.size(); ++k) std::cout << (k ? ", " : "") << written[k];
   std::cout << "\n";

@@ -219,6 +219,14 @@ TEST_F(HostileInput, AFullDiskIsAnErrorNotACrash) {
   expect_refused("simulate s.toml -o run.h5", 1, "run.h5", limit);
   expect_refused("scan img.png -o e.h5", 1, "e.h5: writing the HDF5 file failed", limit);
   expect_refused("convert m.txt -o c.h5", 1, "c.h5", "trap '' XFSZ\nulimit -f 1\n");
+  // criticality's outputs are renamed together: a full disk left an empty folder, or the JSON
+  // without its tables.
+  write(dir_ / "sw.toml",
+        "[scene]\nfile = 's.toml'\nset = 'mesh.nodes=150; time.max_time=0.003'\n"
+        "[control]\nparameter = 'energy'\nmin = 200.0\nmax = 2000.0\npoints = 4\n[seeds]\ncount = 1\n");
+  ASSERT_EQ(shellfrag("sweep " + q(dir_ / "sw.toml") + " -o " + q(dir_ / "sweep")).exit_code, 0);
+  before_ = snapshot(dir_.path());
+  expect_refused("criticality sweep -o crit --no-plots", 1, "crit/criticality", "trap '' XFSZ\nulimit -f 1\n");
 }
 
 // A file that claims far more pixels or values than memory holds is refused with its numbers
