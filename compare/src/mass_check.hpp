@@ -6,7 +6,7 @@
 
 namespace shellfrag {
 
-// Empty when `mass` is a valid fragment mass (finite, > 0), else what is wrong with it,
+// Empty when `mass` is a valid fragment mass (finite, > 0, not subnormal), else what is wrong with it,
 // phrased to follow the value: "is not a finite number".
 std::string mass_problem(double mass);
 

@@ -1,6 +1,7 @@
 #include "shellfrag/compare/mass_sample.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "mass_check.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -11,6 +12,9 @@ namespace shellfrag {
 std::string mass_problem(double mass) {
   if (!std::isfinite(mass)) return "is not a finite number";
   if (mass <= 0.0) return "is not a mass (masses must be > 0)";
+  // No unit makes a fragment smaller than the smallest normal double; a subnormal value is the
+  // bit pattern of something else (fuzzing found libhdf5 reading one from a corrupt header).
+  if (mass < std::numeric_limits<double>::min()) return "is subnormal (below 2.2e-308): not a mass (a corrupt file?)";
   return {};
 }
 
@@ -59,8 +63,10 @@ void validate(const MassSample& sample, std::string_view where) {
   if (std::isinf(sum)) {
     throw InputError(at + ": the masses sum beyond the largest double (1.8e308); rescale them (another unit)");
   }
-  if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0) {
-    throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) + " must be finite and >= 0");
+  if (!std::isfinite(sample.total_mass) || sample.total_mass < 0.0 ||
+      (sample.total_mass > 0.0 && sample.total_mass < std::numeric_limits<double>::min())) {
+    throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) +
+                     " must be finite and >= 0, and not subnormal (a corrupt file?)");
   }
   if (!total_mass_covers(sample.total_mass, sum)) {
     throw InputError(at + ": total_mass = " + shortest_decimal(sample.total_mass) +

@@ -18,7 +18,10 @@ TEST(MassSample, ValidSamplePasses) { EXPECT_NO_THROW(validate(valid_sample(), "
 TEST(MassSample, EmptySampleIsValid) { EXPECT_NO_THROW(validate(MassSample{}, "here")); }
 
 TEST(MassSample, BadMassesAreRejectedNamingTheIndex) {
-  for (const double bad : {-1.0, 0.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+  // A subnormal value is another field's bit pattern (fuzzing: libhdf5 read one from a corrupt
+  // object header), never a mass in any unit.
+  for (const double bad : {-1.0, 0.0, std::nan(""), std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::denorm_min(), 6.9213979e-310}) {
     MassSample s = valid_sample();
     s.masses[1] = bad;
     try {
@@ -28,6 +31,14 @@ TEST(MassSample, BadMassesAreRejectedNamingTheIndex) {
       EXPECT_NE(std::string(e.what()).find("file.h5: mass[1]"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(MassSample, ASubnormalTotalMassIsRejected) {
+  MassSample s;
+  s.total_mass = 6.9213979e-310;  // what a corrupt file gave for an empty sample
+  EXPECT_THROW(validate(s, "x"), InputError);
+  s.total_mass = 0.0;
+  EXPECT_NO_THROW(validate(s, "x"));
 }
 
 TEST(MassSample, TotalMassBelowTheSumOfFragmentsIsRejected) {
