@@ -16,7 +16,6 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
-#include "output_files.hpp"
 #include "shellfrag/compare/bounded_power_law.hpp"
 #include "shellfrag/compare/control_averages.hpp"
 #include "shellfrag/compare/critical_point.hpp"
@@ -29,6 +28,7 @@
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/output_files.hpp"
 #include "shellfrag/core/version.hpp"
 #include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
@@ -394,8 +394,7 @@ void run_criticality(const CriticalityOptions& o) {
   if (o.plots && report::gnuplot_available()) {
     const JsonValue doc = parse_json(text.str(), (dir / "criticality.json").string());
     for (const auto& f : report::criticality_figures(doc, (dir / "criticality.json").string())) {
-      outputs.add("criticality-" + f.stem + ".svg", "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" +
-                                                        report::render_svg(f.figure) + "\n");
+      outputs.add("criticality-" + f.stem + ".svg", report::svg_file_text(f.figure));
       ++figures;
     }
   } else if (o.plots) {

@@ -17,7 +17,6 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "output_files.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -25,6 +24,7 @@
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/output_files.hpp"
 #include "shellfrag/core/version.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
 #include "shellfrag/report/numerics_section.hpp"
@@ -297,8 +297,7 @@ void run_numerics(const NumericsOptions& o) {
     const auto figure = report::work_precision_figure(study);
     if (!figure) continue;
     const std::string name = "work_precision-" + study["scene"].string() + ".svg";
-    files.add(name,
-              "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" + report::render_svg(*figure) + "\n");
+    files.add(name, report::svg_file_text(*figure));
     written.push_back(name);
   }
   files.commit();

@@ -17,7 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/html.hpp"
@@ -234,15 +233,8 @@ std::string render_svg(const GnuplotFigure& figure) {
   return prefix_ids(svg, "f" + std::to_string(++figure_counter) + "_");
 }
 
-void write_svg_file(const GnuplotFigure& figure, const std::filesystem::path& path) {
-  const std::string svg = render_svg(figure);
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    out << "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" << svg << '\n';
-    if (!out.flush()) throw InputError("cannot write " + path.string() + errno_reason());
-  }
-  file.commit();
+std::string svg_file_text(const GnuplotFigure& figure) {
+  return "<?xml version=\"1.0\" encoding=\"utf-8\" standalone=\"no\"?>\n" + render_svg(figure) + "\n";
 }
 
 bool gnuplot_available() {

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/core/output_files.hpp"
 #include "shellfrag/report/html.hpp"
 
 namespace shellfrag::report {
@@ -44,13 +44,6 @@ bool valid_id(const std::string& id) {
     if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_')) return false;
   }
   return true;
-}
-
-void write_text(const std::filesystem::path& path, const std::string& text, const std::string& name) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.flush();
-  if (!out) throw InputError(name + ": cannot write" + errno_reason());
 }
 
 }  // namespace
@@ -105,25 +98,10 @@ ReportDocument report_document(const ReportHeader& header, const std::vector<Rep
 }
 
 void write_report(const std::filesystem::path& dir, const ReportDocument& document) {
-  std::error_code ec;
-  const bool existed = std::filesystem::exists(dir, ec);
-  if (existed && !std::filesystem::is_directory(dir, ec))
-    throw InputError(dir.string() + ": exists and is not a folder");
-  if (!existed) {
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError(dir.string() + ": cannot create the report folder (" + ec.message() + ")");
-  }
-  try {
-    AtomicFile html(dir / "report.html");
-    AtomicFile json(dir / "report.json");
-    write_text(html.temp_path(), document.html, (dir / "report.html").string());
-    write_text(json.temp_path(), document.json, (dir / "report.json").string());
-    AtomicFile* const both[] = {&html, &json};
-    AtomicFile::commit_together(both);
-  } catch (...) {
-    if (!existed) std::filesystem::remove(dir, ec);  // only if empty
-    throw;
-  }
+  OutputFiles files(dir);
+  files.add("report.html", document.html);
+  files.add("report.json", document.json);
+  files.commit();
 }
 
 }  // namespace shellfrag::report

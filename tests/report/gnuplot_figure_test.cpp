@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/output_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::report {
@@ -115,7 +116,11 @@ TEST(GnuplotFigure, SvgFileIsWrittenWholeOrNotAtAll) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   const testing::TempDir dir;
   const auto path = dir.path() / "fig.svg";
-  write_svg_file(power_law_figure(), path);
+  {
+    OutputFiles files(dir.path());  // how numerics and criticality write their figures
+    files.add("fig.svg", svg_file_text(power_law_figure()));
+    files.commit();
+  }
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -124,7 +129,13 @@ TEST(GnuplotFigure, SvgFileIsWrittenWholeOrNotAtAll) {
   GnuplotFigure bad = power_law_figure();
   bad.script = "plot $Nowhere";
   const auto bad_path = dir.path() / "bad.svg";
-  EXPECT_THROW(write_svg_file(bad, bad_path), NumericalError);
+  EXPECT_THROW(
+      {
+        OutputFiles files(dir.path());
+        files.add("bad.svg", svg_file_text(bad));
+        files.commit();
+      },
+      NumericalError);
   EXPECT_FALSE(std::filesystem::exists(bad_path));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1) << "no temporary left";
 }

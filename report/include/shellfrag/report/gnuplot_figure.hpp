@@ -40,8 +40,8 @@ struct GnuplotFigure {
 // bug in the caller).
 std::string render_svg(const GnuplotFigure& figure);
 
-// The same SVG as a standalone file (XML prolog included), written atomically.
-void write_svg_file(const GnuplotFigure& figure, const std::filesystem::path& path);
+// The same SVG as the text of a standalone .svg file (XML prolog included).
+std::string svg_file_text(const GnuplotFigure& figure);
 
 // True when a gnuplot executable is found on PATH.
 bool gnuplot_available();

@@ -1,5 +1,6 @@
 #pragma once
-// The outputs of a command that writes several files into a folder (numerics, criticality):
+// The outputs of a command that writes several files into a folder (numerics, criticality,
+// report):
 // each is written to its temporary name as it is made, and all are renamed together at the
 // end (AtomicFile::commit_together), so that a failure (a full disk at the third file) leaves
 // none of them, and the folder is removed again when this command made it and it stays empty.
@@ -12,13 +13,15 @@
 
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 
-namespace shellfrag::app {
+namespace shellfrag {
 
 class OutputFiles {
  public:
-  // Creates `folder` if it does not exist (InputError when it cannot).
+  // Creates `folder` if it does not exist (InputError when it cannot, or when it is a file).
   explicit OutputFiles(std::filesystem::path folder) : folder_(std::move(folder)) {
+    require_output_folder(folder_);
     std::error_code ec;
     made_folder_ = !std::filesystem::exists(folder_, ec);
     std::filesystem::create_directories(folder_, ec);
@@ -61,4 +64,4 @@ class OutputFiles {
   std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
-}  // namespace shellfrag::app
+}  // namespace shellfrag
