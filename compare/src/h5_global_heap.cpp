@@ -40,10 +40,10 @@ std::string collection_damage(const std::vector<unsigned char>& bytes, std::size
     if (end - p < object_header_size) break;  // trailing free space
     const std::uint64_t index = little_endian(&bytes[p], 2);
     const std::uint64_t object_size = little_endian(&bytes[p + 8], 8);
-    const std::uint64_t need =
-        index > 0 ? object_header_size + ((object_size + 7) / 8) * 8 : object_size;  // may wrap: checked below
+    // object_size is checked first: the padded size of a huge one would wrap around.
+    if (object_size > end - p) return where + " holds an object that runs past its end";
+    const std::uint64_t need = index > 0 ? object_header_size + ((object_size + 7) / 8) * 8 : object_size;
     if (need == 0) return where + " holds an object of size 0";
-    if (index > 0 && object_size > end - p) return where + " holds an object that runs past its end";
     if (need > end - p) return where + " holds an object that runs past its end";
     p += static_cast<std::size_t>(need);
   }
