@@ -12,21 +12,17 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
-#include "shellfrag/compare/bounded_power_law.hpp"
-#include "shellfrag/compare/cutoff_power_law.hpp"
+#include "shellfrag/compare/estimator_table.hpp"
 #include "shellfrag/compare/fragment_moments.hpp"
-#include "shellfrag/compare/log_binned_line.hpp"
 #include "shellfrag/compare/log_binning.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
-#include "shellfrag/compare/power_law_bootstrap.hpp"
-#include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/compare/two_sample_test.hpp"
-#include "shellfrag/compare/vuong_test.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -63,37 +59,10 @@ struct FitOptions {
 const std::map<std::string, Normalisation> normalisations{{"total", Normalisation::total_mass},
                                                           {"mean", Normalisation::mean}};
 
-// One row of the fit table, whatever the method; NaN where a method has no such number.
-struct FitRow {
-  std::string method;
-  std::size_t n = 0;
-  std::size_t n_tail = 0;
-  double tau = nan;
-  double tau_err = nan;
-  double tau_low = nan;  // bootstrap interval (mle only)
-  double tau_high = nan;
-  double xmin = nan;
-  double xmax = nan;  // NaN: unbounded
-  double ks = nan;
-  double p_value = nan;
-  double m0 = nan;
-  double m0_err = nan;
-  double log_likelihood = nan;
-  std::string error = {};  // why a secondary method gave no result (the others still run)
-};
-
 struct SampleResult {
   std::string name;
   MassSample sample;
-  MassKind kind = MassKind::continuous;
-  PowerLawFit mle;
-  BootstrapInterval interval;
-  GoodnessOfFit gof;
-  std::vector<FitRow> rows;
-  std::vector<VuongResult> vuong;
-  std::string vuong_error;  // empty unless the tests could not be run
-  std::vector<LogBin> bins;
-  EventMoments moments;
+  EstimatorTable table;
 };
 
 std::pair<double, double> parse_range(const std::string& text) {
@@ -116,95 +85,31 @@ std::pair<double, double> parse_range(const std::string& text) {
   return {number(text.substr(0, colon)), number(text.substr(colon + 1))};
 }
 
+EstimatorOptions estimator_options(const FitOptions& o) {
+  EstimatorOptions e;
+  if (o.discrete) e.kind = MassKind::discrete;
+  if (o.continuous) e.kind = MassKind::continuous;
+  e.xmin = o.xmin;
+  e.xmax = o.xmax;
+  e.min_tail = o.min_tail;
+  e.exhaustive_scan = o.exhaustive;
+  e.bins_per_decade = o.bins_per_decade;
+  if (!o.ls_range.empty()) std::tie(e.ls_lower, e.ls_upper) = parse_range(o.ls_range);
+  e.bootstrap = o.bootstrap;
+  e.gof = o.gof;
+  e.confidence = o.confidence;
+  e.seed = o.seed;
+  e.threads = o.threads;
+  e.significance = o.significance;
+  return e;
+}
+
 SampleResult fit_sample(const std::string& path, const FitOptions& o) {
   SampleResult r;
   r.name = path;
   r.sample = read_mass_sample(path, o.read).sample;
-  const auto& m = r.sample.masses;
-  r.kind = o.discrete ? MassKind::discrete
-                      : (o.continuous ? MassKind::continuous
-                                      : (is_integer_valued(m) ? MassKind::discrete : MassKind::continuous));
-  PowerLawOptions plo;
-  plo.kind = r.kind;
-  plo.xmin = o.xmin;
-  plo.min_tail = o.min_tail;
-  if (o.exhaustive) plo.exhaustive_work = std::numeric_limits<double>::infinity();
-  r.mle = fit_power_law(m, plo, path);
-  BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
-  if (o.bootstrap > 0) r.interval = bootstrap_tau(m, plo, bo);
-  bo.replicates = o.gof;
-  if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, bo);
-
-  FitRow mle{"mle", r.mle.n, r.mle.n_tail, r.mle.tau, r.mle.tau_err};
-  mle.tau_low = o.bootstrap > 0 ? r.interval.tau_low : nan;
-  mle.tau_high = o.bootstrap > 0 ? r.interval.tau_high : nan;
-  mle.xmin = r.mle.xmin;
-  mle.ks = r.mle.ks;
-  mle.p_value = o.gof > 0 ? r.gof.p_value : nan;
-  mle.log_likelihood = r.mle.log_likelihood;
-  r.rows.push_back(mle);
-
-  // The secondary methods may fail where the main fit succeeds (e.g. fewer than 3 log bins):
-  // their row then says why, and the rest of the output stands.
-  const auto attempt = [&](const std::string& method, auto&& fill) {
-    FitRow row{method, m.size()};
-    try {
-      fill(row);
-    } catch (const Error& e) {
-      row = FitRow{method, m.size()};
-      row.error = e.what();
-    }
-    r.rows.push_back(row);
-  };
-  attempt("mle_bounded", [&](FitRow& row) {
-    const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, path);
-    row.n_tail = b.n_tail;
-    row.tau = b.tau;
-    row.tau_err = b.tau_err;
-    row.xmin = b.xmin;
-    row.xmax = b.xmax;
-    row.ks = b.ks;
-    row.log_likelihood = b.log_likelihood;
-  });
-  std::optional<CutoffPowerLawFit> cutoff;  // reused by the likelihood-ratio test below
-  attempt("mle_cutoff", [&](FitRow& row) {
-    const CutoffPowerLawFit& c = cutoff.emplace(fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, path));
-    row.n_tail = c.n_tail;
-    row.tau = c.tau;
-    row.tau_err = c.tau_err;
-    row.xmin = c.xmin;
-    row.ks = c.ks;
-    row.m0 = c.m0;
-    row.m0_err = c.m0_err;
-    row.log_likelihood = c.log_likelihood;
-  });
-  LogBinOptions lb;
-  lb.bins_per_decade = o.bins_per_decade;
-  lb.integer_edges = r.kind == MassKind::discrete;
-  r.bins = log_binned_density(m, lb);
-  attempt("ls_logbin", [&](FitRow& row) {
-    double lo = r.mle.xmin;
-    double hi = std::numeric_limits<double>::infinity();
-    if (!o.ls_range.empty()) {
-      const auto [a, z] = parse_range(o.ls_range);
-      if (!std::isnan(a)) lo = a;
-      if (!std::isnan(z)) hi = z;
-    }
-    const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
-    row.n_tail = ls.count;
-    row.tau = ls.tau;
-    row.tau_err = ls.tau_err;
-    // The mass range the line uses (n_tail masses), not the bin centres that chose the bins.
-    row.xmin = ls.lower_edge;
-    row.xmax = ls.upper_edge;
-  });
-
-  try {
-    r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance, cutoff ? &*cutoff : nullptr}, path);
-  } catch (const Error& e) {
-    r.vuong_error = e.what();
-  }
-  r.moments = event_moments(m, r.sample.total_mass);  // readers set it (sum of masses when unstated)
+  // The readers set total_mass (the sum of the masses when the file states none).
+  r.table = fit_every_estimator(r.sample.masses, r.sample.total_mass, estimator_options(o), path);
   return r;
 }
 
@@ -230,7 +135,7 @@ std::vector<UnitAverage> average_per_unit(const std::vector<SampleResult>& resul
   for (const auto& unit : units) {
     std::vector<EventMoments> events;
     for (const auto& r : results) {
-      if (r.sample.unit == unit) events.push_back(r.moments);
+      if (r.sample.unit == unit) events.push_back(r.table.moments);
     }
     if (events.size() > 1) averages.push_back({unit, average_moments(events)});
   }
@@ -249,11 +154,11 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.key("confidence").value(o.confidence);
   j.key("fits").begin_array();
   for (const auto& r : results) {
-    for (const auto& row : r.rows) {
+    for (const auto& row : r.table.rows) {
       j.begin_object();
       j.key("sample").value(r.name);
       j.key("method").value(row.method);
-      j.key("kind").value(kind_name(r.kind));
+      j.key("kind").value(kind_name(r.table.kind));
       j.key("unit").value(r.sample.unit);
       j.key("n").value(row.n);
       j.key("n_tail").value(row.n_tail);
@@ -274,9 +179,9 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
         j.key("error").value(row.error);
       }
       if (row.method == "mle") {
-        j.key("xmin_scan").value(r.mle.scan.exhaustive ? "exhaustive" : "hierarchical");
-        j.key("bootstrap_failed").value(r.interval.failed);
-        j.key("gof_failed").value(r.gof.failed);
+        j.key("xmin_scan").value(r.table.mle.scan.exhaustive ? "exhaustive" : "hierarchical");
+        j.key("bootstrap_failed").value(r.table.interval.failed);
+        j.key("gof_failed").value(r.table.gof.failed);
       }
       j.end_object();
     }
@@ -284,15 +189,15 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.end_array();
   j.key("vuong").begin_array();
   for (const auto& r : results) {
-    if (!r.vuong_error.empty()) {
-      j.begin_object().key("sample").value(r.name).key("error").value(r.vuong_error).end_object();
+    if (!r.table.vuong_error.empty()) {
+      j.begin_object().key("sample").value(r.name).key("error").value(r.table.vuong_error).end_object();
     }
-    for (const auto& v : r.vuong) {
+    for (const auto& v : r.table.vuong) {
       j.begin_object();
       j.key("sample").value(r.name);
       j.key("alternative").value(v.alternative);
       j.key("nested").value(v.nested);
-      j.key("xmin").value(r.mle.xmin);
+      j.key("xmin").value(r.table.mle.xmin);
       j.key("log_likelihood_ratio").value(v.log_likelihood_ratio);
       j.key("normalised_ratio").value(v.normalised_ratio);
       j.key("p_value").value(v.p_value);
@@ -305,7 +210,7 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.key("moments").begin_object();
   j.key("events").begin_array();
   for (const auto& r : results) {
-    const EventMoments& e = r.moments;
+    const EventMoments& e = r.table.moments;
     j.begin_object();
     j.key("sample").value(r.name);
     j.key("fragments").value(e.fragments);
@@ -364,7 +269,7 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     j.key("sample").value(r.name);
     j.key("bins_per_decade").value(o.bins_per_decade);
     j.key("bins").begin_array();
-    for (const auto& b : r.bins) {
+    for (const auto& b : r.table.bins) {
       j.begin_object();
       j.key("lower").value(b.lower).key("upper").value(b.upper).key("centre").value(b.centre);
       j.key("count").value(b.count).key("F").value(b.density).key("error").value(b.error);
@@ -386,10 +291,11 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
               static_cast<unsigned long long>(o.seed), o.bootstrap, o.gof, 100.0 * o.confidence);
   for (const auto& r : results) {
     std::printf("\nsample: %s (%zu masses, %s%s%s)\n", r.name.c_str(), r.sample.masses.size(),
-                std::string(kind_name(r.kind)).c_str(), r.sample.unit.empty() ? "" : ", unit ", r.sample.unit.c_str());
+                std::string(kind_name(r.table.kind)).c_str(), r.sample.unit.empty() ? "" : ", unit ",
+                r.sample.unit.c_str());
     std::printf("  %-12s %8s %8s %8s %19s %10s %10s %8s %6s %10s\n", "method", "n_tail", "tau", "tau_err", "interval",
                 "xmin", "xmax", "ks", "p", "m0");
-    for (const auto& row : r.rows) {
+    for (const auto& row : r.table.rows) {
       const std::string interval =
           std::isnan(row.tau_low) ? "-" : "[" + num(row.tau_low) + ", " + num(row.tau_high) + "]";
       if (!row.error.empty()) {
@@ -397,20 +303,22 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
         continue;
       }
       // A bootstrap p of 0 only says p < 1/replicates.
-      const std::size_t gof_ok = r.gof.replicates - r.gof.failed;
+      const std::size_t gof_ok = r.table.gof.replicates - r.table.gof.failed;
       const std::string p =
           row.p_value == 0.0 && gof_ok > 0 ? "<" + num(1.0 / static_cast<double>(gof_ok), 1) : num(row.p_value, 2);
       std::printf("  %-12s %8zu %8s %8s %19s %10s %10s %8s %6s %10s\n", row.method.c_str(), row.n_tail,
                   num(row.tau).c_str(), num(row.tau_err, 2).c_str(), interval.c_str(), num(row.xmin).c_str(),
                   num(row.xmax).c_str(), num(row.ks, 3).c_str(), p.c_str(), num(row.m0).c_str());
     }
-    if (!r.vuong_error.empty()) std::printf("  likelihood-ratio tests not run: %s\n", r.vuong_error.c_str());
-    if (!r.vuong.empty()) std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");
-    for (const auto& v : r.vuong) {
+    if (!r.table.vuong_error.empty())
+      std::printf("  likelihood-ratio tests not run: %s\n", r.table.vuong_error.c_str());
+    if (!r.table.vuong.empty())
+      std::printf("  likelihood ratio vs power law above xmin (R > 0 favours the power law):\n");
+    for (const auto& v : r.table.vuong) {
       std::printf("    %-17s R = %-10s p = %-9s %s%s\n", v.alternative.c_str(), num(v.log_likelihood_ratio).c_str(),
                   num(v.p_value, 3).c_str(), v.favoured.c_str(), v.nested ? " (nested)" : "");
     }
-    const EventMoments& e = r.moments;
+    const EventMoments& e = r.table.moments;
     std::printf("  moments: M2/M1 = %s, Mmax/Mtot = %s, M2nd/Mtot = %s (Mtot = %s)\n", num(e.average_mass).c_str(),
                 num(e.largest_fraction).c_str(), num(e.second_fraction).c_str(), num(e.total_mass).c_str());
   }

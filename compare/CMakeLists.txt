@@ -11,6 +11,7 @@ add_library(shellfrag_compare
   src/critical_point_bootstrap.cpp
   src/cutoff_power_law.cpp
   src/data_collapse.cpp
+  src/estimator_table.cpp
   src/fragment_moments.cpp
   src/gsl_support.cpp
   src/h5.cpp

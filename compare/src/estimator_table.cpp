@@ -1,0 +1,131 @@
+#include "shellfrag/compare/estimator_table.hpp"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "shellfrag/compare/bounded_power_law.hpp"
+#include "shellfrag/compare/cutoff_power_law.hpp"
+#include "shellfrag/compare/log_binned_line.hpp"
+#include "shellfrag/compare/mass_sample.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/number_text.hpp"
+
+namespace shellfrag {
+namespace {
+
+void check_options(const EstimatorOptions& o) {
+  const auto refuse = [](const std::string& what) { throw InputError(what); };
+  if (!std::isnan(o.xmin) && !(o.xmin > 0 && std::isfinite(o.xmin))) {
+    refuse("xmin " + shortest_decimal(o.xmin) + ": must be a finite number > 0");
+  }
+  if (!std::isnan(o.xmax) && !(o.xmax > 0 && std::isfinite(o.xmax))) {
+    refuse("xmax " + shortest_decimal(o.xmax) + ": must be a finite number > 0");
+  }
+  if (o.xmin > 0 && o.xmax <= o.xmin) {  // both given (each is NaN when not)
+    refuse("xmax " + shortest_decimal(o.xmax) + ": must be above xmin " + shortest_decimal(o.xmin));
+  }
+  if (o.min_tail < 2) refuse("min_tail " + std::to_string(o.min_tail) + ": must be at least 2");
+  if (!(o.confidence > 0 && o.confidence < 1)) {
+    refuse("confidence " + shortest_decimal(o.confidence) + " must lie in (0, 1)");
+  }
+  if (!(o.bins_per_decade > 0) || !std::isfinite(o.bins_per_decade)) {
+    refuse("bins_per_decade " + shortest_decimal(o.bins_per_decade) + " must be > 0");
+  }
+  for (const double edge : {o.ls_lower, o.ls_upper}) {
+    if (!std::isnan(edge) && !(edge >= 0)) refuse("least-squares range " + shortest_decimal(edge) + ": must be >= 0");
+  }
+  if (!(o.significance >= 0 && o.significance <= 1)) {
+    refuse("significance " + shortest_decimal(o.significance) + " must lie in [0, 1]");
+  }
+}
+
+}  // namespace
+
+EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass, const EstimatorOptions& o,
+                                   std::string_view where) {
+  check_options(o);
+  EstimatorTable r;
+  r.kind = o.kind ? *o.kind : (is_integer_valued(m) ? MassKind::discrete : MassKind::continuous);
+  PowerLawOptions plo;
+  plo.kind = r.kind;
+  plo.xmin = o.xmin;
+  plo.min_tail = o.min_tail;
+  if (o.exhaustive_scan) plo.exhaustive_work = std::numeric_limits<double>::infinity();
+  r.mle = fit_power_law(m, plo, where);
+  BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
+  if (o.bootstrap > 0) r.interval = bootstrap_tau(m, plo, bo);
+  bo.replicates = o.gof;
+  if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, bo);
+
+  EstimatorRow mle{"mle", r.mle.n, r.mle.n_tail, r.mle.tau, r.mle.tau_err};
+  if (o.bootstrap > 0) {
+    mle.tau_low = r.interval.tau_low;
+    mle.tau_high = r.interval.tau_high;
+  }
+  mle.xmin = r.mle.xmin;
+  mle.ks = r.mle.ks;
+  if (o.gof > 0) mle.p_value = r.gof.p_value;
+  mle.log_likelihood = r.mle.log_likelihood;
+  r.rows.push_back(mle);
+
+  // The secondary methods may fail where the main fit succeeds (e.g. fewer than 3 log bins):
+  // their row then says why, and the rest of the table stands.
+  const auto attempt = [&](const std::string& method, auto&& fill) {
+    EstimatorRow row{method, m.size()};
+    try {
+      fill(row);
+    } catch (const Error& e) {
+      row = EstimatorRow{method, m.size()};
+      row.error = e.what();
+    }
+    r.rows.push_back(row);
+  };
+  attempt("mle_bounded", [&](EstimatorRow& row) {
+    const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, where);
+    row.n_tail = b.n_tail;
+    row.tau = b.tau;
+    row.tau_err = b.tau_err;
+    row.xmin = b.xmin;
+    row.xmax = b.xmax;
+    row.ks = b.ks;
+    row.log_likelihood = b.log_likelihood;
+  });
+  std::optional<CutoffPowerLawFit> cutoff;  // reused by the likelihood-ratio test below
+  attempt("mle_cutoff", [&](EstimatorRow& row) {
+    const CutoffPowerLawFit& c = cutoff.emplace(fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, where));
+    row.n_tail = c.n_tail;
+    row.tau = c.tau;
+    row.tau_err = c.tau_err;
+    row.xmin = c.xmin;
+    row.ks = c.ks;
+    row.m0 = c.m0;
+    row.m0_err = c.m0_err;
+    row.log_likelihood = c.log_likelihood;
+  });
+  LogBinOptions lb;
+  lb.bins_per_decade = o.bins_per_decade;
+  lb.integer_edges = r.kind == MassKind::discrete;
+  r.bins = log_binned_density(m, lb);
+  attempt("ls_logbin", [&](EstimatorRow& row) {
+    const double lo = std::isnan(o.ls_lower) ? r.mle.xmin : o.ls_lower;
+    const double hi = std::isnan(o.ls_upper) ? std::numeric_limits<double>::infinity() : o.ls_upper;
+    const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
+    row.n_tail = ls.count;
+    row.tau = ls.tau;
+    row.tau_err = ls.tau_err;
+    // The mass range the line uses (n_tail masses), not the bin centres that chose the bins.
+    row.xmin = ls.lower_edge;
+    row.xmax = ls.upper_edge;
+  });
+
+  try {
+    r.vuong = vuong_tests(m, {r.kind, r.mle.xmin, o.significance, cutoff ? &*cutoff : nullptr}, where);
+  } catch (const Error& e) {
+    r.vuong_error = e.what();
+  }
+  r.moments = event_moments(m, total_mass);
+  return r;
+}
+
+}  // namespace shellfrag
