@@ -52,21 +52,25 @@ std::string xdmf_text(const std::string& h5_name, const SimulationResult& r) {
            h5_name + ":" + path + "</DataItem>";
   };
   const std::string ns = std::to_string(n), nts = std::to_string(nt);
-  auto grid = [&](const std::string& name, const std::string& geometry) {
-    return "  <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n" +
-           "   <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + nts + "\">" +
-           item("/connectivity/triangles", nts + " 3", "Int") + "</Topology>\n" + "   <Geometry GeometryType=\"XYZ\">" +
-           item(geometry, ns + " 3", "Float") + "</Geometry>\n" +
-           "   <Attribute Name=\"fragment\" AttributeType=\"Scalar\" Center=\"Cell\">" +
+  // The two states are one temporal collection (t = 0 and t = end_time): ParaView's default
+  // reader (Xdmf3ReaderS) would draw two grids of a domain as pieces of one dataset, the final
+  // shell on top of the crack map.
+  auto grid = [&](const std::string& name, double time, const std::string& geometry) {
+    return "   <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n" + "    <Time Value=\"" + shortest_decimal(time) +
+           "\"/>\n" + "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + nts + "\">" +
+           item("/connectivity/triangles", nts + " 3", "Int") + "</Topology>\n" +
+           "    <Geometry GeometryType=\"XYZ\">" + item(geometry, ns + " 3", "Float") + "</Geometry>\n" +
+           "    <Attribute Name=\"fragment\" AttributeType=\"Scalar\" Center=\"Cell\">" +
            item("/connectivity/triangle_fragment", nts, "Int") + "</Attribute>\n" +
-           "   <Attribute Name=\"node_fragment\" AttributeType=\"Scalar\" Center=\"Node\">" +
+           "    <Attribute Name=\"node_fragment\" AttributeType=\"Scalar\" Center=\"Node\">" +
            item("/particles/shell/fragment", ns, "Int") + "</Attribute>\n" +
-           "   <Attribute Name=\"mass\" AttributeType=\"Scalar\" Center=\"Node\">" +
-           item("/particles/shell/mass", ns, "Float") + "</Attribute>\n  </Grid>\n";
+           "    <Attribute Name=\"mass\" AttributeType=\"Scalar\" Center=\"Node\">" +
+           item("/particles/shell/mass", ns, "Float") + "</Attribute>\n   </Grid>\n";
   };
-  return "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n" +
-         grid("initial (crack map: fragment id per triangle, -1 = crack)", "/particles/shell/initial_position") +
-         grid("final", "/particles/shell/final_position") + " </Domain>\n</Xdmf>\n";
+  return std::string("<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n") +
+         "  <Grid Name=\"run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n" +
+         grid("initial (crack map: fragment id per triangle, -1 = crack)", 0.0, "/particles/shell/initial_position") +
+         grid("final", r.end_time, "/particles/shell/final_position") + "  </Grid>\n </Domain>\n</Xdmf>\n";
 }
 
 }  // namespace
