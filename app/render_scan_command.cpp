@@ -19,6 +19,7 @@
 #include "shellfrag/imaging/render_scan.hpp"
 #include "shellfrag/imaging/scan_truth.hpp"
 #include "shellfrag/imaging/shell_geometry.hpp"
+#include "terminal_progress.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -64,18 +65,24 @@ void run_render_scan(const RenderOptions& o) {
   }
   refuse_overwriting_inputs({{"run", o.run}}, {{"-o", o.output}, {"--truth", truth}});
   validate(o.settings);
+  TerminalProgress progress("render-scan");
+  progress.update("reading the run", 0);
   const ShellGeometry shell = read_shell_geometry(o.run);
   AtomicFile png(o.output), truth_file(truth);  // fail now on a missing folder
-  const RenderedScan scan = render_scan(shell, o.settings);
+  const RenderedScan scan =
+      render_scan(shell, o.settings, [&](std::string_view stage, double done) { progress.update(stage, done); });
+  progress.update("writing the PNG", 0);
   const std::string run_sha256 = sha256_file(o.run);
   // Marked in the image itself (PNG tEXt Comment), so that scan and report can say so.
   const std::string comment = "synthetic: rendered by shellfrag render-scan from a simulated run (not a real scan); " +
                               written_by() + "; run sha256 " + run_sha256 + "; " + command_line();
   write_grey_image(scan.image, png.temp_path(), o.compression, comment);
+  progress.update("writing the truth file", 0);
   write_scan_truth(scan, o.settings, shell, {command_line(), settings_toml(o.settings), o.output, run_sha256},
                    truth_file.temp_path(), truth);
   AtomicFile* const both[] = {&png, &truth_file};
   AtomicFile::commit_together(both);
+  progress.finish();
 
   const RenderSettings& s = o.settings;
   std::int64_t total = 0, below = 0, below_px = 0, holes = 0;

@@ -185,10 +185,14 @@ void validate(const RenderSettings& s) {
   (void)page_size(s.page);
 }
 
-RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& settings) {
+RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& settings, const RenderProgress& progress) {
   validate(settings);
+  const auto report = [&](std::string_view stage, double fraction) {
+    if (progress) progress(stage, fraction);
+  };
   RenderedScan out;
   const double px_per_mm = settings.dpi / 25.4;
+  report("laying pieces flat", 0);
   std::vector<FlatPiece> flat = lay_flat(shell, settings.shell_diameter_mm);
 
   // Pixel boxes: the piece's extent plus one pixel each side for the outline and rounding.
@@ -235,6 +239,7 @@ RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& setti
     TruePiece piece;
     piece.flat = std::move(flat[i]);
     out.pieces.push_back(std::move(piece));
+    report("rasterising pieces", static_cast<double>(i + 1) / static_cast<double>(flat.size()));
   }
   out.planar_to_sphere = sphere > 0 ? planar / sphere : 0;
   check_separated(out.labels, w, h);
@@ -246,6 +251,7 @@ RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& setti
   }
   measure(out, w, h);
 
+  report("scanner blur and noise", 0);
   cv::Mat grey(h, w, CV_32F);
   for (int y = 0; y < h; ++y) {
     auto* row = grey.ptr<float>(y);

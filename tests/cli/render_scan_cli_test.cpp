@@ -106,6 +106,24 @@ TEST(RenderScanCli, ScanGivesBackTheTrueMassesExactlyWithoutNoise) {
   EXPECT_EQ(csv_areas(dir / "g.csv"), with_holes);
 }
 
+// The progress line: on a terminal (script(1) gives the command a pseudo-terminal) each stage
+// shows with its percentage; in a pipe (logs, CI) stderr stays empty.
+TEST(RenderScanCli, ShowsProgressOnATerminalAndStaysQuietInAPipe) {
+  testing::TempDir dir;
+  simulate_small(dir / "run.h5");
+  const std::string args = "render-scan " + q(dir / "run.h5") + " --dpi 150 --page fit -o ";
+  const Result piped = shellfrag(args + q(dir / "piped.png"));
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err, "");
+  const std::string command = "'" + std::string(SHELLFRAG_EXE) + "' " + args + q(dir / "terminal.png");
+  const Result terminal = testing::run_command("script -qec \"" + command + "\" /dev/null");
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.out << terminal.err;
+  EXPECT_TRUE(contains(terminal.out, "\rrender-scan: rasterising pieces 100%")) << terminal.out;
+  EXPECT_TRUE(contains(terminal.out, "render-scan: writing the PNG")) << terminal.out;
+  EXPECT_TRUE(contains(terminal.out, "wrote ")) << terminal.out;  // the results after the cleared line
+  EXPECT_TRUE(std::filesystem::exists(dir / "terminal.png"));
+}
+
 TEST(RenderScanCli, WithScannerNoiseTheScannedMassesStayWithinAFewPerCent) {
   testing::TempDir dir;
   simulate_small(dir / "run.h5");

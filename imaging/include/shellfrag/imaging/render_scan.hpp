@@ -23,7 +23,9 @@
 // usually where another fragment was, which lies elsewhere on the page and is counted there);
 // scan's default fills holes and then measures area_px + hole_px.
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shellfrag/imaging/flat_pieces.hpp"
@@ -79,8 +81,14 @@ struct RenderedScan {
   std::vector<std::int32_t> labels;  // width * height: piece index + 1, 0 page, -1 dust (for tests)
 };
 
+// Where a rendering stands, for a progress line: the stage ("laying pieces flat",
+// "rasterising pieces", "scanner blur and noise") and the fraction of it done, in [0, 1].
+using RenderProgress = std::function<void(std::string_view stage, double fraction)>;
+
 // Renders the shell. InputError from lay_flat (a fragment that cannot be laid flat) or when
-// the page would exceed 1.5e9 pixels (lower --dpi).
-RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& settings);
+// the page would exceed 1.5e9 pixels (lower --dpi). `progress` (may be empty) is called at each
+// stage and after every piece rasterised.
+RenderedScan render_scan(const ShellGeometry& shell, const RenderSettings& settings,
+                         const RenderProgress& progress = {});
 
 }  // namespace shellfrag::imaging
