@@ -20,6 +20,12 @@ option(SHELLFRAG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 # libFuzzer harnesses of the input readers (fuzz/): Clang only, every library built with
 # -fsanitize=fuzzer-no-link plus ASan and UBSan; scripts/fuzz.sh configures and runs them.
 option(SHELLFRAG_FUZZ "Build the libFuzzer harnesses (needs Clang)" OFF)
+# The Python module (python/, pybind11): its static libraries then need position-independent
+# code. Off in the sanitizer and fuzzing builds (a sanitized extension needs a preloaded runtime).
+option(SHELLFRAG_BUILD_PYTHON "Build the Python module shellfrag (pybind11)" ON)
+if(SHELLFRAG_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(shellfrag_warnings INTERFACE)
@@ -58,6 +64,9 @@ add_subdirectory(imaging)
 add_subdirectory(report)
 add_subdirectory(sweep)
 add_subdirectory(app)
+if(SHELLFRAG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(SHELLFRAG_BUILD_TESTS)
   enable_testing()

@@ -47,7 +47,7 @@ packages=(clang-14 libclang-rt-14-dev)
 source scripts/lib/install_missing.sh
 install_missing "${packages[@]}"
 
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_FUZZ=ON \
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_FUZZ=ON -DSHELLFRAG_BUILD_PYTHON=OFF \
   -DSHELLFRAG_BUILD_TESTS=OFF -DSHELLFRAG_BUILD_BENCH=OFF -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}" >/dev/null
 cmake --build build-fuzz -j "$(nproc 2>/dev/null || echo 2)" --target fuzzers
 

@@ -19,6 +19,7 @@ packages=(
   gnuplot-nox                  # every plot (report/ runs gnuplot's SVG terminal)
   chromium                     # the report's browser test renders report.html headless (tests only)
   openmpi-bin libopenmpi-dev   # sweep --mpi
+  pybind11-dev python3-dev python3-numpy  # the Python module (python/)
 )
 
 source scripts/lib/install_missing.sh
@@ -28,9 +29,25 @@ build_dir=build
 cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-asan
-  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_SANITIZE=ON -DSHELLFRAG_BUILD_BENCH=OFF
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_SANITIZE=ON -DSHELLFRAG_BUILD_BENCH=OFF -DSHELLFRAG_BUILD_PYTHON=OFF
               -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
+
+# `import shellfrag` in Debian's python3: a .pth file that puts build/python on its path (in
+# the site folder for local packages as root, else the user's). Rewritten only when it changes.
+if [ "$build_dir" = build ]; then
+  python=/usr/bin/python3
+  if [ "$(id -u)" -eq 0 ]; then
+    site=$("$python" -c 'import site; print(site.getsitepackages()[0])')
+  else
+    site=$("$python" -m site --user-site)
+  fi
+  line="$(pwd)/build/python"
+  if [ "$(cat "$site/shellfrag.pth" 2>/dev/null)" != "$line" ]; then
+    mkdir -p "$site" && printf '%s\n' "$line" >"$site/shellfrag.pth"
+    echo "setup: $python imports shellfrag from $line ($site/shellfrag.pth)" >&2
+  fi
+fi

@@ -81,3 +81,25 @@ shellfrag_test(sweep_tests
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
+
+# The Python module (python/tests, pytest): each file one ctest, run by Debian's interpreter
+# against the module in build/python. No cache or bytecode is written into the source tree.
+if(SHELLFRAG_BUILD_PYTHON)
+  foreach(part fit scan simulate example)
+    add_test(NAME Python.${part}
+             COMMAND ${SHELLFRAG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_SOURCE_DIR}/python/tests/test_${part}.py)
+    set_tests_properties(Python.${part} PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "SHELLFRAG_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
+
+# ParaView opens a run's XDMF (Debian's pvpython under xvfb-run) and renders its crack map to
+# build/test-output/paraview/crack-map.png; skipped (exit 77) when pvpython is missing. Not in
+# the sanitizer build: ParaView is not ours, and simulate is covered there by the CLI tests.
+if(NOT SHELLFRAG_SANITIZE)
+  add_test(NAME ParaView.OpensTheRunFileAndRendersTheCrackMap
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/run_paraview_test.sh $<TARGET_FILE:shellfrag>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/paraview)
+  set_tests_properties(ParaView.OpensTheRunFileAndRendersTheCrackMap PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

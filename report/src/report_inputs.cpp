@@ -129,6 +129,9 @@ ModelInput read_model(const std::string& path) {
   if (file.has("breaks/time")) m.break_time = file.read_doubles("breaks/time");
   m.positions = file.read_doubles("particles/shell/initial_position");
   m.nodes = static_cast<std::int64_t>(m.positions.size() / 3);
+  if (file.has("particles/shell/final_position"))
+    m.final_positions = file.read_doubles("particles/shell/final_position");
+  if (m.final_positions.size() != m.positions.size()) m.final_positions.clear();
   if (file.has("particles/shell/fragment")) m.node_fragment = file.read_int64("particles/shell/fragment");
   if (m.node_fragment.size() != static_cast<std::size_t>(m.nodes)) m.node_fragment.clear();
   if (file.has("connectivity/springs")) m.springs = static_cast<std::int64_t>(file.shape("connectivity/springs").at(0));

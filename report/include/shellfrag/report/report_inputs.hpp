@@ -62,6 +62,7 @@ struct ModelInput {
   Series kinetic, elastic, pressure_work, dissipated, broken_energy, dv, intact_springs;
   std::vector<double> break_time;           // time of every break, ascending [s]
   std::vector<double> positions;            // (N, 3) initial positions [m]
+  std::vector<double> final_positions;      // (N, 3) [m]; empty when the file has none
   std::vector<std::int64_t> node_fragment;  // (N)
   double affine_c = 0;                      // E_el = C e^2 of a uniform expansion [J]
   double node_mass_min = 0;                 // one node's mass: the resolution limit
