@@ -20,3 +20,8 @@ target_link_libraries(bench_power_law_fit PRIVATE shellfrag_compare shellfrag_wa
 # an undamped shell over 10^6 steps (plain main; issue 7).
 add_executable(bench_sim_scaling sim_scaling_bench.cpp)
 target_link_libraries(bench_sim_scaling PRIVATE shellfrag_sim shellfrag_warnings)
+
+# Our velocity Verlet step against LAMMPS's on the same network (runs `lmp` when installed and
+# prints the ratio; plain main; issue: five times LAMMPS per step).
+add_executable(bench_lammps_ratio lammps_ratio_bench.cpp)
+target_link_libraries(bench_lammps_ratio PRIVATE shellfrag_sim shellfrag_warnings)
