@@ -3,7 +3,9 @@
 # builds into build/ (Release). Idempotent: a second run installs nothing and rebuilds only
 # what changed.
 #   scripts/setup.sh [--sanitize]   --sanitize builds build-asan/ with ASan + UBSan instead.
-#   SHELLFRAG_WERROR=ON scripts/setup.sh   turns warnings into errors (scripts/test.sh does).
+#   SHELLFRAG_WERROR=ON scripts/setup.sh   turns warnings into errors (scripts/test.sh does); unset,
+#   the build folder keeps what it was configured with (off in a new one), so that main.sh after
+#   test.sh does not rebuild everything for a flag that changes no object.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,11 +28,13 @@ source scripts/lib/install_missing.sh
 install_missing "${packages[@]}"
 
 build_dir=build
-cmake_args=(-DCMAKE_BUILD_TYPE=Release -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
+werror=()
+[ -n "${SHELLFRAG_WERROR:-}" ] && werror=(-DSHELLFRAG_WERROR="$SHELLFRAG_WERROR")
+cmake_args=(-DCMAKE_BUILD_TYPE=Release "${werror[@]}")
 if [ "${1:-}" = "--sanitize" ]; then
   build_dir=build-asan
   cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHELLFRAG_SANITIZE=ON -DSHELLFRAG_BUILD_BENCH=OFF -DSHELLFRAG_BUILD_PYTHON=OFF
-              -DSHELLFRAG_WERROR="${SHELLFRAG_WERROR:-OFF}")
+              "${werror[@]}")
 fi
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null

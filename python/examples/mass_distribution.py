@@ -29,7 +29,8 @@ def samples(experiment, runs):
         out.append(("experiment", e["masses"], max(1, len(e["images"])), e["total_mass"], e["resolution_limit"]))
     for path in runs:
         r = shellfrag.read_run(path)
-        label = f"model ({r['load_kind']} {r['load']:g})"
+        load = f"E0 = {r['load']:g} J" if r["load_kind"] == "impact" else f"P0 = {r['load']:g} Pa"
+        label = f"model ({load})"
         out.append((label, r["masses"], 1, r["total_mass"], r["resolution_limit"]))
     return out
 
@@ -76,12 +77,12 @@ def main(argv=None):
     for label, event_mass, limit, bins, tau in drawn:
         points = ax.errorbar(bins["centre"], bins["F"], yerr=bins["error"], fmt="o", ms=4, capsize=2, label=label)
         colour = points[0].get_color()
-        # The ML power law above xmin, scaled to the bins it covers.
+        # The ML power law above xmin, through the bins it covers (geometric mean of F x^tau).
         xmin = tau.xmin / event_mass
         above = bins["centre"] >= xmin
         if above.any():
             xs = np.geomspace(xmin, bins["upper"][above].max(), 50)
-            scale = np.sum(bins["F"][above] * bins["centre"][above] ** tau.tau) / above.sum()
+            scale = np.exp(np.mean(np.log(bins["F"][above]) + tau.tau * np.log(bins["centre"][above])))
             ax.plot(xs, scale * xs ** -tau.tau, "-", color=colour, lw=1,
                     label=f"tau = {tau.tau:.2f} +- {tau.tau_err:.2f}")
         if limit > 0:
