@@ -1,5 +1,5 @@
 #pragma once
-// Reading and writing fragment-mass samples in the three formats of DESIGN.md:
+// Reading and writing fragment-mass samples in three formats (README "Fragment-mass sample formats"):
 //
 //  hdf5  group /fragments (by default) holding dataset `mass` (float64, one per fragment) with
 //        attributes `unit`, `total_mass`, `resolution_limit`; its subgroup `provenance` holds

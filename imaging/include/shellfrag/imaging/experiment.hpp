@@ -2,7 +2,7 @@
 // Many scanned images of one experiment (the paper pools 10-20 eggs per curve) -> one
 // experiment file and one fragment table.
 //
-// HDF5 layout (DESIGN.md "File formats"; written through compare's h5.hpp):
+// HDF5 layout (README "Scanning fragment images"; written through compare's h5.hpp):
 //   /                 attributes written_by, shellfrag_kind = "experiment", command,
 //                     settings (the resolved TOML), images (count)
 //   /fragments        pooled mass sample in px (mass_sample_hdf5.hpp): one mass per
@@ -24,7 +24,7 @@
 //                     bbox_h, perimeter_px, eq_diameter_px, touches_border (0/1); and
 //                     dust_area_px (one entry per dust object).
 //
-// CSV: the header of DESIGN.md, one row per fragment of the sample, images in input order:
+// CSV: this header, one row per fragment of the sample, images in input order:
 //   image,label,area_px,area_mm2,cx,cy,bbox_x,bbox_y,bbox_w,bbox_h,perimeter_px,
 //   eq_diameter_px,touches_border
 // `image` is the image's NAME; area_mm2 is an empty field when the image has no resolution

@@ -1,7 +1,7 @@
 #pragma once
 // The broken shell of a simulation run, as render-scan needs it: the nodes at their initial
 // positions on the sphere, the triangles of the mesh (whose circumcentres are the Voronoi
-// vertices, DESIGN.md "The model"), and the final fragment of every node. Read from a run file
+// vertices, sim/shell_mesh.hpp), and the final fragment of every node. Read from a run file
 // (README "Run file layout") through compare's h5.hpp; imaging/ never includes sim/.
 #include <array>
 #include <cstdint>

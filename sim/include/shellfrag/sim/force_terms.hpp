@@ -19,7 +19,7 @@ struct LinearSpring {
 
 // Dashpot along an intact spring: tension gamma * dL/dt [N] with dL/dt = (v_j - v_i) . e_ij
 // the rate of elongation; dissipated power gamma (dL/dt)^2 [W]. Damps relative motion only,
-// so the free flight of a fragment is not damped (DESIGN.md, "Damping").
+// so the free flight of a fragment is not damped (README, "Reproducing the paper": the damping law).
 struct SpringDashpot {
   double gamma = 0.0;  // [kg/s]
   [[nodiscard]] double tension(double elongation_rate) const { return gamma * elongation_rate; }
