@@ -156,6 +156,9 @@ TEST(H5, AGlobalHeapThatWouldHangLibhdf5IsRefused) {
 // Found by fuzz_mass_sample_hdf5 (the files are its inputs): a variable-length string whose
 // heap index is corrupt crashed libhdf5 (SIGSEGV in H5HG_read), one whose length is corrupt made
 // it allocate 4 GiB for 20 s. The read runs in a child process: a one-line error, no crash.
+// The child's address-space limit makes the 4 GiB read fail at once; the sanitizer build has no
+// such limit (ASan reserves terabytes), and there the child may instead reach its 30 s alarm on a
+// busy machine: that is the other contained outcome, also an error naming the file.
 TEST(H5, CorruptVariableLengthStringsAreErrorsNotCrashes) {
   for (const char* name : {"vlen-index-crash.h5", "vlen-length-4gib.h5"}) {
     SCOPED_TRACE(name);
@@ -164,9 +167,12 @@ TEST(H5, CorruptVariableLengthStringsAreErrorsNotCrashes) {
       (void)read_mass_sample(path);
       FAIL() << "read a corrupt string";
     } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string(name) + ":/fragments@unit: cannot read attribute"),
-                std::string::npos)
-          << e.what();
+      const std::string what = e.what();
+      const bool refused =
+          what.find(std::string(name) + ":/fragments@unit: cannot read attribute") != std::string::npos;
+      const bool timed_out = what.find(std::string(name) + ": libhdf5 took more than 30 s on it") != std::string::npos;
+      EXPECT_TRUE(refused || (timed_out && std::string(name) == "vlen-length-4gib.h5")) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }
     EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);  // nothing left open in this process
   }
