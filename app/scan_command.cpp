@@ -9,6 +9,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "command_line.hpp"
@@ -40,6 +41,10 @@ struct ScanOptions {
   std::optional<double> adaptive_offset, split_fraction;
   std::optional<std::int64_t> dust;
   bool background = false, no_fill_holes = false, exclude_border = false, split = false;
+  // What the lab states about the experiment (experiment.* keys, imaging/experiment_metadata.hpp).
+  std::optional<std::string> loading;
+  std::optional<double> drop_height, hole_diameter, egg_mass, egg_length, egg_width;
+  std::optional<std::int64_t> eggs;
 };
 
 std::string toml_string(const std::string& text) {
@@ -106,6 +111,17 @@ Config build_config(const ScanOptions& o) {
   if (o.split_fraction)
     config.set("split.peak_fraction=" + shortest_decimal(*o.split_fraction),
                "--split-fraction " + shortest_decimal(*o.split_fraction));
+  if (o.loading) config.set("experiment.loading=" + toml_string(*o.loading), "--loading " + *o.loading);
+  const std::tuple<const char*, const char*, const std::optional<double>&> stated[] = {
+      {"--drop-height", "experiment.drop_height", o.drop_height},
+      {"--hole-diameter", "experiment.hole_diameter", o.hole_diameter},
+      {"--egg-mass", "experiment.egg_mass", o.egg_mass},
+      {"--egg-length", "experiment.egg_length", o.egg_length},
+      {"--egg-width", "experiment.egg_width", o.egg_width}};
+  for (const auto& [option, key, value] : stated) {
+    if (value) config.set(std::string(key) + "=" + shortest_decimal(*value), option + (" " + shortest_decimal(*value)));
+  }
+  if (o.eggs) config.set("experiment.eggs=" + std::to_string(*o.eggs), "--eggs " + std::to_string(*o.eggs));
   for (const auto& assignment : o.set) config.set(assignment);
   return config;
 }
@@ -225,6 +241,8 @@ void run_scan(const ScanOptions& o) {
     std::cout << "; no mm2 sample: not every image has a resolution (give --dpi)";
   }
   std::cout << '\n';
+  const std::string stated = describe(settings.experiment);
+  if (!stated.empty()) std::cout << "stated: " << stated << '\n';
   if (!o.output.empty()) std::cout << "wrote " << o.output << '\n';
   if (!o.csv.empty()) std::cout << "wrote " << o.csv << '\n';
   if (!o.overlay.empty()) std::cout << "wrote " << overlays.size() << " overlay(s) to " << o.overlay << '\n';
@@ -269,6 +287,13 @@ void add_scan_command(CLI::App& app) {
   sub->add_option("--split-fraction", o->split_fraction,
                   "Marker level of --split as a fraction of the largest distance (default " +
                       shortest_decimal(defaults.split_peak_fraction) + ")");
+  sub->add_option("--loading", o->loading, "How the eggs were broken: impact or explosion (stored for matching)");
+  sub->add_option("--drop-height", o->drop_height, "Drop height of an impact experiment [m] (stored)");
+  sub->add_option("--hole-diameter", o->hole_diameter, "Diameter of the filling hole of an explosion [mm] (stored)");
+  sub->add_option("--egg-mass", o->egg_mass, "Mass of one egg's shell [g] (stored)");
+  sub->add_option("--egg-length", o->egg_length, "Long axis of the eggs [mm] (stored)");
+  sub->add_option("--egg-width", o->egg_width, "Short axis of the eggs [mm] (stored)");
+  sub->add_option("--eggs", o->eggs, "Number of eggs scanned (stored)");
   sub->callback([o] { run_scan(*o); });
 }
 

@@ -17,6 +17,7 @@ add_library(shellfrag_imaging
   src/scan_image.cpp
   src/overlay.cpp
   src/experiment.cpp
+  src/experiment_metadata.cpp
   src/shell_geometry.cpp
   src/flat_pieces.cpp
   src/page_layout.cpp

@@ -159,6 +159,7 @@ void write_experiment_hdf5(const Experiment& e, const std::filesystem::path& pat
   file.set_attribute("command", std::string_view(e.command));
   file.set_attribute("settings", std::string_view(e.settings_toml));
   file.set_attribute("images", static_cast<std::int64_t>(e.images.size()));
+  write_experiment_metadata(file, e.settings.experiment);
   std::vector<std::int64_t> image_index, label;
   for (std::size_t i = 0; i < e.images.size(); ++i) {
     for (const auto* o : fragments_of(e.images[i].scan)) {

@@ -84,6 +84,7 @@ ScanSettings read_scan_settings(Config& config) {
   s.exclude_border = config.boolean("labelling.exclude_border", s.exclude_border);
   s.split = config.boolean("split.enabled", s.split);
   s.split_peak_fraction = config.number("split.peak_fraction", s.split_peak_fraction, {0.0, 1.0, true, true});
+  s.experiment = read_experiment_metadata(config);
   config.finish();
   return s;
 }

@@ -417,6 +417,8 @@ def read_run(path: PathLike) -> dict:
 
 
 def read_experiment(path: PathLike) -> dict:
-    """An experiment file of ``shellfrag scan`` (or any mass sample): the pooled sample in px
-    and, per image, its name, file, fragments, dust_count, dpi, masses and total_px."""
+    """An experiment file of ``shellfrag scan`` (or any mass sample): the pooled sample in px,
+    per image its name, file, fragments, dust_count, dpi, masses and total_px, and what the lab
+    stated (``experiment``: loading, drop_height_m, hole_diameter_mm, egg_mass_g, egg_length_mm,
+    egg_width_mm, eggs; None where not stated)."""
     return _core.read_experiment(os.fspath(path))

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -106,6 +107,14 @@ void add_file_readers(py::module_& m) {
         d["file"] = file_dict(e.file);
         d["settings"] = e.settings;
         d["synthetic"] = e.synthetic;
+        const imaging::ExperimentMetadata& m = e.metadata;
+        const auto stated = [](const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::none(); };
+        d["experiment"] = py::dict(
+            py::arg("loading") = std::string(imaging::name_of(m.loading)),
+            py::arg("drop_height_m") = stated(m.drop_height_m),
+            py::arg("hole_diameter_mm") = stated(m.hole_diameter_mm), py::arg("egg_mass_g") = stated(m.egg_mass_g),
+            py::arg("egg_length_mm") = stated(m.egg_length_mm), py::arg("egg_width_mm") = stated(m.egg_width_mm),
+            py::arg("eggs") = m.eggs ? py::object(py::int_(*m.eggs)) : py::none());
         py::list images;
         for (auto& image : e.images) {
           images.append(py::dict(py::arg("name") = image.name, py::arg("file") = image.file,

@@ -86,8 +86,11 @@ def test_an_output_that_is_not_a_run_file_is_refused_before_the_run(tmp_path):
 
 
 def test_read_experiment_gives_each_images_sample(cli, source_dir, tmp_path):
-    cli("scan", source_dir / "data" / "scans" / "egg-2.png", "--dust", 20, "-o", tmp_path / "e.h5")
+    cli("scan", source_dir / "data" / "scans" / "egg-2.png", "--dust", 20, "-o", tmp_path / "e.h5",
+        "--drop-height", 0.25, "--egg-mass", 6.5, "--eggs", 1)
     experiment = shellfrag.read_experiment(tmp_path / "e.h5")
+    assert experiment["experiment"] == {"loading": "impact", "drop_height_m": 0.25, "hole_diameter_mm": None,
+                                        "egg_mass_g": 6.5, "egg_length_mm": None, "egg_width_mm": None, "eggs": 1}
     assert experiment["unit"] == "px" and len(experiment["images"]) == 1
     image = experiment["images"][0]
     assert np.array_equal(np.sort(image["masses"]), np.sort(experiment["masses"]))

@@ -58,6 +58,7 @@ ExperimentInput read_experiment(const std::string& path) {
     const h5::File file = h5::File::open_read(path);
     e.file.command = file.string_attribute("command").value_or("");
     e.settings = file.string_attribute("settings").value_or("");
+    e.metadata = imaging::read_experiment_metadata(file);
     if (file.has("images")) {
       const h5::Group images = file.open_group("images");
       std::vector<std::pair<std::int64_t, ScannedImageInfo>> ordered;

@@ -113,6 +113,57 @@ TEST(ScanCli, SettingsFromTomlAndUnknownKeys) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
 }
 
+// What the lab states (loading, drop height or hole diameter, egg mass and size, eggs) is taken
+// from options or [experiment] keys, printed, and stored as root attributes; contradictions and
+// values out of range are refused before anything is written.
+TEST(ScanCli, ExperimentMetadataIsStoredAndContradictionsAreRefused) {
+  testing::TempDir dir;
+  imaging::write_grey_image(page(40, 40, {{5, 5, 5, 5}, {20, 20, 6, 6}}), dir / "a.png");
+  Result r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "e.h5") +
+                       " --drop-height 0.3 --egg-mass 6.1 --egg-length 57 --egg-width 43.5 --eggs 12");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out,
+                       "stated: impact, drop height 0.3 m, egg mass 6.1 g, egg length 57 mm, egg width 43.5 mm, "
+                       "12 eggs\n"))
+      << r.out;
+  {
+    const h5::File file = h5::File::open_read(dir / "e.h5");
+    EXPECT_EQ(file.string_attribute("loading"), "impact");  // implied by the drop height
+    EXPECT_EQ(file.number_attribute("drop_height_m"), 0.3);
+    EXPECT_EQ(file.number_attribute("egg_mass_g"), 6.1);
+    EXPECT_EQ(file.number_attribute("egg_width_mm"), 43.5);
+    EXPECT_EQ(file.number_attribute("eggs"), 12);
+    EXPECT_FALSE(file.has_attribute("hole_diameter_mm"));
+    EXPECT_TRUE(contains(file.string_attribute("settings").value_or(""), "[experiment]\ndrop_height = "));
+  }
+  testing::write_file(dir / "x.toml", "[experiment]\nloading = \"explosion\"\nhole_diameter = 1.5\n");
+  r = shellfrag("scan " + q(dir / "a.png") + " --config " + q(dir / "x.toml") + " -o " + q(dir / "x.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "stated: explosion, hole diameter 1.5 mm\n")) << r.out;
+  EXPECT_EQ(h5::File::open_read(dir / "x.h5").string_attribute("loading"), "explosion");
+  r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "plain.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(r.out, "stated:")) << r.out;
+  EXPECT_EQ(h5::File::open_read(dir / "plain.h5").string_attribute("loading"), "unstated");
+
+  const std::pair<std::string, std::string> refused[] = {
+      {"--loading explosion --drop-height 0.3",
+       "experiment.drop_height is given but experiment.loading is 'explosion'"},
+      {"--drop-height 0.3 --hole-diameter 2", "experiment.drop_height and experiment.hole_diameter exclude each other"},
+      {"--loading drop", "--loading drop: key 'experiment.loading' = 'drop' is not one of: impact, explosion"},
+      {"--egg-mass 0", "--egg-mass 0: key 'experiment.egg_mass' = 0 is out of range, allowed (0, 1000]"},
+      {"--egg-length 40 --egg-width 50", "experiment.egg_width = 50 mm is above experiment.egg_length = 40 mm"},
+      {"--eggs 0", "--eggs 0: key 'experiment.eggs'"},
+  };
+  for (const auto& [options, message] : refused) {
+    r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "bad.h5") + " " + options);
+    EXPECT_EQ(r.exit_code, 1) << options;
+    EXPECT_TRUE(contains(r.err, message)) << options << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1U) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5")) << options;
+  }
+}
+
 TEST(ScanCli, NoResolutionIsSaidAndAreasStayInPixels) {
   testing::TempDir dir;
   imaging::write_grey_image(page(30, 30, {{5, 5, 4, 4}}), dir / "a.png");

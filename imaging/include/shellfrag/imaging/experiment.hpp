@@ -4,7 +4,8 @@
 //
 // HDF5 layout (README "Scanning fragment images"; written through compare's h5.hpp):
 //   /                 attributes written_by, shellfrag_kind = "experiment", command,
-//                     settings (the resolved TOML), images (count)
+//                     settings (the resolved TOML), images (count), loading and what else
+//                     the lab stated (experiment_metadata.hpp)
 //   /fragments        pooled mass sample in px (mass_sample_hdf5.hpp): one mass per
 //                     fragment of every image; total_mass = every object pixel of every
 //                     image, dust and excluded border objects included; resolution_limit =

@@ -28,12 +28,15 @@
 //   split.enabled           separate touching fragments (distance transform + watershed)
 //   split.peak_fraction     a marker is where the distance to the background reaches this
 //                           fraction of the object's largest distance. (0, 1)
+//   experiment.*            what the lab records (loading, drop height or hole diameter, egg
+//                           mass and size, number of eggs): experiment_metadata.hpp
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "shellfrag/core/config.hpp"
+#include "shellfrag/imaging/experiment_metadata.hpp"
 
 namespace shellfrag::imaging {
 
@@ -61,6 +64,7 @@ struct ScanSettings {
   bool exclude_border = false;
   bool split = false;
   double split_peak_fraction = 0.6;
+  ExperimentMetadata experiment;  // stored in the experiment file, not used by the scan itself
 };
 
 // Reads every key above from `config` (defaults for absent ones), then config.finish():

@@ -12,6 +12,7 @@
 
 #include "shellfrag/compare/mass_sample.hpp"
 #include "shellfrag/core/json_value.hpp"
+#include "shellfrag/imaging/experiment_metadata.hpp"
 
 namespace shellfrag::report {
 
@@ -41,6 +42,7 @@ struct ExperimentInput {
   std::vector<ScannedImageInfo> images;  // empty for a plain mass sample
   std::string settings;                  // scan settings (TOML), when stored
   bool synthetic = false;                // a render-scan page or a sample marked synthetic
+  imaging::ExperimentMetadata metadata;  // what the lab stated (unstated for a plain sample)
 };
 
 // An observable of a run: (time [s], value) at the observation steps.
