@@ -39,20 +39,10 @@ struct FitOptions {
   bool json = false;
   bool discrete = false;
   bool continuous = false;
-  double xmin = nan;
-  double xmax = nan;
-  std::size_t min_tail = 10;
-  bool exhaustive = false;
-  double bins_per_decade = 5.0;
-  std::string ls_range;  // "LO:HI"
-  std::size_t bootstrap = 200;
-  std::size_t gof = 200;
-  double confidence = 0.95;
-  std::uint64_t seed = 1;
-  unsigned threads = 0;
+  std::string ls_range;             // "LO:HI"
+  EstimatorOptions fit;             // the options bind to it; kind and the ls range are set from the two above
   std::string normalise = "total";  // a key of `normalisations`
   std::size_t permutations = 999;
-  double significance = 0.1;
 };
 
 // --normalise names -> normalisation (one table).
@@ -86,21 +76,10 @@ std::pair<double, double> parse_range(const std::string& text) {
 }
 
 EstimatorOptions estimator_options(const FitOptions& o) {
-  EstimatorOptions e;
+  EstimatorOptions e = o.fit;
   if (o.discrete) e.kind = MassKind::discrete;
   if (o.continuous) e.kind = MassKind::continuous;
-  e.xmin = o.xmin;
-  e.xmax = o.xmax;
-  e.min_tail = o.min_tail;
-  e.exhaustive_scan = o.exhaustive;
-  e.bins_per_decade = o.bins_per_decade;
   if (!o.ls_range.empty()) std::tie(e.ls_lower, e.ls_upper) = parse_range(o.ls_range);
-  e.bootstrap = o.bootstrap;
-  e.gof = o.gof;
-  e.confidence = o.confidence;
-  e.seed = o.seed;
-  e.threads = o.threads;
-  e.significance = o.significance;
   return e;
 }
 
@@ -148,10 +127,10 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   j.begin_object();
   j.key("written_by").value(written_by());
   j.key("command").value(command_line());
-  j.key("seed").value(static_cast<std::int64_t>(o.seed));
-  j.key("bootstrap_replicates").value(o.bootstrap);
-  j.key("gof_replicates").value(o.gof);
-  j.key("confidence").value(o.confidence);
+  j.key("seed").value(static_cast<std::int64_t>(o.fit.seed));
+  j.key("bootstrap_replicates").value(o.fit.bootstrap);
+  j.key("gof_replicates").value(o.fit.gof);
+  j.key("confidence").value(o.fit.confidence);
   j.key("fits").begin_array();
   for (const auto& r : results) {
     for (const auto& row : r.table.rows) {
@@ -267,7 +246,7 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   for (const auto& r : results) {
     j.begin_object();
     j.key("sample").value(r.name);
-    j.key("bins_per_decade").value(o.bins_per_decade);
+    j.key("bins_per_decade").value(o.fit.bins_per_decade);
     j.key("bins").begin_array();
     for (const auto& b : r.table.bins) {
       j.begin_object();
@@ -288,7 +267,7 @@ std::string num(double x, int digits = 5) { return std::isnan(x) ? "-" : signifi
 void write_table(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
                  const std::vector<UnitAverage>& averages) {
   std::printf("%s; seed %llu, %zu bootstrap and %zu goodness-of-fit replicates, %g%% intervals\n", written_by().c_str(),
-              static_cast<unsigned long long>(o.seed), o.bootstrap, o.gof, 100.0 * o.confidence);
+              static_cast<unsigned long long>(o.fit.seed), o.fit.bootstrap, o.fit.gof, 100.0 * o.fit.confidence);
   for (const auto& r : results) {
     std::printf("\nsample: %s (%zu masses, %s%s%s)\n", r.name.c_str(), r.sample.masses.size(),
                 std::string(kind_name(r.table.kind)).c_str(), r.sample.unit.empty() ? "" : ", unit ",
@@ -338,21 +317,22 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
                 num(c.ks_p, 3).c_str(), num(c.ks_p_asymptotic, 3).c_str(), num(c.ad, 4).c_str(), num(c.ad_p, 3).c_str(),
                 c.permutations);
     std::printf("  tau_a - tau_b = %s +- %s, %g%% interval [%s, %s]\n", num(c.tau_difference, 4).c_str(),
-                num(c.tau_difference_err, 2).c_str(), 100.0 * o.confidence, num(c.tau_difference_low, 4).c_str(),
+                num(c.tau_difference_err, 2).c_str(), 100.0 * o.fit.confidence, num(c.tau_difference_low, 4).c_str(),
                 num(c.tau_difference_high, 4).c_str());
   }
 }
 
 void run_fit(const FitOptions& o) {
   if (o.discrete && o.continuous) throw UsageError("--discrete and --continuous exclude each other");
-  if (o.xmin > 0 && o.xmax <= o.xmin) {  // both given (each is NaN when not)
-    throw UsageError("--xmax " + shortest_decimal(o.xmax) + ": must be above --xmin " + shortest_decimal(o.xmin));
+  if (o.fit.xmin > 0 && o.fit.xmax <= o.fit.xmin) {  // both given (each is NaN when not)
+    throw UsageError("--xmax " + shortest_decimal(o.fit.xmax) + ": must be above --xmin " +
+                     shortest_decimal(o.fit.xmin));
   }
-  if (!(o.confidence > 0 && o.confidence < 1)) {
-    throw UsageError("--confidence " + shortest_decimal(o.confidence) + " must lie in (0, 1)");
+  if (!(o.fit.confidence > 0 && o.fit.confidence < 1)) {
+    throw UsageError("--confidence " + shortest_decimal(o.fit.confidence) + " must lie in (0, 1)");
   }
-  if (!(o.bins_per_decade > 0) || !std::isfinite(o.bins_per_decade)) {
-    throw UsageError("--bins-per-decade " + shortest_decimal(o.bins_per_decade) + " must be > 0");
+  if (!(o.fit.bins_per_decade > 0) || !std::isfinite(o.fit.bins_per_decade)) {
+    throw UsageError("--bins-per-decade " + shortest_decimal(o.fit.bins_per_decade) + " must be > 0");
   }
   if (!o.ls_range.empty()) parse_range(o.ls_range);
   std::vector<SampleResult> results;
@@ -361,10 +341,10 @@ void run_fit(const FitOptions& o) {
   TwoSampleOptions t;
   t.by = normalisations.at(o.normalise);
   t.permutations = o.permutations;
-  t.seed = o.seed;
-  t.confidence = o.confidence;
-  t.bins_per_decade = o.bins_per_decade;
-  t.fit.min_tail = o.min_tail;
+  t.seed = o.fit.seed;
+  t.confidence = o.fit.confidence;
+  t.bins_per_decade = o.fit.bins_per_decade;
+  t.fit.min_tail = o.fit.min_tail;
   for (std::size_t a = 0; a < results.size(); ++a) {
     for (std::size_t b = a + 1; b < results.size(); ++b) {
       try {
@@ -392,23 +372,25 @@ void add_fit_command(CLI::App& app) {
   sub->add_flag("--json", o->json, "Print one JSON object instead of the table");
   sub->add_flag("--discrete", o->discrete, "Treat masses as integers (default when every mass is one)");
   sub->add_flag("--continuous", o->continuous, "Treat masses as real numbers");
-  sub->add_option("--xmin", o->xmin, "Fix xmin instead of scanning it by the KS distance")->check(finite_positive());
-  sub->add_option("--xmax", o->xmax, "Upper bound of the bounded power law (default: the largest mass)")
+  sub->add_option("--xmin", o->fit.xmin, "Fix xmin instead of scanning it by the KS distance")
       ->check(finite_positive());
-  sub->add_option("--min-tail", o->min_tail, "Fewest masses at or above a candidate xmin")
+  sub->add_option("--xmax", o->fit.xmax, "Upper bound of the bounded power law (default: the largest mass)")
+      ->check(finite_positive());
+  sub->add_option("--min-tail", o->fit.min_tail, "Fewest masses at or above a candidate xmin")
       ->check(CLI::Range(std::size_t{2}, std::size_t{1} << 40))
       ->capture_default_str();
-  sub->add_flag("--exhaustive-scan", o->exhaustive, "Compute the KS distance at every candidate xmin (O(n^2))");
-  sub->add_option("--bins-per-decade", o->bins_per_decade, "Log bins per decade of mass")->capture_default_str();
+  sub->add_flag("--exhaustive-scan", o->fit.exhaustive_scan,
+                "Compute the KS distance at every candidate xmin (O(n^2))");
+  sub->add_option("--bins-per-decade", o->fit.bins_per_decade, "Log bins per decade of mass")->capture_default_str();
   sub->add_option("--ls-range", o->ls_range, "Bin centres LO:HI for the least-squares line (default: xmin:)");
-  sub->add_option("--bootstrap", o->bootstrap, "Bootstrap replicates for the tau interval (0: none)")
+  sub->add_option("--bootstrap", o->fit.bootstrap, "Bootstrap replicates for the tau interval (0: none)")
       ->capture_default_str();
-  sub->add_option("--gof", o->gof, "Replicates for the goodness-of-fit p-value (0: none)")->capture_default_str();
-  sub->add_option("--confidence", o->confidence, "Confidence level of the intervals")->capture_default_str();
-  sub->add_option("--seed", o->seed, "Seed of the bootstrap and permutations (stored in the output)")
+  sub->add_option("--gof", o->fit.gof, "Replicates for the goodness-of-fit p-value (0: none)")->capture_default_str();
+  sub->add_option("--confidence", o->fit.confidence, "Confidence level of the intervals")->capture_default_str();
+  sub->add_option("--seed", o->fit.seed, "Seed of the bootstrap and permutations (stored in the output)")
       ->check(seed_value())
       ->capture_default_str();
-  sub->add_option("--threads", o->threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
+  sub->add_option("--threads", o->fit.threads, "Threads for the bootstrap (0: all cores); results do not depend on it")
       ->capture_default_str();
   sub->add_option("--normalise", o->normalise, "Comparisons: divide masses by the total or the mean mass")
       ->check(CLI::IsMember(normalisations))
@@ -416,7 +398,7 @@ void add_fit_command(CLI::App& app) {
   sub->add_option("--permutations", o->permutations, "Permutations for the two-sample p-values")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}))
       ->capture_default_str();
-  sub->add_option("--significance", o->significance, "Level below which a likelihood-ratio test decides")
+  sub->add_option("--significance", o->fit.significance, "Level below which a likelihood-ratio test decides")
       ->check(finite_in(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--group", o->read.hdf5_group, "HDF5 group holding the samples")->capture_default_str();
