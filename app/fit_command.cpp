@@ -72,7 +72,9 @@ std::pair<double, double> parse_range(const std::string& text) {
     return v;
   };
   if (colon == std::string::npos) throw UsageError("--ls-range '" + text + "': expected LO:HI");
-  return {number(text.substr(0, colon)), number(text.substr(colon + 1))};
+  const double lo = number(text.substr(0, colon)), hi = number(text.substr(colon + 1));
+  if (lo >= hi) throw UsageError("--ls-range '" + text + "': LO must be below HI");  // false when either is NaN
+  return {lo, hi};
 }
 
 EstimatorOptions estimator_options(const FitOptions& o) {

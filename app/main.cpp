@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 2 usage error, 1 any other error (input, numerical).
 #include <algorithm>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -125,6 +126,10 @@ int main(int argc, char** argv) {
   } catch (const shellfrag::Error& e) {
     std::cerr << "shellfrag: error: " << for_display(e.what()) << '\n';
     return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    // Out of memory where no memory check came first (the mesh of a huge scene, a ulimit).
+    std::cerr << "shellfrag: error: out of memory (a smaller problem, e.g. fewer mesh.nodes, or more memory)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "shellfrag: internal error: " << for_display(e.what()) << '\n';
     return 1;

@@ -35,6 +35,10 @@ void check_options(const EstimatorOptions& o) {
   for (const double edge : {o.ls_lower, o.ls_upper}) {
     if (!std::isnan(edge) && !(edge >= 0)) refuse("least-squares range " + shortest_decimal(edge) + ": must be >= 0");
   }
+  if (o.ls_lower >= o.ls_upper) {  // both given (each is NaN when not)
+    refuse("least-squares range [" + shortest_decimal(o.ls_lower) + ", " + shortest_decimal(o.ls_upper) +
+           "]: the lower end must be below the upper");
+  }
   if (!(o.significance >= 0 && o.significance <= 1)) {
     refuse("significance " + shortest_decimal(o.significance) + " must lie in [0, 1]");
   }

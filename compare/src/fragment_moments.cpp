@@ -54,6 +54,13 @@ EventMoments event_moments(std::span<const double> masses, double total_mass) {
   e.m1 = sum_without_largest(masses, 1.0);
   e.m2 = sum_without_largest(masses, 2.0);
   e.average_mass = e.m1 > 0 ? e.m2 / e.m1 : nan;
+  if (e.m1 > 0 && !(std::isnormal(e.m2) && std::isfinite(e.m2))) {
+    // The sum of squares under- or overflowed (masses near 1e-300 or 1e200): M2/M1 from masses
+    // in units of the largest, where the squares are representable.
+    std::vector<double> scaled(masses.begin(), masses.end());
+    for (double& m : scaled) m /= e.largest;
+    e.average_mass = e.largest * (sum_without_largest(scaled, 2.0) / sum_without_largest(scaled, 1.0));
+  }
   e.largest_fraction = e.largest / total_mass;
   e.second_fraction = e.second_largest / total_mass;
   return e;

@@ -126,6 +126,7 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
   file.format = layout == TextLayout::csv ? SampleFormat::csv : SampleFormat::text;
   bool own_header = false;
   bool seen_data = false;                 // a data (or CSV header) line has been read
+  std::size_t header_fields = 0;          // fields of the CSV header row
   std::optional<std::size_t> mass_index;  // CSV: column of the masses
   std::size_t line_number = 0;
   while (!rest.empty()) {
@@ -154,8 +155,12 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
       fields = split_csv(body, where);
       if (!mass_index) {  // the header row
         for (std::size_t i = 0; i < fields.size(); ++i) {
-          if (lowercase(fields[i]) == lowercase(csv_column)) mass_index = i;
+          if (lowercase(fields[i]) != lowercase(csv_column)) continue;
+          // Two columns of that name: which one holds the masses is a guess (it was the last).
+          if (mass_index) throw InputError(where + ": the header row names the '" + csv_column + "' column twice");
+          mass_index = i;
         }
+        header_fields = fields.size();
         if (!mass_index) {
           std::string list;
           for (const auto& f : fields) list += (list.empty() ? "'" : ", '") + f + "'";
@@ -164,9 +169,12 @@ SampleFile read_text_sample(const std::filesystem::path& path, TextLayout layout
         seen_data = true;
         continue;
       }
-      if (*mass_index >= fields.size()) {
-        throw InputError(where + ": row has " + std::to_string(fields.size()) + " fields, the '" + csv_column +
-                         "' column is field " + std::to_string(*mass_index + 1));
+      // A row of another width is a shifted row (an unquoted comma, a lost field): its mass
+      // field would be another column's value.
+      if (fields.size() != header_fields) {
+        throw InputError(where + ": row has " + std::to_string(fields.size()) + " fields, the header row " +
+                         std::to_string(header_fields) + " (the '" + csv_column + "' column is field " +
+                         std::to_string(*mass_index + 1) + ")");
       }
       token = fields[*mass_index];
       if (token.empty()) throw InputError(where + ": empty '" + csv_column + "' field");

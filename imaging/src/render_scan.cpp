@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "cv_image.hpp"
 #include "scanner_noise.hpp"
@@ -76,14 +77,18 @@ void draw_dust(std::vector<std::int32_t>& labels, int w, int h, std::int64_t cou
       const int x0 = static_cast<int>(unit_uniform(rng) * w), y0 = static_cast<int>(unit_uniform(rng) * h);
       if (!free_around(x0, y0)) continue;
       std::vector<std::array<int, 2>> pixels{{x0, y0}};
+      // Membership by hash, not by a search of `pixels`: that made a speck of n pixels cost
+      // O(n^2) (50,000-pixel specks took minutes). The same draws and the same specks.
+      std::unordered_set<std::int64_t> in_speck{static_cast<std::int64_t>(y0) * w + x0};
       // Grow by 4-neighbours of random speck pixels while they are free.
       for (int tries = 0; static_cast<std::int64_t>(pixels.size()) < target && tries < 20 * target; ++tries) {
         const auto& p = pixels[static_cast<std::size_t>(unit_uniform(rng) * static_cast<double>(pixels.size()))];
         const auto& d = steps[static_cast<std::size_t>(unit_uniform(rng) * 4)];
         const int x = p[0] + d[0], y = p[1] + d[1];
-        if (std::find(pixels.begin(), pixels.end(), std::array<int, 2>{x, y}) != pixels.end()) continue;
+        if (in_speck.contains(static_cast<std::int64_t>(y) * w + x)) continue;
         if (!free_around(x, y)) continue;
         pixels.push_back({x, y});
+        in_speck.insert(static_cast<std::int64_t>(y) * w + x);
       }
       for (const auto& p : pixels) at(p[0], p[1]) = -1;
       out.speck_px.push_back(static_cast<std::int64_t>(pixels.size()));

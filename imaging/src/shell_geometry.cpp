@@ -70,6 +70,9 @@ ShellGeometry read_shell_geometry(const std::filesystem::path& run_file) {
     if (!(g.node_area[i] > 0) || !std::isfinite(g.node_area[i])) {
       throw InputError(name + ": /particles/shell/area: entry " + std::to_string(i) + " is not a positive area");
     }
+    if (!(g.node_mass[i] > 0) || !std::isfinite(g.node_mass[i])) {  // it goes into the truth file
+      throw InputError(name + ": /particles/shell/mass: entry " + std::to_string(i) + " is not a positive mass");
+    }
   }
   const auto tri_shape = file.shape("connectivity/triangles");
   if (tri_shape.size() != 2 || tri_shape[1] != 3 || tri_shape[0] == 0) {

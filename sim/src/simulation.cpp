@@ -269,7 +269,12 @@ SimulationResult simulate(const Scene& scene, const std::function<void(const Pro
   result.fragments = find_fragments(model.spring_i, model.spring_j, result.intact, model.mass);
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
   if (!result.completed() && on_failure == OnFailure::throw_error) {
-    throw NumericalError(result.failure + "; no result (lower time.dt" +
+    // With an automatic dt the step is already within its stability limit: lowering it is no
+    // advice; a state that overflows then comes from the scene's values (1e300 Pa, 1e308 J).
+    const std::string advice =
+        scene.dt > 0 ? "lower time.dt"
+                     : "time.dt was automatic, within the stability limit: check the scene's material and load values";
+    throw NumericalError(result.failure + "; no result (" + advice +
                          (result.status == RunStatus::energy_balance ? " or raise monitor.energy_tolerance)" : ")"));
   }
   return result;

@@ -94,6 +94,17 @@ SweepSpec read_sweep_spec(Config& config, const std::filesystem::path& spec_file
   } else {
     s.threads = config.integer("run.threads", 1, 1, 1024);
   }
+  // The sweep sets the control value and the seed of every task: a scene.set of either would be
+  // overridden without a word (the tasks would not be what the file says).
+  for (const auto& a : s.scene_set) {
+    std::string key = a.substr(0, a.find('='));
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    if (key == parameter_scene_key(g.parameter) || key == "seed") {
+      throw InputError(config.source() + ": scene.set: '" + a + "' sets what the sweep sets for every task (" +
+                       (key == "seed" ? "use seeds.first and seeds.count" : "use control.min, control.max") + ")");
+    }
+  }
   config.finish();
   s.resolved = config.resolved();
   return s;

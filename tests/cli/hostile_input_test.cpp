@@ -107,6 +107,8 @@ class HostileInput : public ::testing::Test {
     write(dir_ / "huge.png", png_claiming(100000, 100000));  // past the decoders' 2^30 pixels
     write(dir_ / "bomb.png", png_claiming(30000, 30000));    // 0.9 Gpx in 57 bytes
     write(dir_ / "empty.txt", "");
+    write(dir_ / "dup-col.csv", "mass,mass\n1,2\n3,4\n");
+    write(dir_ / "ragged.csv", "name,mass\na,5,9\nb,6\n");  // an unquoted comma shifts row 1
     fs::copy_file(source("tests/data/hostile/global-heap-loop.h5"), dir_ / "heap.h5");
     fs::copy_file(source("tests/data/hostile/vlen-index-crash.h5"), dir_ / "crash.h5");
     fs::create_directories(dir_ / "folder");
@@ -285,6 +287,26 @@ TEST_F(HostileInput, EverySubcommandRefusesWhatItCannotUseAndWritesNothing) {
   expect_refused("numerics s.toml -o m.txt", 1, "m.txt: exists and is not a folder");
   expect_refused("criticality folder -o m.txt/sub", 1, "m.txt: exists and is not a folder (above m.txt/sub)");
   expect_refused("report --model r.h5 -o s.toml", 1, "s.toml: exists and is not a folder");
+}
+
+// The second corpus (a fresh hostile try after the first was fixed): each of these was accepted
+// with exit 0 or named the wrong cause.
+TEST_F(HostileInput, AmbiguousTablesConflictingSweepsAndMisleadingAdviceAreRefused) {
+  expect_refused("convert dup-col.csv -o x.h5", 1, "dup-col.csv:1: the header row names the 'mass' column twice");
+  expect_refused("convert ragged.csv -o x.h5", 1, "ragged.csv:2: row has 3 fields, the header row 2");
+  expect_refused("fit m.txt --ls-range 5:1", 2, "--ls-range '5:1': LO must be below HI");
+  write(dir_ / "sw-energy.toml",
+        "[scene]\nfile = \"s.toml\"\nset = \"mesh.nodes=150; load.energy=5\"\n"
+        "[control]\nparameter = \"energy\"\nmin = 100\nmax = 200\npoints = 2\n");
+  write(dir_ / "sw-seed.toml",
+        "[scene]\nfile = \"s.toml\"\nset = \"seed=7\"\n"
+        "[control]\nparameter = \"energy\"\nmin = 100\nmax = 200\npoints = 2\n");
+  before_ = snapshot(dir_.path());
+  expect_refused("sweep sw-energy.toml -o sw", 1, "scene.set: 'load.energy=5' sets what the sweep sets for every task");
+  expect_refused("sweep sw-seed.toml -o sw", 1, "(use seeds.first and seeds.count)");
+  // An automatic step is within its limit: an overflow comes from the scene's values.
+  expect_refused("simulate s.toml -o x.h5 --set mesh.nodes=150 --set material.youngs_modulus=1e300", 1,
+                 "time.dt was automatic, within the stability limit: check the scene's material and load values");
 }
 
 }  // namespace

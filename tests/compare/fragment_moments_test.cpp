@@ -49,6 +49,18 @@ TEST(FragmentMoments, AveragesOverEventsWithStandardErrors) {
   EXPECT_TRUE(std::isnan(average_moments(std::vector<EventMoments>{events[0]}).average_mass.error));
 }
 
+// Masses near 1e-300 or 1e200: their squares under- or overflow, M2/M1 must not (it was 0 and NaN).
+TEST(FragmentMoments, TinyAndHugeMassesKeepTheirAverageMass) {
+  for (const double unit : {1e-300, 1e200}) {
+    const std::vector<double> masses{1 * unit, 2 * unit, 3 * unit, 10 * unit};  // largest left out
+    const EventMoments e = event_moments(masses, 20 * unit);
+    EXPECT_NEAR(e.average_mass / unit, 14.0 / 6.0, 1e-14) << unit;  // (1 + 4 + 9) / (1 + 2 + 3)
+    EXPECT_EQ(e.largest_fraction, 0.5);
+  }
+  const EventMoments plain = event_moments(std::vector<double>{1, 2, 3, 10}, 20);
+  EXPECT_EQ(plain.average_mass, 14.0 / 6.0);  // ordinary masses: the unscaled quotient, as before
+}
+
 TEST(FragmentMoments, BadInput) {
   EXPECT_THROW(event_moments(std::vector<double>{}, 1.0), InputError);
   EXPECT_THROW(event_moments(std::vector<double>{1, -1}, 1.0), InputError);

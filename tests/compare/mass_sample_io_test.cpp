@@ -175,6 +175,8 @@ TEST(CsvFormat, BadFilesAreRejectedWithAClearMessage) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"label,area\n1,2\n", "f.csv:1: no column named 'mass' in the header row (columns: 'label', 'area')"},
       {"label,mass\n1\n", "f.csv:2: row has 1 fields"},
+      {"mass,mass\n1,2\n", "f.csv:1: the header row names the 'mass' column twice"},
+      {"name,mass\na,5,9\n", "f.csv:2: row has 3 fields, the header row 2"},
       {"label,mass\n1,\n", "f.csv:2: empty 'mass' field"},
       {"mass\n3\n-2\n", "f.csv:3: -2 is not a mass"},
       {"mass\nNaN\n", "f.csv:2: NaN is not a finite number"},

@@ -288,6 +288,31 @@ TEST(RenderScan, PiecesBelowTheDustCutOffAreFlaggedAndCountedInTheTotal) {
   EXPECT_EQ(found.total_px(), total);
 }
 
+// Specks as large as the range allows (half of a 100000 px cut-off): each grows in time linear
+// in its size (membership by hash; a search of its pixel list took minutes), stays one connected
+// speck of at most its target, and is the same for the same seed.
+TEST(RenderScan, LargeDustSpecksGrowToTheirSizeAndAreSeeded) {
+  const ShellGeometry g = run(3, testing::octants_with_singles(0.97));
+  RenderSettings s = low_res();
+  s.page = "a4";
+  s.dpi = 150;
+  s.dust_px = 100000;
+  s.dust_specks = 4;
+  const RenderedScan a = render_scan(g, s);
+  const RenderedScan b = render_scan(g, s);
+  EXPECT_EQ(a.speck_px, b.speck_px);
+  EXPECT_EQ(a.labels, b.labels);
+  ASSERT_EQ(a.speck_px.size() + static_cast<std::size_t>(a.specks_not_placed), 4U);
+  std::int64_t dust = 0;
+  for (const auto px : a.speck_px) {
+    EXPECT_GE(px, 1);
+    EXPECT_LE(px, 50000);
+    dust += px;
+  }
+  EXPECT_GT(dust, 10000);  // targets are uniform in [1, 50000]: four of them are not all tiny
+  EXPECT_EQ(std::count(a.labels.begin(), a.labels.end(), -1), dust);
+}
+
 TEST(RenderScan, NoiseIsSeededAndTheScanRecoversTheMassesWithinAFewPerCent) {
   const ShellGeometry g = run(3, testing::octants_with_singles(0.97));
   RenderSettings s = low_res();
