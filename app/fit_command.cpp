@@ -326,17 +326,12 @@ void write_table(const FitOptions& o, const std::vector<SampleResult>& results, 
 
 void run_fit(const FitOptions& o) {
   if (o.discrete && o.continuous) throw UsageError("--discrete and --continuous exclude each other");
-  if (o.fit.xmin > 0 && o.fit.xmax <= o.fit.xmin) {  // both given (each is NaN when not)
-    throw UsageError("--xmax " + shortest_decimal(o.fit.xmax) + ": must be above --xmin " +
-                     shortest_decimal(o.fit.xmin));
+  // The flags' names in the messages; --ls-range's own parse has refused a bad range already.
+  const EstimatorOptionNames flags{"--xmin",     "--xmax",      "--min-tail", "--confidence", "--bins-per-decade",
+                                   "--ls-range", "significance"};
+  if (const std::string problem = estimator_option_problem(estimator_options(o), flags); !problem.empty()) {
+    throw UsageError(problem);
   }
-  if (!(o.fit.confidence > 0 && o.fit.confidence < 1)) {
-    throw UsageError("--confidence " + shortest_decimal(o.fit.confidence) + " must lie in (0, 1)");
-  }
-  if (!(o.fit.bins_per_decade > 0) || !std::isfinite(o.fit.bins_per_decade)) {
-    throw UsageError("--bins-per-decade " + shortest_decimal(o.fit.bins_per_decade) + " must be > 0");
-  }
-  if (!o.ls_range.empty()) parse_range(o.ls_range);
   std::vector<SampleResult> results;
   for (const auto& path : o.samples) results.push_back(fit_sample(path, o));
   std::vector<PairResult> pairs;

@@ -12,43 +12,43 @@
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag {
-namespace {
 
-void check_options(const EstimatorOptions& o) {
-  const auto refuse = [](const std::string& what) { throw InputError(what); };
+std::string estimator_option_problem(const EstimatorOptions& o, const EstimatorOptionNames& names) {
+  const auto name = [](std::string_view n) { return std::string(n); };
   if (!std::isnan(o.xmin) && !(o.xmin > 0 && std::isfinite(o.xmin))) {
-    refuse("xmin " + shortest_decimal(o.xmin) + ": must be a finite number > 0");
+    return name(names.xmin) + " " + shortest_decimal(o.xmin) + ": must be a finite number > 0";
   }
   if (!std::isnan(o.xmax) && !(o.xmax > 0 && std::isfinite(o.xmax))) {
-    refuse("xmax " + shortest_decimal(o.xmax) + ": must be a finite number > 0");
+    return name(names.xmax) + " " + shortest_decimal(o.xmax) + ": must be a finite number > 0";
   }
   if (o.xmin > 0 && o.xmax <= o.xmin) {  // both given (each is NaN when not)
-    refuse("xmax " + shortest_decimal(o.xmax) + ": must be above xmin " + shortest_decimal(o.xmin));
+    return name(names.xmax) + " " + shortest_decimal(o.xmax) + ": must be above " + name(names.xmin) + " " +
+           shortest_decimal(o.xmin);
   }
-  if (o.min_tail < 2) refuse("min_tail " + std::to_string(o.min_tail) + ": must be at least 2");
+  if (o.min_tail < 2) return name(names.min_tail) + " " + std::to_string(o.min_tail) + ": must be at least 2";
   if (!(o.confidence > 0 && o.confidence < 1)) {
-    refuse("confidence " + shortest_decimal(o.confidence) + " must lie in (0, 1)");
+    return name(names.confidence) + " " + shortest_decimal(o.confidence) + " must lie in (0, 1)";
   }
   if (!(o.bins_per_decade > 0) || !std::isfinite(o.bins_per_decade)) {
-    refuse("bins_per_decade " + shortest_decimal(o.bins_per_decade) + " must be > 0");
+    return name(names.bins_per_decade) + " " + shortest_decimal(o.bins_per_decade) + " must be > 0";
   }
   for (const double edge : {o.ls_lower, o.ls_upper}) {
-    if (!std::isnan(edge) && !(edge >= 0)) refuse("least-squares range " + shortest_decimal(edge) + ": must be >= 0");
+    if (!std::isnan(edge) && !(edge >= 0))
+      return name(names.ls_range) + " " + shortest_decimal(edge) + ": must be >= 0";
   }
   if (o.ls_lower >= o.ls_upper) {  // both given (each is NaN when not)
-    refuse("least-squares range [" + shortest_decimal(o.ls_lower) + ", " + shortest_decimal(o.ls_upper) +
-           "]: the lower end must be below the upper");
+    return name(names.ls_range) + " [" + shortest_decimal(o.ls_lower) + ", " + shortest_decimal(o.ls_upper) +
+           "]: the lower end must be below the upper";
   }
   if (!(o.significance >= 0 && o.significance <= 1)) {
-    refuse("significance " + shortest_decimal(o.significance) + " must lie in [0, 1]");
+    return name(names.significance) + " " + shortest_decimal(o.significance) + " must lie in [0, 1]";
   }
+  return {};
 }
-
-}  // namespace
 
 EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass, const EstimatorOptions& o,
                                    std::string_view where) {
-  check_options(o);
+  if (const std::string problem = estimator_option_problem(o); !problem.empty()) throw InputError(problem);
   EstimatorTable r;
   r.kind = o.kind ? *o.kind : (is_integer_valued(m) ? MassKind::discrete : MassKind::continuous);
   PowerLawOptions plo;

@@ -80,4 +80,15 @@ struct EstimatorTable {
 EstimatorTable fit_every_estimator(std::span<const double> masses, double total_mass, const EstimatorOptions& options,
                                    std::string_view where = "sample");
 
+// How a caller names the options in its messages: the library's and Python's field names by
+// default, the command passes its flags ("--xmin").
+struct EstimatorOptionNames {
+  std::string_view xmin = "xmin", xmax = "xmax", min_tail = "min_tail", confidence = "confidence",
+                   bins_per_decade = "bins_per_decade", ls_range = "least-squares range", significance = "significance";
+};
+
+// The first option out of range as a one-line message naming it; empty when all are valid.
+// fit_every_estimator refuses such options with this message.
+std::string estimator_option_problem(const EstimatorOptions& options, const EstimatorOptionNames& names = {});
+
 }  // namespace shellfrag
