@@ -32,12 +32,6 @@ struct RenderOptions {
   RenderSettings settings;
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 // "scan.png" -> "scan.truth.h5"
 std::string default_truth_path(const std::string& png) {
   std::filesystem::path p(png);
@@ -56,13 +50,9 @@ std::string settings_toml(const RenderSettings& s) {
 }
 
 void run_render_scan(const RenderOptions& o) {
-  if (lower_extension(o.output) != ".png") {
-    throw UsageError("-o " + o.output + ": render-scan writes PNG (it carries the dpi); use the extension .png");
-  }
+  require_output_extension(o.output, "-o", "render-scan writes PNG (it carries the dpi)", {".png"});
   const std::string truth = o.truth.empty() ? default_truth_path(o.output) : o.truth;
-  if (lower_extension(truth) != ".h5" && lower_extension(truth) != ".hdf5") {
-    throw UsageError("--truth " + truth + ": the truth file is HDF5; use the extension .h5 or .hdf5");
-  }
+  require_output_extension(truth, "--truth", "the truth file is HDF5", {".h5", ".hdf5"});
   refuse_overwriting_inputs({{"run", o.run}}, {{"-o", o.output}, {"--truth", truth}});
   validate(o.settings);
   TerminalProgress progress("render-scan");

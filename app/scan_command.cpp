@@ -163,12 +163,7 @@ std::unique_ptr<AtomicFile> destination(const std::string& path) {
 }
 
 void run_scan(const ScanOptions& o) {
-  if (!o.output.empty()) {
-    std::string ext = std::filesystem::path(o.output).extension().string();
-    if (ext != ".h5" && ext != ".hdf5") {
-      throw UsageError("-o " + o.output + ": an experiment file is HDF5; use the extension .h5 or .hdf5");
-    }
-  }
+  if (!o.output.empty()) require_output_extension(o.output, "-o", "an experiment file is HDF5", {".h5", ".hdf5"});
   Config config = build_config(o);
   Experiment experiment;
   experiment.settings = read_scan_settings(config);

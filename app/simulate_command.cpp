@@ -48,10 +48,7 @@ void run_simulate(const SimulateOptions& options) {
   scene.threads = options.threads;
   std::string output = options.output;
   if (output.empty()) output = std::filesystem::path(options.scene).stem().string() + ".h5";
-  const std::string ext = std::filesystem::path(output).extension().string();
-  if (ext != ".h5" && ext != ".hdf5") {
-    throw UsageError("-o " + output + ": a run file is HDF5 (with an .xdmf sidecar); use the extension .h5 or .hdf5");
-  }
+  sim::require_run_file_name(output, "-o");
   refuse_overwriting_inputs({{"scene", options.scene}},
                             {{"-o", output}, {"-o (its XDMF sidecar)", sim::xdmf_path(output)}});
 

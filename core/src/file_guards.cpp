@@ -1,5 +1,7 @@
 #include "shellfrag/core/file_guards.hpp"
 
+#include <cctype>
+#include <string>
 #include <system_error>
 
 #include "shellfrag/core/errors.hpp"
@@ -78,6 +80,19 @@ void refuse_overwriting_inputs(const std::vector<NamedPath>& inputs, const std::
       }
     }
   }
+}
+
+void require_output_extension(const std::filesystem::path& path, std::string_view named_as, std::string_view what,
+                              std::initializer_list<std::string_view> extensions) {
+  std::string ext = path.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string listed;
+  for (const std::string_view e : extensions) {
+    if (ext == e) return;
+    listed += (listed.empty() ? "" : " or ") + std::string(e);
+  }
+  throw UsageError(std::string(named_as) + " " + path.string() + ": " + std::string(what) + "; use the extension " +
+                   listed);
 }
 
 }  // namespace shellfrag

@@ -107,12 +107,7 @@ void add_simulate(py::module_& m) {
         apply_assignments(config, assignments);
         sim::Scene scene = sim::read_scene(config);
         scene.threads = threads;
-        if (!output.empty()) {
-          const std::string ext = std::filesystem::path(output).extension().string();
-          if (ext != ".h5" && ext != ".hdf5") {
-            throw UsageError("output " + output + ": a run file is HDF5 (with an .xdmf sidecar); use .h5 or .hdf5");
-          }
-        }
+        if (!output.empty()) sim::require_run_file_name(output, "output");
         const sim::RunInfo info{config.resolved(), scene_text ? "<string>" : scene_file, command, scene.seed, threads};
         sim::SimulationResult result;
         {

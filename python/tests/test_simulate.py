@@ -80,7 +80,7 @@ def test_bad_scenes_raise_with_the_commands_one_line_message(settings, error, me
 
 
 def test_an_output_that_is_not_a_run_file_is_refused_before_the_run(tmp_path):
-    with pytest.raises(shellfrag.UsageError, match="use .h5 or .hdf5"):
+    with pytest.raises(shellfrag.UsageError, match="output .*: a run file is HDF5 \\(with an .xdmf sidecar\\); use the extension .h5 or .hdf5"):
         shellfrag.simulate(small_scene(), output=tmp_path / "run.txt")
     assert not list(tmp_path.iterdir())
 

@@ -8,6 +8,7 @@
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
 
@@ -79,6 +80,10 @@ std::filesystem::path xdmf_path(const std::filesystem::path& run_file) {
   auto p = run_file;
   p.replace_extension(".xdmf");
   return p;
+}
+
+void require_run_file_name(const std::filesystem::path& path, std::string_view named_as) {
+  require_output_extension(path, named_as, "a run file is HDF5 (with an .xdmf sidecar)", {".h5", ".hdf5"});
 }
 
 MassSample fragment_sample(const SimulationResult& result, const RunInfo& info) {

@@ -7,6 +7,7 @@
 //     cannot overwrite a scan, a scene or a run file, or make two outputs clobber each other.
 // Both throw one-line errors naming the paths: InputError for inputs, UsageError for outputs.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,5 +32,11 @@ struct NamedPath {
 // are skipped). Compared by their absolute, normalised form with links resolved as far as
 // the file exists.
 void refuse_overwriting_inputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
+// UsageError "NAMED_AS PATH: WHAT; use the extension .h5 or .hdf5" when the output's name does
+// not end in one of `extensions` (compared in any case), so that a file of one format is not
+// written under another's name. named_as: "-o", "--truth", Python's "output".
+void require_output_extension(const std::filesystem::path& path, std::string_view named_as, std::string_view what,
+                              std::initializer_list<std::string_view> extensions);
 
 }  // namespace shellfrag

@@ -5,6 +5,7 @@
 // section "Simulation" ("Run file layout").
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "shellfrag/compare/mass_sample.hpp"
 #include "shellfrag/sim/simulation.hpp"
@@ -27,5 +28,9 @@ MassSample fragment_sample(const SimulationResult& result, const RunInfo& info);
 void write_run_file(const std::filesystem::path& path, const SimulationResult& result, const RunInfo& info);
 
 std::filesystem::path xdmf_path(const std::filesystem::path& run_file);
+
+// UsageError naming the output unless it ends in .h5 or .hdf5 (the sidecar takes .xdmf), for
+// every writer of run files (the command's -o, Python's output=).
+void require_run_file_name(const std::filesystem::path& path, std::string_view named_as);
 
 }  // namespace shellfrag::sim
