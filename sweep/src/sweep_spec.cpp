@@ -57,12 +57,6 @@ SweepSpec read_sweep_spec(Config& config, const std::filesystem::path& spec_file
   s.base_scene =
       std::filesystem::path(scene).is_absolute() ? std::filesystem::path(scene) : spec_file.parent_path() / scene;
   s.scene_set = split_assignments(config.text("scene.set", ""));
-  for (const auto& a : s.scene_set) {
-    const auto eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw InputError(config.source() + ": scene.set: '" + a + "' is not KEY=VALUE");
-    }
-  }
 
   auto& g = s.grid;
   const std::array<std::string, 2> parameters{"energy", "pressure"};
@@ -94,12 +88,15 @@ SweepSpec read_sweep_spec(Config& config, const std::filesystem::path& spec_file
   } else {
     s.threads = config.integer("run.threads", 1, 1, 1024);
   }
-  // The sweep sets the control value and the seed of every task: a scene.set of either would be
-  // overridden without a word (the tasks would not be what the file says).
+  // Each piece is KEY=VALUE (trimmed by split_assignments), and not of a key that the sweep sets
+  // for every task, the control value or the seed: that would be overridden without a word (the
+  // tasks would not be what the file says).
   for (const auto& a : s.scene_set) {
-    std::string key = a.substr(0, a.find('='));
-    key.erase(0, key.find_first_not_of(" \t"));
-    key.erase(key.find_last_not_of(" \t") + 1);
+    const auto eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError(config.source() + ": scene.set: '" + a + "' is not KEY=VALUE");
+    }
+    const std::string key = a.substr(0, a.find_last_not_of(" \t", eq - 1) + 1);
     if (key == parameter_scene_key(g.parameter) || key == "seed") {
       throw InputError(config.source() + ": scene.set: '" + a + "' sets what the sweep sets for every task (" +
                        (key == "seed" ? "use seeds.first and seeds.count" : "use control.min, control.max") + ")");

@@ -99,6 +99,14 @@ TEST(SweepSpec, BadSpecsNameKeyAndRange) {
   EXPECT_NE(error_of("[control]\nmin = 1.0\nmax = 2.0\n").find("scene.file"), std::string::npos);
   EXPECT_NE(error_of(scene + "set = 'mesh.nodes'\n[control]\nmin = 1.0\nmax = 2.0\n").find("KEY=VALUE"),
             std::string::npos);
+  // The sweep sets the control value and the seed; a scene.set of either, however spaced, is refused.
+  EXPECT_NE(error_of(scene + "set = 'mesh.nodes=150;  load.energy \t= 5'\n[control]\nmin = 1.0\nmax = 2.0\n")
+                .find("scene.set: 'load.energy \t= 5' sets what the sweep sets for every task"),
+            std::string::npos);
+  EXPECT_NE(error_of(scene + "set = ' seed =3 '\n[control]\nmin = 1.0\nmax = 2.0\n").find("use seeds.first"),
+            std::string::npos);
+  EXPECT_EQ(error_of(scene + "set = 'seedling=3'\n[control]\nmin = 1.0\nmax = 2.0\n").find("use seeds.first"),
+            std::string::npos);
   // An override out of range is caught by the scene's own validation.
   EXPECT_NE(error_of(scene + "set = 'mesh.nodes=3'\n[control]\nmin = 1.0\nmax = 2.0\n").find("mesh.nodes"),
             std::string::npos);
