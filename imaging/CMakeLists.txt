@@ -18,6 +18,7 @@ add_library(shellfrag_imaging
   src/overlay.cpp
   src/experiment.cpp
   src/experiment_metadata.cpp
+  src/experiment_file.cpp
   src/shell_geometry.cpp
   src/flat_pieces.cpp
   src/page_layout.cpp

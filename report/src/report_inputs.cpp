@@ -10,6 +10,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/sha256.hpp"
+#include "shellfrag/imaging/experiment_file.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -47,37 +48,15 @@ ExperimentInput read_experiment(const std::string& path) {
   ExperimentInput e;
   e.file = describe_file(path, "experiment");
   e.label = std::filesystem::path(path).stem().string();
-  const SampleFile sf = read_mass_sample(path);
-  e.sample = sf.sample;
-  e.file.written_by = sf.written_by;
+  imaging::ExperimentRecord r = imaging::read_experiment_file(path);
+  e.sample = std::move(r.sample);
+  e.file.written_by = r.written_by;
+  e.file.command = r.command;
   require_sample(e.sample, path);
-  for (const auto& [k, v] : e.sample.provenance) {
-    if (k == "synthetic" && v == "true") e.synthetic = true;
-  }
-  if (sf.format == SampleFormat::hdf5) {
-    const h5::File file = h5::File::open_read(path);
-    e.file.command = file.string_attribute("command").value_or("");
-    e.settings = file.string_attribute("settings").value_or("");
-    e.metadata = imaging::read_experiment_metadata(file);
-    if (file.has("images")) {
-      const h5::Group images = file.open_group("images");
-      std::vector<std::pair<std::int64_t, ScannedImageInfo>> ordered;
-      for (const auto& name : images.children()) {
-        const h5::Group g = images.open_group(name);
-        ScannedImageInfo info;
-        info.name = name;
-        info.file = g.string_attribute("file").value_or(name);
-        info.fragments = static_cast<std::int64_t>(g.number_attribute("fragments").value_or(0));
-        info.dust_count = static_cast<std::int64_t>(g.number_attribute("dust_count").value_or(0));
-        info.dpi = g.number_attribute("dpi_x").value_or(0);
-        if (g.has("area_px")) info.masses = g.read_doubles("area_px");
-        info.total_px = g.number_attribute("total_px").value_or(0);
-        ordered.emplace_back(static_cast<std::int64_t>(g.number_attribute("index").value_or(0)), info);
-      }
-      std::sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (auto& [i, info] : ordered) e.images.push_back(std::move(info));
-    }
-  }
+  e.images = std::move(r.images);
+  e.settings = std::move(r.settings);
+  e.synthetic = r.synthetic;
+  e.metadata = r.metadata;
   return e;
 }
 

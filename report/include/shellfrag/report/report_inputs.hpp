@@ -12,6 +12,7 @@
 
 #include "shellfrag/compare/mass_sample.hpp"
 #include "shellfrag/core/json_value.hpp"
+#include "shellfrag/imaging/experiment_file.hpp"
 #include "shellfrag/imaging/experiment_metadata.hpp"
 
 namespace shellfrag::report {
@@ -26,14 +27,7 @@ struct InputFile {
   std::string command;     // the command that wrote it, when stored
 };
 
-struct ScannedImageInfo {
-  std::string name;  // the image's unique name in the experiment (its overlay is NAME.overlay.png)
-  std::string file;  // as scan was given it
-  std::int64_t fragments = 0, dust_count = 0;
-  double dpi = 0;              // 0 when the image had none
-  std::vector<double> masses;  // its fragments' pixel masses (/images/NAME/area_px), empty if not stored
-  double total_px = 0;         // its total mass, dust included (@total_px); 0 if not stored
-};
+using ScannedImageInfo = imaging::ScannedImageRecord;
 
 struct ExperimentInput {
   InputFile file;
