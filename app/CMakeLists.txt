@@ -12,8 +12,9 @@ add_executable(shellfrag
   render_scan_command.cpp
   report_command.cpp
   sweep_command.cpp
-  criticality_command.cpp)
-target_link_libraries(shellfrag PRIVATE shellfrag_report shellfrag_sweep shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
+  criticality_command.cpp
+  match_command.cpp)
+target_link_libraries(shellfrag PRIVATE shellfrag_report shellfrag_match shellfrag_sweep shellfrag_compare shellfrag_sim shellfrag_imaging shellfrag_core
                       CLI11::CLI11 shellfrag_warnings shellfrag_executable_defaults)
 # build/shellfrag is the command (README): put it at the top of the build tree.
 set_target_properties(shellfrag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

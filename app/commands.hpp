@@ -17,6 +17,7 @@ void add_report_command(CLI::App& app);
 void add_numerics_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_criticality_command(CLI::App& app);
+void add_match_command(CLI::App& app);
 
 struct Command {
   std::string_view name;
@@ -24,15 +25,11 @@ struct Command {
 };
 
 inline constexpr std::array commands{
-    Command{"info", add_info_command},
-    Command{"convert", add_convert_command},
-    Command{"scan", add_scan_command},
-    Command{"render-scan", add_render_scan_command},
-    Command{"simulate", add_simulate_command},
-    Command{"numerics", add_numerics_command},
-    Command{"sweep", add_sweep_command},
-    Command{"criticality", add_criticality_command},
-    Command{"fit", add_fit_command},
+    Command{"info", add_info_command},         Command{"convert", add_convert_command},
+    Command{"scan", add_scan_command},         Command{"render-scan", add_render_scan_command},
+    Command{"simulate", add_simulate_command}, Command{"numerics", add_numerics_command},
+    Command{"sweep", add_sweep_command},       Command{"criticality", add_criticality_command},
+    Command{"match", add_match_command},       Command{"fit", add_fit_command},
     Command{"report", add_report_command},
 };
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::app {
@@ -51,6 +52,22 @@ inline CLI::Validator seed_value() {
         return "";
       },
       "SEED in [0, 2^53]");
+}
+
+// --jobs: "auto" (0) or a count in [1, 1024].
+inline int parse_jobs(const std::string& text) {
+  if (text == "auto") return 0;
+  std::size_t used = 0;
+  int jobs = 0;
+  try {
+    jobs = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || jobs < 1 || jobs > 1024) {
+    throw UsageError("--jobs " + text + ": must be auto or an integer in [1, 1024]");
+  }
+  return jobs;
 }
 
 }  // namespace shellfrag::app

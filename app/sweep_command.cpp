@@ -13,6 +13,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
@@ -58,22 +59,6 @@ void print_finished(const sweep::SweepTask& task, const sweep::TaskRecord& r, st
     line += eta_text(elapsed_s, finished, to_run);
   }
   std::cout << line << std::endl;
-}
-
-// --jobs: "auto" (0) or a count in [1, 1024].
-int parse_jobs(const std::string& text) {
-  if (text == "auto") return 0;
-  std::size_t used = 0;
-  int jobs = 0;
-  try {
-    jobs = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || jobs < 1 || jobs > 1024) {
-    throw UsageError("--jobs " + text + ": must be auto or an integer in [1, 1024]");
-  }
-  return jobs;
 }
 
 void run_sweep_command(const SweepOptions& options) {

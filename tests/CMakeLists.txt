@@ -56,6 +56,10 @@ target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_
 shellfrag_test(report_tests
   SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp report/paper_section_test.cpp
   LIBS shellfrag_report)
+# match/: the objectives, the interval and the per-shell footing of `shellfrag match`.
+shellfrag_test(match_tests
+  SOURCES match/match_interval_test.cpp match/match_objective_test.cpp
+  LIBS shellfrag_match)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
   SOURCES

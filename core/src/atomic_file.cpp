@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -187,6 +188,17 @@ std::size_t remove_dead_writers_temporaries(const std::filesystem::path& folder)
     if (std::filesystem::remove(entry.path(), ec)) ++removed;
   }
   return removed;
+}
+
+void write_text_atomically(const std::filesystem::path& path, std::string_view text) {
+  AtomicFile out(path);
+  {
+    std::ofstream f(out.temp_path(), std::ios::binary);
+    f << text;
+    f.close();
+    if (!f) throw InputError(path.string() + ": cannot write" + errno_reason());
+  }
+  out.commit();
 }
 
 }  // namespace shellfrag

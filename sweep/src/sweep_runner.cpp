@@ -44,17 +44,6 @@ std::string read_text(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-void write_text_atomically(const fs::path& path, const std::string& text) {
-  AtomicFile out(path);
-  {
-    std::ofstream f(out.temp_path(), std::ios::binary);
-    f << text;
-    f.close();
-    if (!f) throw InputError(path.string() + ": cannot write" + errno_reason());
-  }
-  out.commit();
-}
-
 void fill_from_run_file(TaskRecord& record, const h5::File& file) {
   const MassSample sample = read_mass_sample(file.open_group("fragments"));
   record.fragments = static_cast<std::int64_t>(sample.masses.size());

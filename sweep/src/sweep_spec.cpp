@@ -119,6 +119,7 @@ std::vector<double> control_values(const ControlGrid& grid) {
                           grid.refine_points, Spacing::linear);
     v.insert(v.end(), r.begin(), r.end());
   }
+  v.insert(v.end(), grid.added.begin(), grid.added.end());
   std::sort(v.begin(), v.end());
   std::vector<double> out;
   for (double x : v) {

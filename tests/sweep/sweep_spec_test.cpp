@@ -48,6 +48,9 @@ TEST(SweepSpec, LinearLogAndRefinedGrids) {
   g.min = 0, g.max = 200, g.points = 3;
   g.refine_center = 100, g.refine_half_width = 50, g.refine_points = 5;
   EXPECT_EQ(control_values(g), (std::vector<double>{0, 50, 75, 100, 125, 150, 200}));
+  // Values a program adds join the grid in order, a duplicate merged.
+  g.added = {60, 200, 10};
+  EXPECT_EQ(control_values(g), (std::vector<double>{0, 10, 50, 60, 75, 100, 125, 150, 200}));
 }
 
 TEST(SweepSpec, TasksAreNamedFromParameterAndSeedAndResolveLikeSimulate) {

@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
+#include <string_view>
 
 namespace shellfrag {
 
@@ -48,5 +49,9 @@ class AtomicFile {
   bool committed_ = false;
   int slot_ = -1;  // in the table of temporaries removed on a signal; -1 none
 };
+
+// The whole of `text` into `path` through an AtomicFile: the old file or the new one, never a
+// part. InputError naming the path when it cannot be written.
+void write_text_atomically(const std::filesystem::path& path, std::string_view text);
 
 }  // namespace shellfrag

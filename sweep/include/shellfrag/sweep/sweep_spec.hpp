@@ -48,6 +48,9 @@ struct ControlGrid {
   double refine_center = 0.0;
   double refine_half_width = 0.0;
   std::int64_t refine_points = 0;
+  // Further values set by a program, not the TOML (the loads `shellfrag match` adds as it
+  // narrows its search), so that they run as tasks of the same folder.
+  std::vector<double> added;
 };
 
 struct SweepSpec {
