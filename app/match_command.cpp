@@ -23,7 +23,7 @@ namespace shellfrag::app {
 namespace {
 
 struct MatchCommandOptions {
-  std::string experiment, scene, output, range, objective = "ks", jobs = "auto";
+  std::string experiment, scene, output, range, objective = "fragment_count", jobs = "auto";
   std::vector<std::string> set;
   match::MatchOptions search;
 };

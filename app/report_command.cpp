@@ -20,6 +20,7 @@
 #include "shellfrag/core/version.hpp"
 #include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
+#include "shellfrag/report/match_section.hpp"
 #include "shellfrag/report/numerics_section.hpp"
 #include "shellfrag/report/paper_section.hpp"
 #include "shellfrag/report/report_document.hpp"
@@ -34,6 +35,7 @@ using namespace shellfrag::report;
 struct ReportOptions {
   std::vector<std::string> experiments, models, overlays, stages;
   std::vector<std::string> numerics, criticality;  // numerics.json / criticality.json files
+  std::vector<std::string> matches;                // match.json files
   std::string output, title = "Fragmentation of shells: experiment and model";
   report::FitOptions fit;
   double delta = 1.6;
@@ -62,8 +64,8 @@ Stage parse_stage(const std::string& text) {
 }
 
 void run_report(const ReportOptions& o) {
-  if (o.experiments.empty() && o.models.empty() && o.numerics.empty() && o.criticality.empty()) {
-    throw UsageError("report: give at least one --experiment, --model, --numerics or --criticality file");
+  if (o.experiments.empty() && o.models.empty() && o.numerics.empty() && o.criticality.empty() && o.matches.empty()) {
+    throw UsageError("report: give at least one --experiment, --model, --numerics, --criticality or --match file");
   }
   require_output_folder(o.output);
   // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
@@ -86,6 +88,8 @@ void run_report(const ReportOptions& o) {
   std::vector<JsonInput> numerics, criticality;
   for (const auto& path : o.numerics) numerics.push_back(read_json_input(path, "numerics"));
   for (const auto& path : o.criticality) criticality.push_back(read_json_input(path, "criticality"));
+  std::vector<std::pair<JsonInput, match::MatchRecord>> matches;
+  for (const auto& path : o.matches) matches.emplace_back(read_json_input(path, "match"), match::read_match_json(path));
   stages.push_back({"read inputs", since(t0), "this report"});
 
   std::vector<LabelledSample> samples;
@@ -124,6 +128,15 @@ void run_report(const ReportOptions& o) {
   add(rescaled_section(models, fits, o.delta));
   add(diagnostics_section(models));
   add(scan_overlays_section(experiments, o.overlays));
+  for (std::size_t k = 0; k < matches.size(); ++k) {
+    ReportSection s = match_section(matches[k].second, o.fit.bins_per_decade);
+    if (matches.size() > 1) {
+      s.id += "-" + std::to_string(k + 1);
+      s.title += " (" + matches[k].first.file.path + ")";
+    }
+    sections.push_back(std::move(s));
+    inputs.push_back(matches[k].first.file);
+  }
   // The studies: one section per file; ids numbered when a kind appears more than once.
   const auto add_study = [&](const std::vector<JsonInput>& files, auto build) {
     for (std::size_t k = 0; k < files.size(); ++k) {
@@ -185,6 +198,8 @@ void add_report_command(CLI::App& app) {
   sub->add_option("--criticality", o->criticality,
                   "criticality.json of shellfrag criticality: critical point and exponents section (repeatable); "
                   "with one of an impact and one of a pressure sweep also the 'Reproducing the paper' table");
+  sub->add_option("--match", o->matches,
+                  "match.json of shellfrag match: matched load, objective and F(m) section (repeatable)");
   sub->add_option("--overlays", o->overlays, "Folder of scan --overlay images to show as thumbnails (repeatable)");
   sub->add_option("--title", o->title, "Title of the report");
   sub->add_option("--bootstrap", o->fit.bootstrap, "Bootstrap replicates of the tau interval (default 200; 0: none)");

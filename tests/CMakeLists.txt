@@ -73,6 +73,7 @@ shellfrag_test(cli_tests
     cli/numerics_cli_test.cpp
     cli/sweep_cli_test.cpp
     cli/hostile_input_test.cpp
+    cli/match_cli_test.cpp
   LIBS shellfrag_compare shellfrag_imaging shellfrag_sweep)
 target_compile_definitions(cli_tests PRIVATE SHELLFRAG_EXE="$<TARGET_FILE:shellfrag>"
                            SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -202,8 +202,10 @@ LoadMatch match_load(const MatchOptions& o) {
   std::vector<sweep::SweepTask> tasks = s.run(0);
   m.evaluations = s.evaluate(tasks, m.cut);
   m.matched = locate_match(points_of(m.evaluations, o.objective), o.k);
+  // The best at an end with the objective rising away from it: the match lies beyond the range.
+  // (At an end of a curve flat within its errors, the answer is "not identifiable", not an error.)
   const std::size_t best = m.matched.best;
-  if (best == 0 || best + 1 == m.evaluations.size()) {
+  if ((best == 0 && m.matched.high_bounded) || (best + 1 == m.evaluations.size() && m.matched.low_bounded)) {
     throw InputError("the best match by " + std::string(objective_name(o.objective)) + " lies at the " +
                      (best == 0 ? "lower" : "upper") + " end of the range, " + symbol + " = " +
                      significant(m.evaluations[best].load, 4) + " " + m.unit +

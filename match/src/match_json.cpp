@@ -1,10 +1,18 @@
 #include "shellfrag/match/match_json.hpp"
 
+#include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/compare/two_sample_test.hpp"
+#include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/sha256.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/imaging/experiment_file.hpp"
+#include "shellfrag/match/shell_fractions.hpp"
 
 namespace shellfrag::match {
 
@@ -78,6 +86,83 @@ std::string match_json(const LoadMatch& m, const MatchOptions& o) {
   j.end_object();
   out << "\n";
   return out.str();
+}
+
+MatchRecord read_match_json(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read the match record");
+  std::stringstream text;
+  text << in.rdbuf();
+  const JsonValue doc = parse_json(text.str(), path.string());
+  MatchRecord r;
+  r.file = path;
+  const JsonValue& m = doc["matched"];
+  r.parameter = m["parameter"].string();
+  r.unit = m["unit"].string();
+  r.matched.value = m["value"].number();
+  r.matched.low = m["low"].number();
+  r.matched.high = m["high"].number();
+  r.matched.low_bounded = m["low_bounded"].boolean();
+  r.matched.high_bounded = m["high_bounded"].boolean();
+  r.objective = doc["objective"].string();
+  const std::optional<Objective> objective = objective_named(r.objective);
+  if (!objective) throw InputError(path.string() + ": unknown objective '" + r.objective + "'");
+  r.experiment = doc["experiment"].string();
+  r.runs_folder = path.parent_path() / "runs";
+  r.experiment_loading = doc["experiment_loading"].string();
+  r.command = doc["command"].string();
+  r.written_by = doc["written_by"].string();
+  r.cut = doc["cut"].number();
+  r.sigmas = doc["sigmas"].number();
+  r.seeds = static_cast<std::int64_t>(doc["seeds"]["count"].number());
+  r.experiment_shells = static_cast<std::size_t>(doc["experiment_shells"].number());
+  r.runs = static_cast<std::size_t>(doc["runs"].number());
+  const double best = m["best_evaluated"].number();
+  for (const JsonValue& e : doc["evaluations"].array()) {
+    MatchRecord::Evaluation v;
+    v.load = e["load"].number();
+    v.round = static_cast<int>(e["round"].number());
+    v.model_fragments = static_cast<std::size_t>(e["model_fragments"].number());
+    const JsonValue& o = e["objectives"][r.objective];
+    v.value.misfit = o["misfit"].number_or_nan();
+    v.value.error = o["error"].number_or_nan();
+    if (o.has("model")) v.value.model = o["model"].number_or_nan();
+    if (o.has("experiment")) v.value.experiment = o["experiment"].number_or_nan();
+    for (const JsonValue& run : e["runs"].array()) v.runs.push_back(run.string());
+    if (v.load == best) r.matched.best = r.evaluations.size();
+    r.evaluations.push_back(std::move(v));
+  }
+  if (r.evaluations.empty()) throw InputError(path.string() + ": no evaluations");
+  return r;
+}
+
+MatchedDistributions matched_distributions(const MatchRecord& r) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(r.experiment, ec)) {
+    throw InputError(r.file.string() + ": its experiment " + r.experiment.string() +
+                     " is not there (paths are as match was given them)");
+  }
+  MatchedDistributions d;
+  const auto above = [&](const ShellFractions& s, std::vector<double>& out) {
+    for (const double f : s.fractions) {
+      if (f >= r.cut) out.push_back(f);
+    }
+  };
+  for (const auto& s : experiment_shells(imaging::read_experiment_file(r.experiment.string()), r.experiment.string())) {
+    above(s, d.experiment);
+  }
+  for (const std::string& run : r.evaluations[r.matched.best].runs) {
+    const std::filesystem::path file = r.runs_folder / run;
+    above(shell_fractions(read_mass_sample(file).sample, file.string()), d.model);
+  }
+  if (d.experiment.size() < 2 || d.model.size() < 2) {
+    throw InputError(r.file.string() + ": fewer than 2 fragments above the cut-off on one side");
+  }
+  d.ks = ks_two_sample(d.experiment, d.model);
+  const double na = static_cast<double>(d.experiment.size()), nb = static_cast<double>(d.model.size());
+  const double ne = std::sqrt(na * nb / (na + nb));
+  d.ks_p = kolmogorov_tail((ne + 0.12 + 0.11 / ne) * d.ks);
+  return d;
 }
 
 }  // namespace shellfrag::match

@@ -117,7 +117,13 @@ ShellComparison compare_shells(std::span<const ShellFractions> experiment, std::
                      std::to_string(e.size()) + " of the experiment, " + std::to_string(m.size()) + " of the model)");
   }
   const auto ks = [](const std::vector<double>& a, const std::vector<double>& b) { return ks_two_sample(a, b); };
-  const auto ad = [](const std::vector<double>& a, const std::vector<double>& b) { return ad_two_sample(a, b); };
+  // A^2_akN grows with the samples (about n_a n_b / N times the weighted squared distance of the
+  // two distributions), so at a load with few fragments it is small whatever their shape:
+  // divided by n_a n_b / N it is the Anderson-Darling distance, comparable from load to load.
+  const auto ad = [](const std::vector<double>& a, const std::vector<double>& b) {
+    const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
+    return ad_two_sample(a, b) * (na + nb) / (na * nb);
+  };
   // M2/M1 of a shell's resolved fractions; a shell with none above the cut has no average (NaN,
   // left out of the mean).
   const auto average_mass = [](const std::vector<double>& f) {

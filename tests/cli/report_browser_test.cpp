@@ -82,7 +82,8 @@ TEST(ReportBrowser, PageLoadsAndEveryPlotIsDrawnInChromium) {
   // Every <svg> of the page is in the DOM, and each has drawn paths (gnuplot's curves, axes).
   std::size_t svgs_in_file = 0;
   for (auto at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1)) ++svgs_in_file;
-  EXPECT_GE(svgs_in_file, 8U);  // F(m), rescaled, 3 per run
+  EXPECT_GE(svgs_in_file, 10U);  // F(m), rescaled, 3 per run, the match's objective and F(m)
+  ASSERT_TRUE(contains(dom, "<section id=\"match\">")) << "the match section";
   std::size_t svgs = 0;
   // A <path> whose d attribute holds at least 40 characters of drawing commands.
   const auto has_drawn_path = [](const std::string& svg) {

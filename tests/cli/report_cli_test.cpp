@@ -33,8 +33,17 @@ TEST(ReportCli, EverySectionWithItsDataAndEveryNumberInTheJson) {
   std::set<std::string> ids;
   for (const auto& s : j["sections"].array()) ids.insert(s.string());
   EXPECT_EQ(ids, (std::set<std::string>{"summary", "mass-distribution", "fits", "rescaled", "diagnostics", "scans",
-                                        "provenance"}));
+                                        "match", "provenance"}));
   for (const auto& id : ids) EXPECT_TRUE(contains(html, "<section id=\"" + id + "\">")) << id;
+  // The match section: its numbers are match.json's, the KS test of the best load's runs beside them.
+  const JsonValue match = parse_json(testing::read_file(in.match), "match.json");
+  const auto& m = j["numbers"]["match"];
+  EXPECT_EQ(m["value"].number(), match["matched"]["value"].number());
+  EXPECT_EQ(m["low"].number(), match["matched"]["low"].number());
+  EXPECT_EQ(m["objective"].string(), "fragment_count");
+  EXPECT_GE(m["ks"].number(), 0.0);
+  EXPECT_LE(m["ks_p"].number(), 1.0);
+  EXPECT_TRUE(contains(html, "<strong>E0 = ")) << "match";
   // The fit table's numbers are the JSON's.
   const auto& fits = j["numbers"]["fits"]["fits"].array();
   ASSERT_EQ(fits.size(), 3U);
@@ -47,7 +56,7 @@ TEST(ReportCli, EverySectionWithItsDataAndEveryNumberInTheJson) {
   EXPECT_EQ(j["numbers"]["diagnostics"].array().size(), 2U);
   // Provenance: checksums of the inputs as they are on disk.
   const auto& inputs = j["numbers"]["provenance"]["inputs"].array();
-  ASSERT_EQ(inputs.size(), 3U);
+  ASSERT_EQ(inputs.size(), 4U);  // experiment, two runs, match.json
   EXPECT_EQ(inputs[1]["sha256"].string(), sha256_file(in.model_a));
   EXPECT_TRUE(contains(html, sha256_file(in.experiment)));
   // Self-contained: images inline, no script, nothing fetched (the only URLs are XML namespaces).
@@ -84,7 +93,7 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "d"));
   r = shellfrag("report -o " + q(dir / "b"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.err, "give at least one --experiment, --model, --numerics or --criticality")) << r.err;
+  EXPECT_TRUE(contains(r.err, "give at least one --experiment, --model, --numerics, --criticality or --match file")) << r.err;
   testing::write_file(dir / "empty.txt", "");
   r = shellfrag("report --experiment " + q(dir / "empty.txt") + " -o " + q(dir / "c"));
   EXPECT_EQ(r.exit_code, 1);

@@ -32,9 +32,7 @@ GreyImage page(int w, int h, const std::vector<std::array<int, 4>>& boxes, int b
   return image;
 }
 
-std::size_t lines(const std::string& text) {
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using testing::line_count;
 
 TEST(ScanCli, FolderToExperimentCsvAndOverlays) {
   testing::TempDir dir;
@@ -60,7 +58,7 @@ TEST(ScanCli, FolderToExperimentCsvAndOverlays) {
   EXPECT_EQ(
       csv.substr(0, csv.find('\n')),
       "image,label,area_px,area_mm2,cx,cy,bbox_x,bbox_y,bbox_w,bbox_h,perimeter_px,eq_diameter_px,touches_border");
-  EXPECT_EQ(lines(csv), 5u);
+  EXPECT_EQ(line_count(csv), 5u);
   EXPECT_TRUE(contains(csv, "\negg2.tif,2,16,")) << csv;
   EXPECT_TRUE(contains(csv, ",0,30,4,4,16,")) << csv;
 
@@ -159,7 +157,7 @@ TEST(ScanCli, ExperimentMetadataIsStoredAndContradictionsAreRefused) {
     r = shellfrag("scan " + q(dir / "a.png") + " -o " + q(dir / "bad.h5") + " " + options);
     EXPECT_EQ(r.exit_code, 1) << options;
     EXPECT_TRUE(contains(r.err, message)) << options << ": " << r.err;
-    EXPECT_EQ(lines(r.err), 1U) << r.err;
+    EXPECT_EQ(line_count(r.err), 1U) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5")) << options;
   }
 }
@@ -230,7 +228,7 @@ TEST(ScanCli, BadInputWritesNothing) {
                                " --overlay " + q(dir / "qc"));
     EXPECT_EQ(r.exit_code, c.exit_code) << c.args << ": " << r.err;
     EXPECT_TRUE(contains(r.err, c.message)) << c.args << ": " << r.err;
-    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "e.h5")) << c.args;
     EXPECT_FALSE(std::filesystem::exists(dir / "f.csv")) << c.args;
     EXPECT_FALSE(std::filesystem::exists(dir / "qc")) << c.args;

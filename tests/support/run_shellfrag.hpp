@@ -3,6 +3,7 @@
 // SHELLFRAG_EXE is defined by tests/CMakeLists.txt.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -39,6 +40,11 @@ inline Result run_command(const std::string& command_line) {
 inline Result shellfrag(const std::string& args) { return run_command("'" + std::string(SHELLFRAG_EXE) + "' " + args); }
 
 inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// Newlines in the text: 1 for a one-line error message.
+inline std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 inline std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 

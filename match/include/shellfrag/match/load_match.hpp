@@ -37,7 +37,9 @@ struct MatchOptions {
   std::int64_t refine = 2;             // refinement rounds, >= 0
   std::int64_t seeds = 4;              // R per load, >= 2 (the interval needs their spread)
   std::uint64_t first_seed = 1;
-  Objective objective = Objective::ks;
+  // fragment_count: in the recovery study (README "Matched simulations") it held the true load
+  // in every interval and gave the narrowest ones.
+  Objective objective = Objective::fragment_count;
   double k = 2.0;                    // the interval's width in standard errors
   std::filesystem::path output_dir;  // runs go to output_dir / "runs"
   int jobs = 0;                      // tasks at once; 0: auto (sweep's rule)
@@ -72,8 +74,9 @@ struct LoadMatch {
 std::string_view load_symbol(sweep::ControlParameter parameter);
 
 // InputError for an experiment without fragments, a scene of the other loading, a range that
-// cannot bracket the objective (its best load at an end of the coarse grid) or a run that
-// failed; UsageError for options out of range.
+// cannot bracket the objective (its best load at an end of the coarse grid, the objective
+// rising away from it) or a run that failed; UsageError for options out of range. An objective
+// flat within its errors over the whole range is an answer: both ends unbounded.
 LoadMatch match_load(const MatchOptions& options);
 
 }  // namespace shellfrag::match

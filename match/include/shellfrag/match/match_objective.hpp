@@ -3,7 +3,9 @@
 // four measures that `shellfrag match` evaluates at every load (the search follows one):
 //   ks              two-sample Kolmogorov-Smirnov distance D between the pooled fractions
 //                   m / M_shell of the experiment's shells and the model's runs;
-//   ad              the Anderson-Darling A^2 of the same pooled samples (more weight on the tails);
+//   ad              the Anderson-Darling distance of the same pooled samples, A^2_akN N / (n_a n_b)
+//                   (the statistic without its growth with the sample sizes; more weight on
+//                   the tails than KS);
 //   average_mass    |<M2/M1>_model - <M2/M1>_experiment|, M2/M1 = sum f^2 / sum f per shell
 //                   over fractions f >= cut (the paper's average fragment mass, in shell units),
 //                   averaged over shells;
