@@ -98,7 +98,9 @@ ReportSection match_section(const match::MatchRecord& r, double bins_per_decade)
                           num(best.load) + " " + r.unit + "); two-sample KS D = " + num(d.ks, 3) +
                           ", p = " + num(d.ks_p, 3) + " (" + std::to_string(d.experiment.size()) + " and " +
                           std::to_string(d.model.size()) +
-                          " fragments; asymptotic p, and the fragments of one shell are not independent: a guide).");
+                          " fragments; asymptotic p, and the fragments of one shell are not independent: a guide). "
+                          "The best evaluated load is not the matched value: a run at the matched value itself, given "
+                          "to the report with --model, is compared in the sections above.");
   html << "<table>\n<tr><th>" << symbol << " [" << r.unit << "]</th><th>round</th><th>model fragments &gt; cut</th><th>"
        << html_escape(r.objective) << " misfit</th><th>model</th><th>experiment</th></tr>\n";
   for (const auto& e : r.evaluations) {
