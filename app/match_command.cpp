@@ -2,6 +2,7 @@
 // [--seeds R] [--objective NAME] [--set KEY=VALUE]...: the load (E0 or P0) at which the
 // scene's broken shells match the experiment's, with its interval; the runs go to DIR/runs
 // (a sweep folder, resumed), the record to DIR/match.json.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/match/load_match.hpp"
 #include "shellfrag/match/match_json.hpp"
+#include "task_progress.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -65,16 +67,17 @@ void run_match(MatchCommandOptions& c) {
   require_output_folder(o.output_dir);
   const std::filesystem::path json = o.output_dir / "match.json";
   refuse_overwriting_inputs({{"experiment", o.experiment}, {"scene", o.scene}}, {{"-o (match.json)", json}});
-  o.on_round = [](int round, std::size_t to_run) {
+  // Each round's lines count its own runs, and their time left is the round's.
+  auto round_start = std::chrono::steady_clock::now();
+  o.on_round = [&round_start](int round, std::size_t to_run) {
     std::cout << (round == 0 ? "coarse grid" : "refinement " + std::to_string(round)) << ": " << to_run
               << " run(s) to do" << std::endl;
+    round_start = std::chrono::steady_clock::now();
   };
-  o.on_finished = [](const sweep::SweepTask& task, const sweep::TaskRecord& r, std::size_t finished,
-                     std::size_t to_run) {
-    if (r.status != sweep::TaskStatus::done) return;  // the match stops with the error
-    std::printf("  [%zu/%zu] %s: %lld fragments, Mmax/Mtot = %s\n", finished, to_run, task.name.c_str(),
-                static_cast<long long>(r.fragments), significant(r.largest_fraction, 3).c_str());
-    std::fflush(stdout);
+  o.on_finished = [&round_start](const sweep::SweepTask& task, const sweep::TaskRecord& r, std::size_t finished,
+                                 std::size_t to_run) {
+    print_finished_task(task, r, finished, to_run,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count(), "  ");
   };
   const match::LoadMatch m = match::match_load(o);
   const std::string symbol(match::load_symbol(m.parameter));

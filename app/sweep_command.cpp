@@ -20,6 +20,7 @@
 #include "shellfrag/sweep/sweep_runner.hpp"
 #include "shellfrag/sweep/sweep_spec.hpp"
 #include "shellfrag/sweep/sweep_task.hpp"
+#include "task_progress.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -32,34 +33,6 @@ struct SweepOptions {
   bool mpi = false;
   bool retry_failed = false;
 };
-
-// The time left, from the mean wall time per finished task so far (tasks run side by side, so
-// this is the sweep's own rate): "ETA 3 min 20 s".
-std::string eta_text(double elapsed_s, std::size_t finished, std::size_t to_run) {
-  if (finished == 0 || finished >= to_run) return "";
-  const long left = std::lround(elapsed_s / static_cast<double>(finished) * static_cast<double>(to_run - finished));
-  return "; ETA " + (left >= 60 ? std::to_string(left / 60) + " min " : std::string()) + std::to_string(left % 60) +
-         " s";
-}
-
-// `elapsed_s`: since the sweep started.
-void print_finished(const sweep::SweepTask& task, const sweep::TaskRecord& r, std::size_t finished, std::size_t to_run,
-                    double elapsed_s) {
-  // On a terminal each line ends with the time left; logs and pipes get the lines alone.
-  static const bool terminal = ::isatty(STDOUT_FILENO) != 0;
-  std::string line = "[" + std::to_string(finished) + "/" + std::to_string(to_run) + "] " + task.name + ": ";
-  if (r.status == sweep::TaskStatus::done) {
-    line += std::to_string(r.fragments) + " fragments, Mmax/Mtot = " + significant(r.largest_fraction, 4) + ", wall " +
-            significant(r.wall_seconds, 3) + " s";
-  } else {
-    line += "FAILED: " + r.error;
-  }
-  if (r.runner > 0) line += " (rank " + std::to_string(r.runner) + ")";
-  if (terminal) {
-    line += eta_text(elapsed_s, finished, to_run);
-  }
-  std::cout << line << std::endl;
-}
 
 void run_sweep_command(const SweepOptions& options) {
   const int jobs = parse_jobs(options.jobs);
@@ -78,8 +51,8 @@ void run_sweep_command(const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   run.on_finished = [start](const sweep::SweepTask& task, const sweep::TaskRecord& r, std::size_t finished,
                             std::size_t to_run) {
-    print_finished(task, r, finished, to_run,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    print_finished_task(task, r, finished, to_run,
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   };
 
   sweep::SweepSummary summary;
