@@ -13,9 +13,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
-#include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
-#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/match/load_match.hpp"
 #include "shellfrag/match/match_json.hpp"
@@ -64,9 +62,6 @@ void run_match(MatchCommandOptions& c) {
   o.scene_set = c.set;
   o.output_dir = c.output;
   o.command = command_line();
-  require_output_folder(o.output_dir);
-  const std::filesystem::path json = o.output_dir / "match.json";
-  refuse_overwriting_inputs({{"experiment", o.experiment}, {"scene", o.scene}}, {{"-o (match.json)", json}});
   // Each round's lines count its own runs, and their time left is the round's.
   auto round_start = std::chrono::steady_clock::now();
   o.on_round = [&round_start](int round, std::size_t to_run) {
@@ -112,8 +107,7 @@ void run_match(MatchCommandOptions& c) {
   }
   std::printf("%zu runs (%zu run now) in %s; wall %s s\n", m.runs, m.runs_now, (o.output_dir / "runs").c_str(),
               significant(m.wall_seconds, 3).c_str());
-  write_text_atomically(json, match::match_json(m, o));
-  std::printf("wrote %s\n", json.c_str());
+  std::printf("wrote %s\n", match::write_match_json(m, o).c_str());
 }
 
 }  // namespace

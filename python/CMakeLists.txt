@@ -17,8 +17,9 @@ pybind11_add_module(shellfrag_python NO_EXTRAS
   src/fit_binding.cpp
   src/scan_binding.cpp
   src/simulate_binding.cpp
-  src/file_readers_binding.cpp)
-target_link_libraries(shellfrag_python PRIVATE shellfrag_report shellfrag_compare shellfrag_sim shellfrag_imaging
+  src/file_readers_binding.cpp
+  src/match_binding.cpp)
+target_link_libraries(shellfrag_python PRIVATE shellfrag_report shellfrag_match shellfrag_compare shellfrag_sim shellfrag_imaging
                       shellfrag_core shellfrag_warnings)
 set_target_properties(shellfrag_python PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SHELLFRAG_PYTHON_DIR}/shellfrag)

@@ -152,6 +152,9 @@ std::string_view load_symbol(ControlParameter parameter) { return parameter == C
 LoadMatch match_load(const MatchOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   check(o);
+  require_output_folder(o.output_dir);
+  refuse_overwriting_inputs({{"experiment", o.experiment}, {"scene", o.scene}},
+                            {{"-o (match.json)", o.output_dir / "match.json"}});
   require_regular_file(o.experiment);
   const imaging::ExperimentRecord record = imaging::read_experiment_file(o.experiment.string());
   const SceneLoad scene = scene_load(o);

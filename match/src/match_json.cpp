@@ -6,6 +6,7 @@
 
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/compare/two_sample_test.hpp"
+#include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
@@ -86,6 +87,12 @@ std::string match_json(const LoadMatch& m, const MatchOptions& o) {
   j.end_object();
   out << "\n";
   return out.str();
+}
+
+std::filesystem::path write_match_json(const LoadMatch& match, const MatchOptions& options) {
+  const std::filesystem::path path = options.output_dir / "match.json";
+  write_text_atomically(path, match_json(match, options));
+  return path;
 }
 
 MatchRecord read_match_json(const std::filesystem::path& path) {

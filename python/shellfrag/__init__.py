@@ -8,6 +8,8 @@ The same C++ libraries as the command ``shellfrag`` (Wittel, Kun, Herrmann and K
 - ``scan(image)``: the fragment table of one scanned image, as ``shellfrag scan``;
 - ``simulate(scene)``: one discrete-element run of a scene, as ``shellfrag simulate``
   (the same bits for the same scene and seed), optionally writing its run file;
+- ``match(experiment, scene, output)``: the load of a scene whose broken shells match an
+  experiment's, with its interval, as ``shellfrag match`` (the same runs and match.json);
 - ``read_sample(path)``, ``read_run(path)``, ``read_experiment(path)``: our files as numpy
   arrays.
 
@@ -46,7 +48,9 @@ __all__ = [
     "FitResult",
     "ScanResult",
     "Run",
+    "Match",
     "fit",
+    "match",
     "log_bins",
     "scan",
     "simulate",
@@ -392,6 +396,80 @@ def simulate(
         command,
     )
     return Run(**d)
+
+
+@dataclasses.dataclass(frozen=True)
+class Match:
+    """The matched load (``shellfrag match``): value with its interval [low, high] in unit
+    ("J" for an energy, "Pa" for a pressure), whether each end is bounded (False: the data do
+    not identify the load beyond it), the objective followed, and every evaluation (load,
+    round, runs, and all four objectives with misfit, error, model and experiment values).
+    record: the match.json written."""
+
+    parameter: str
+    unit: str
+    value: float
+    low: float
+    high: float
+    low_bounded: bool
+    high_bounded: bool
+    best_evaluated: float
+    objective: str
+    cut: float
+    experiment_shells: int
+    runs: int
+    runs_now: int
+    wall_seconds: float
+    record: str
+    evaluations: list
+
+    @property
+    def identifiable(self) -> bool:
+        return self.low_bounded and self.high_bounded
+
+
+def match(
+    experiment: PathLike,
+    scene: PathLike,
+    output: PathLike,
+    *,
+    load_range: Optional[Sequence[float]] = None,
+    points: int = 9,
+    refine: int = 2,
+    seeds: int = 4,
+    first_seed: int = 1,
+    objective: str = "fragment_count",
+    sigmas: float = 2.0,
+    jobs: int = 0,
+    **settings: Any,
+) -> Match:
+    """Finds the load of `scene` (E0 of an impact scene, P0 of a pressure scene) at which its
+    broken shells match `experiment` (a ``shellfrag scan`` file or any mass sample), as
+    ``shellfrag match``: runs go to output/runs (resumed: none is run twice), the record to
+    output/match.json. load_range: (low, high) of the search (default: the scene's load / 10 to x 10);
+    settings override scene keys as in simulate(); jobs: runs at once (0: one per core).
+    """
+    low, high = (0.0, 0.0) if load_range is None else (float(load_range[0]), float(load_range[1]))
+    if load_range is not None and not (0 < low < high and math.isfinite(high)):
+        raise UsageError(f"load_range ({low:g}, {high:g}): needs 0 < low < high (finite)")
+    command = f"python: shellfrag.match({os.fspath(experiment)!r}, {os.fspath(scene)!r}, {os.fspath(output)!r})"
+    d = _core.match_load(
+        os.fspath(experiment),
+        os.fspath(scene),
+        os.fspath(output),
+        _assignments(settings),
+        low,
+        high,
+        int(points),
+        int(refine),
+        int(seeds),
+        int(first_seed),
+        str(objective),
+        float(sigmas),
+        int(jobs),
+        command,
+    )
+    return Match(**d)
 
 
 def _toml_line(assignment: str) -> str:

@@ -9,5 +9,6 @@ void add_fit(pybind11::module_& m);           // fit_binding.cpp
 void add_scan(pybind11::module_& m);          // scan_binding.cpp
 void add_simulate(pybind11::module_& m);      // simulate_binding.cpp
 void add_file_readers(pybind11::module_& m);  // file_readers_binding.cpp
+void add_match(pybind11::module_& m);         // match_binding.cpp
 
 }  // namespace shellfrag::python

@@ -24,4 +24,5 @@ PYBIND11_MODULE(_core, m) {
   shellfrag::python::add_scan(m);
   shellfrag::python::add_simulate(m);
   shellfrag::python::add_file_readers(m);
+  shellfrag::python::add_match(m);
 }

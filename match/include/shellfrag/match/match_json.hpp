@@ -14,6 +14,9 @@ namespace shellfrag::match {
 
 std::string match_json(const LoadMatch& match, const MatchOptions& options);
 
+// Writes match_json() to options.output_dir / "match.json" atomically; returns that path.
+std::filesystem::path write_match_json(const LoadMatch& match, const MatchOptions& options);
+
 // match.json read back (the one reader of the layout above), with what the report draws.
 struct MatchRecord {
   std::filesystem::path file;         // the match.json
