@@ -272,7 +272,8 @@ TEST_F(HostileInput, ValuesAreNamedAsTypedAndRefusedForTheirRealCause) {
 
 // Every subcommand, given what it cannot use: one line, nothing written (not even a folder).
 TEST_F(HostileInput, EverySubcommandRefusesWhatItCannotUseAndWritesNothing) {
-  expect_refused("report -o rep", 2, "give at least one --experiment, --model, --numerics, --criticality or --match file");
+  expect_refused("report -o rep", 2,
+                 "give at least one --experiment, --model, --numerics, --criticality or --match file");
   expect_refused("report --model m.txt -o rep", 1, "m.txt: not an HDF5 run file");
   expect_refused("criticality folder", 1, "folder: no run files");
   expect_refused("numerics s.toml -o num --set time.dt=-1", 1, "'time.dt' = -1 is out of range, allowed (0, inf)");

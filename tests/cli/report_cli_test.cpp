@@ -93,7 +93,8 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir / "d"));
   r = shellfrag("report -o " + q(dir / "b"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.err, "give at least one --experiment, --model, --numerics, --criticality or --match file")) << r.err;
+  EXPECT_TRUE(contains(r.err, "give at least one --experiment, --model, --numerics, --criticality or --match file"))
+      << r.err;
   testing::write_file(dir / "empty.txt", "");
   r = shellfrag("report --experiment " + q(dir / "empty.txt") + " -o " + q(dir / "c"));
   EXPECT_EQ(r.exit_code, 1);

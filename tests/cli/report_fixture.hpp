@@ -38,8 +38,8 @@ inline ReportInputs make_report_inputs(const TempDir& dir) {
 
 // The report command on them, quick resampling settings.
 inline std::string report_args(const ReportInputs& in, const std::filesystem::path& out) {
-  return "report --experiment " + q(in.experiment) + " --model " + q(in.model_a) + " " + q(in.model_b) +
-         " --match " + q(in.match) + " --overlays " + q(in.overlays) + " -o " + q(out) + " --bootstrap 20 --gof 10 --permutations 99";
+  return "report --experiment " + q(in.experiment) + " --model " + q(in.model_a) + " " + q(in.model_b) + " --match " +
+         q(in.match) + " --overlays " + q(in.overlays) + " -o " + q(out) + " --bootstrap 20 --gof 10 --permutations 99";
 }
 
 }  // namespace shellfrag::testing
