@@ -69,12 +69,16 @@ struct Search {
   const MatchOptions& o;
   sweep::SweepSpec spec;
   std::vector<ShellFractions> experiment;
-  std::map<double, int> round_of;                // every load asked for, with the round that added it
-  std::map<std::string, ShellFractions> shells;  // run file name -> its shell
+  std::map<double, int> round_of;  // every load asked for, with the round that added it
+  struct LoadRuns {
+    std::vector<std::string> names;      // run files, in the order of the tasks (by seed)
+    std::vector<ShellFractions> shells;  // one per name
+  };
+  std::map<double, LoadRuns> runs_at;  // the runs read so far, by load
   std::size_t runs_now = 0;
 
   // Runs every load asked for so far (the done ones are skipped) and reads the new run files.
-  std::vector<sweep::SweepTask> run(int round) {
+  void run(int round) {
     spec.grid.added.clear();
     for (const auto& [load, r] : round_of) spec.grid.added.push_back(load);
     std::vector<sweep::SweepTask> tasks = sweep::plan_tasks(spec);
@@ -83,13 +87,7 @@ struct Search {
     ro.jobs = o.jobs;
     ro.command = o.command;
     ro.on_finished = o.on_finished;
-    if (o.on_round) {
-      std::size_t to_run = 0;
-      for (const auto& t : tasks) {
-        if (sweep::inspect_task(ro.output_dir, t).status != sweep::TaskStatus::done) ++to_run;
-      }
-      o.on_round(round, to_run);
-    }
+    if (o.on_round) ro.on_start = [&](std::size_t to_run) { o.on_round(round, to_run); };
     const sweep::SweepSummary summary = sweep::run_sweep(spec, tasks, ro);
     runs_now += summary.ran;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -101,31 +99,26 @@ struct Search {
             (r.status == sweep::TaskStatus::failed ? "failed: " + r.error : std::string("is missing")) +
             (r.status == sweep::TaskStatus::failed ? " (its .failed record stays; --retry-failed runs it again)" : ""));
       }
-      if (!shells.contains(tasks[i].name)) {
-        shells.emplace(tasks[i].name, shell_fractions(read_mass_sample(file).sample, file.string()));
-      }
+      LoadRuns& at = runs_at[tasks[i].control];
+      if (std::find(at.names.begin(), at.names.end(), tasks[i].name) != at.names.end()) continue;
+      at.names.push_back(tasks[i].name);
+      at.shells.push_back(shell_fractions(read_mass_sample(file).sample, file.string()));
     }
-    return tasks;
   }
 
   // Every load's comparison on the cut-off common to the experiment and all runs so far.
-  std::vector<MatchEvaluation> evaluate(const std::vector<sweep::SweepTask>& tasks, double& cut) {
-    std::vector<ShellFractions> every;
-    for (const auto& [name, s] : shells) every.push_back(s);
-    cut = common_cut(experiment, every);
+  std::vector<MatchEvaluation> evaluate(double& cut) const {
+    cut = 0.0;
+    for (const auto& [load, at] : runs_at) cut = std::max(cut, common_cut(experiment, at.shells));
     std::vector<MatchEvaluation> out;
     for (const auto& [load, round] : round_of) {
       MatchEvaluation e;
       e.load = load;
       e.round = round;
-      std::vector<ShellFractions> model;
-      for (const auto& t : tasks) {
-        if (t.control != load) continue;
-        e.runs.push_back(t.name);
-        model.push_back(shells.at(t.name));
-      }
+      const LoadRuns& at = runs_at.at(load);
+      e.runs = at.names;
       try {
-        e.comparison = compare_shells(experiment, model, cut);
+        e.comparison = compare_shells(experiment, at.shells, cut);
       } catch (const InputError& error) {
         throw InputError(std::string(load_symbol(spec.grid.parameter)) + " = " + significant(load, 4) + ": " +
                          error.what());
@@ -202,8 +195,8 @@ LoadMatch match_load(const MatchOptions& o) {
   s.round_of.emplace(m.low, 0);
   s.round_of.emplace(m.high, 0);
 
-  std::vector<sweep::SweepTask> tasks = s.run(0);
-  m.evaluations = s.evaluate(tasks, m.cut);
+  s.run(0);
+  m.evaluations = s.evaluate(m.cut);
   m.matched = locate_match(points_of(m.evaluations, o.objective), o.k);
   // The best at an end with the objective rising away from it: the match lies beyond the range.
   // (At an end of a curve flat within its errors, the answer is "not identifiable", not an error.)
@@ -225,11 +218,11 @@ LoadMatch match_load(const MatchOptions& o) {
       if (mid != e[b].load && mid != e[n].load && s.round_of.emplace(mid, round).second) ++added;
     }
     if (added == 0) break;  // the grid is as fine as 4 digits name it
-    tasks = s.run(round);
-    m.evaluations = s.evaluate(tasks, m.cut);
+    s.run(round);
+    m.evaluations = s.evaluate(m.cut);
     m.matched = locate_match(points_of(m.evaluations, o.objective), o.k);
   }
-  m.runs = tasks.size();
+  for (const auto& [load, at] : s.runs_at) m.runs += at.names.size();
   m.runs_now = s.runs_now;
   m.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return m;

@@ -110,6 +110,7 @@ MpiSummary run_sweep_mpi(const SweepSpec& spec, const std::vector<SweepTask>& ta
   try {
     start = prepare_sweep(tasks, options);
     write_index(options.output_dir, spec, tasks, start.summary.records, options.command);
+    if (options.on_start) options.on_start(start.to_run.size());
   } catch (...) {
     error = std::current_exception();
     start.to_run.clear();

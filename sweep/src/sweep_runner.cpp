@@ -239,6 +239,7 @@ SweepSummary run_sweep(const SweepSpec& spec, const std::vector<SweepTask>& task
   SweepStart start = prepare_sweep(tasks, options);
   SweepSummary& summary = start.summary;
   write_index(options.output_dir, spec, tasks, summary.records, options.command);
+  if (options.on_start) options.on_start(start.to_run.size());
 
   const int cores = options.cores > 0 ? options.cores : available_cores();
   const int wanted =

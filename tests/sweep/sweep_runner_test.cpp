@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <vector>
 
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
@@ -218,10 +219,16 @@ TEST(SweepRunner, AFailedTaskIsRecordedAndNotRetriedUnlessAsked) {
   EXPECT_EQ(second.records[1].status, TaskStatus::failed);
   EXPECT_NE(second.records[1].error.find("exceeds the stable limit"), std::string::npos);
   EXPECT_NE(testing::read_file(dir / "out" / "sweep.json").find("\"failed\": 2"), std::string::npos);
-  RunOptions retry;
-  retry.output_dir = dir / "out";
+  // on_start counts what this invocation will run: nothing without retry, both with it.
+  std::vector<std::size_t> announced;
+  RunOptions again;
+  again.output_dir = dir / "out";
+  again.on_start = [&](std::size_t to_run) { announced.push_back(to_run); };
+  EXPECT_EQ(run_sweep(p.spec, p.tasks, again).ran, 0u);
+  RunOptions retry = again;
   retry.retry_failed = true;
   EXPECT_EQ(run_sweep(p.spec, p.tasks, retry).ran, 2u);
+  EXPECT_EQ(announced, (std::vector<std::size_t>{0, 2}));
 }
 
 // An output error (here the run file's name is taken by a folder, as a permission or full-disk

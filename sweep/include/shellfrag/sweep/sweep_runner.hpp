@@ -52,6 +52,9 @@ struct RunOptions {
   int cores = 0;  // cores to fill; 0: those this process may run on
   bool retry_failed = false;
   std::string command;  // stored in run files and the index
+  // Called once the folder is inspected, before any task starts, with the tasks this
+  // invocation will run (the done ones, and the failed ones without retry, excluded).
+  std::function<void(std::size_t to_run)> on_start;
   // Called (serialised) once per task this invocation finishes, for progress lines.
   std::function<void(const SweepTask&, const TaskRecord&, std::size_t finished, std::size_t to_run)> on_finished;
 };
