@@ -50,11 +50,7 @@ std::pair<double, double> parse_load_range(const std::string& text) {
 
 void run_match(MatchCommandOptions& c) {
   match::MatchOptions& o = c.search;
-  const auto objective = match::objective_named(c.objective);
-  if (!objective) {
-    throw UsageError("--objective " + c.objective + ": must be one of ks, ad, average_mass, fragment_count");
-  }
-  o.objective = *objective;
+  o.objective = match::parse_objective(c.objective, "--objective");
   if (!c.range.empty()) std::tie(o.low, o.high) = parse_load_range(c.range);
   o.jobs = parse_jobs(c.jobs);
   o.experiment = c.experiment;

@@ -104,7 +104,11 @@ MatchRecord read_match_json(const std::filesystem::path& path) {
   MatchRecord r;
   r.file = path;
   const JsonValue& m = doc["matched"];
-  r.parameter = m["parameter"].string();
+  const std::string parameter = m["parameter"].string();
+  if (parameter != "energy" && parameter != "pressure") {
+    throw InputError(path.string() + ": matched.parameter '" + parameter + "': must be energy or pressure");
+  }
+  r.parameter = parameter == "energy" ? sweep::ControlParameter::energy : sweep::ControlParameter::pressure;
   r.unit = m["unit"].string();
   r.matched.value = m["value"].number();
   r.matched.low = m["low"].number();

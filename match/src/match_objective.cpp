@@ -105,6 +105,13 @@ std::optional<Objective> objective_named(std::string_view name) {
   return std::nullopt;
 }
 
+Objective parse_objective(std::string_view name, std::string_view option) {
+  if (const auto o = objective_named(name)) return *o;
+  std::string names;
+  for (const Objective o : all_objectives) names += (names.empty() ? "" : ", ") + std::string(objective_name(o));
+  throw UsageError(std::string(option) + " " + std::string(name) + ": must be one of " + names);
+}
+
 ShellComparison compare_shells(std::span<const ShellFractions> experiment, std::span<const ShellFractions> model,
                                double cut) {
   ShellComparison c;

@@ -73,11 +73,7 @@ void add_match(py::module_& m) {
          std::int64_t seeds, std::uint64_t first_seed, const std::string& objective, double sigmas, int jobs,
          const std::string& command) {
         match::MatchOptions o;
-        const auto named = match::objective_named(objective);
-        if (!named) {
-          throw UsageError("objective " + objective + ": must be one of ks, ad, average_mass, fragment_count");
-        }
-        o.objective = *named;
+        o.objective = match::parse_objective(objective, "objective");
         o.experiment = experiment;
         o.scene = scene;
         o.output_dir = output;

@@ -5,13 +5,15 @@
 
 #include "report_text.hpp"
 #include "shellfrag/compare/log_binning.hpp"
+#include "shellfrag/match/load_match.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
 #include "shellfrag/report/html.hpp"
+#include "shellfrag/sweep/sweep_spec.hpp"
 
 namespace shellfrag::report {
 namespace {
 
-std::string symbol_of(const match::MatchRecord& r) { return r.parameter == "energy" ? "E0" : "P0"; }
+std::string symbol_of(const match::MatchRecord& r) { return std::string(match::load_symbol(r.parameter)); }
 
 std::string objective_figure(const match::MatchRecord& r) {
   GnuplotFigure fig;
@@ -117,7 +119,7 @@ ReportSection match_section(const match::MatchRecord& r, double bins_per_decade)
   const double ks = d.ks, ks_p = d.ks_p;
   section.write_numbers = [copy, ks, ks_p](JsonWriter& w) {
     w.begin_object();
-    w.key("parameter").value(copy.parameter);
+    w.key("parameter").value(sweep::parameter_name(copy.parameter));
     w.key("unit").value(copy.unit);
     w.key("value").value(copy.matched.value);
     w.key("low").value(copy.matched.low);

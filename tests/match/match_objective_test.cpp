@@ -83,6 +83,13 @@ TEST(CompareShells, TooFewFragmentsAboveTheCutIsAnError) {
 TEST(ObjectiveNames, RoundTrip) {
   for (const Objective o : all_objectives) EXPECT_EQ(objective_named(objective_name(o)), o);
   EXPECT_FALSE(objective_named("chi2").has_value());
+  EXPECT_EQ(parse_objective("ad", "--objective"), Objective::ad);
+  try {
+    parse_objective("chi2", "--objective");
+    ADD_FAILURE() << "chi2 accepted";
+  } catch (const UsageError& e) {
+    EXPECT_STREQ(e.what(), "--objective chi2: must be one of ks, ad, average_mass, fragment_count");
+  }
 }
 
 TEST(ShellFractions, ASampleIsOneShellAndAnExperimentOneShellPerImage) {

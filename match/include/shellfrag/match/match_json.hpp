@@ -19,12 +19,13 @@ std::filesystem::path write_match_json(const LoadMatch& match, const MatchOption
 
 // match.json read back (the one reader of the layout above), with what the report draws.
 struct MatchRecord {
-  std::filesystem::path file;         // the match.json
-  std::string parameter, unit;        // "energy" / "J" or "pressure" / "Pa"
-  std::string objective;              // the one the search followed
-  LocatedMatch matched;               // best: index into evaluations
-  std::filesystem::path experiment;   // as match was given it
-  std::filesystem::path runs_folder;  // DIR/runs beside the match.json
+  std::filesystem::path file;                                           // the match.json
+  sweep::ControlParameter parameter = sweep::ControlParameter::energy;  // E0 [J] or P0 [Pa]
+  std::string unit;                                                     // "J" or "Pa"
+  std::string objective;                                                // the one the search followed
+  LocatedMatch matched;                                                 // best: index into evaluations
+  std::filesystem::path experiment;                                     // as match was given it
+  std::filesystem::path runs_folder;                                    // DIR/runs beside the match.json
   std::string experiment_loading, command, written_by;
   double cut = 0.0, sigmas = 2.0;
   std::int64_t seeds = 0;

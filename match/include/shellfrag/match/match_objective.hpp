@@ -30,6 +30,9 @@ inline constexpr std::array<Objective, 4> all_objectives{Objective::ks, Objectiv
                                                          Objective::fragment_count};
 std::string_view objective_name(Objective objective);  // "ks", "ad", "average_mass", "fragment_count"
 std::optional<Objective> objective_named(std::string_view name);
+// The objective named `name`; UsageError "<option> <name>: must be one of ks, ad, ..." otherwise
+// (`option` as the caller spells it: "--objective" on the command line, "objective" in Python).
+Objective parse_objective(std::string_view name, std::string_view option);
 
 struct ObjectiveValue {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
