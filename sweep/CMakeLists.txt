@@ -8,6 +8,8 @@ if(SHELLFRAG_WITH_MPI AND NOT MPI_C_FOUND)
 endif()
 
 add_library(shellfrag_sweep
+  src/criticality_analysis.cpp
+  src/criticality_json.cpp
   src/sweep_results.cpp
   src/sweep_runner.cpp
   src/sweep_spec.cpp

@@ -83,7 +83,7 @@ target_compile_definitions(cli_tests PRIVATE SHELLFRAG_TEST_OUTPUT_DIR="${CMAKE_
 add_dependencies(cli_tests shellfrag)
 # Load sweeps (sweep/): spec, task list, runner (serial, threads, shards, resume, failures).
 shellfrag_test(sweep_tests
-  SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp
+  SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp sweep/criticality_analysis_test.cpp
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
