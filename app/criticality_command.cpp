@@ -209,8 +209,8 @@ void run_criticality(const CriticalityOptions& o) {
   std::size_t figures = 0;
   std::string figure_note;
   if (o.plots && report::gnuplot_available()) {
-    const JsonValue doc = parse_json(json, (dir / "criticality.json").string());
-    for (const auto& f : report::criticality_figures(doc, (dir / "criticality.json").string())) {
+    const sweep::CriticalityRecord record = sweep::criticality_record(results, analysis, options, o.dir);
+    for (const auto& f : report::criticality_figures(record)) {
       outputs.add("criticality-" + f.stem + ".svg", report::svg_file_text(f.figure));
       ++figures;
     }

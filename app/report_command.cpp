@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -140,7 +141,7 @@ void run_report(const ReportOptions& o) {
   // The studies: one section per file; ids numbered when a kind appears more than once.
   const auto add_study = [&](const std::vector<JsonInput>& files, auto build) {
     for (std::size_t k = 0; k < files.size(); ++k) {
-      ReportSection s = build(files[k].document, files[k].file.path);
+      ReportSection s = build(k);
       if (files.size() > 1) {
         s.id += "-" + std::to_string(k + 1);
         s.title += " (" + files[k].file.path + ")";
@@ -149,17 +150,21 @@ void run_report(const ReportOptions& o) {
       inputs.push_back(files[k].file);
     }
   };
-  add_study(numerics, [](const JsonValue& d, const std::string& p) { return numerics_section(d, p); });
-  add_study(criticality, [](const JsonValue& d, const std::string& p) { return criticality_section(d, p); });
+  add_study(numerics, [&](std::size_t k) { return numerics_section(numerics[k].document, numerics[k].file.path); });
+  std::vector<sweep::CriticalityRecord> records;
+  for (const auto& c : criticality) records.push_back(sweep::read_criticality_record(c.document, c.file.path));
+  add_study(criticality, [&](std::size_t k) { return criticality_section(records[k]); });
   // With an impact and a pressure study: the paper's numbers beside ours (the first of each).
-  const auto first_of = [&](const char* load) -> const JsonInput* {
-    for (const auto& c : criticality) {
-      if (c.document.has("load") && c.document["load"].string() == load) return &c;
+  const auto first_of = [&](sim::Loading loading) -> std::optional<std::size_t> {
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      if (records[k].loading == loading) return k;
     }
-    return nullptr;
+    return std::nullopt;
   };
-  if (const JsonInput* impact = first_of("impact"), *pressure = first_of("pressure"); impact && pressure) {
-    sections.push_back(paper_section(impact->document, impact->file.path, pressure->document, pressure->file.path));
+  if (const auto impact = first_of(sim::Loading::impact), pressure = first_of(sim::Loading::pressure);
+      impact && pressure) {
+    sections.push_back(paper_section(records[*impact], criticality[*impact].file.path, records[*pressure],
+                                     criticality[*pressure].file.path));
   }
   stages.push_back({"figures and sections (gnuplot)", since(t0), "this report"});
   stages.push_back({"report total", since(t_total), "this report, before writing"});

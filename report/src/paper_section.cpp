@@ -3,12 +3,15 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "report_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/criticality_section.hpp"
 #include "shellfrag/report/html.hpp"
+#include "shellfrag/sim/scene.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -18,15 +21,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Measured {
   double value = kNaN, error = kNaN;
 };
-
-// A field that criticality leaves out when it measured nothing (tau_mle without a curve in
-// the scaling regime): NaN then.
-double field(const JsonValue& object, const char* key) { return object.has(key) ? object[key].number_or_nan() : kNaN; }
-
-Measured exponent(const JsonValue& doc, const char* name) {
-  const JsonValue& e = doc["exponents"][name];
-  return {field(e, "value"), field(e, "error")};
-}
 
 // The paper's values (PRE 71, 016108): text and Figs. 7-14.
 struct PaperValue {
@@ -41,24 +35,31 @@ double PaperRow::sigmas() const {
   return e > 0 ? (ours - paper) / e : kNaN;
 }
 
-std::vector<PaperRow> paper_rows(const JsonValue& impact, const JsonValue& pressure) {
-  const auto collapse = [](const JsonValue& d, const char* v, const char* e) {
-    return Measured{field(d["collapse"], v), field(d["collapse"], e)};
+std::vector<PaperRow> paper_rows(const sweep::CriticalityRecord& impact, const sweep::CriticalityRecord& pressure) {
+  const auto exponent = [](double value, const BootstrapSpread& spread) { return Measured{value, spread.sd}; };
+  const auto collapse_delta = [](const sweep::CriticalityRecord& r) {
+    return Measured{r.analysis.collapse.delta, r.analysis.collapse_bootstrap.delta_sd};
   };
-  const auto mle = [](const JsonValue& d) {
-    return Measured{field(d["tau_mle"], "tau"), field(d["tau_mle"], "tau_err")};
+  const auto collapse_tau = [](const sweep::CriticalityRecord& r) {
+    return Measured{r.analysis.collapse.tau, r.analysis.collapse_bootstrap.tau_sd};
   };
+  const auto mle = [](const sweep::CriticalityRecord& r) {
+    const auto& fit = r.analysis.mle.fit;
+    return fit ? Measured{fit->tau, fit->tau_err} : Measured{};
+  };
+  const auto& i = impact.analysis;
+  const auto& p = pressure.analysis;
   const std::vector<std::pair<PaperValue, Measured>> rows{
-      {{"alpha (impact)", 0.66, 0.02}, exponent(impact, "alpha")},
-      {{"beta (impact)", 0.5, 0.02}, exponent(impact, "beta")},
-      {{"gamma (impact)", 0.79, 0.02}, exponent(impact, "gamma")},
-      {{"alpha (pressure)", 0.66, 0.02}, exponent(pressure, "alpha")},
-      {{"gamma (pressure)", 0.8, 0.02}, exponent(pressure, "gamma")},
-      {{"delta (impact, collapse)", 1.6, 0.03}, collapse(impact, "delta", "delta_error")},
-      {{"delta (pressure, collapse)", 1.6, 0.03}, collapse(pressure, "delta", "delta_error")},
-      {{"tau (impact, collapse)", 1.35, 0.03}, collapse(impact, "tau", "tau_error")},
+      {{"alpha (impact)", 0.66, 0.02}, exponent(i.fit.alpha, i.bootstrap.alpha)},
+      {{"beta (impact)", 0.5, 0.02}, exponent(i.fit.beta, i.bootstrap.beta)},
+      {{"gamma (impact)", 0.79, 0.02}, exponent(i.fit.gamma, i.bootstrap.gamma)},
+      {{"alpha (pressure)", 0.66, 0.02}, exponent(p.fit.alpha, p.bootstrap.alpha)},
+      {{"gamma (pressure)", 0.8, 0.02}, exponent(p.fit.gamma, p.bootstrap.gamma)},
+      {{"delta (impact, collapse)", 1.6, 0.03}, collapse_delta(impact)},
+      {{"delta (pressure, collapse)", 1.6, 0.03}, collapse_delta(pressure)},
+      {{"tau (impact, collapse)", 1.35, 0.03}, collapse_tau(impact)},
       {{"tau (impact, ML)", 1.35, 0.03}, mle(impact)},
-      {{"tau (pressure, collapse)", 1.55, 0.03}, collapse(pressure, "tau", "tau_error")},
+      {{"tau (pressure, collapse)", 1.55, 0.03}, collapse_tau(pressure)},
       {{"tau (pressure, ML)", 1.55, 0.03}, mle(pressure)},
   };
   std::vector<PaperRow> out;
@@ -66,44 +67,39 @@ std::vector<PaperRow> paper_rows(const JsonValue& impact, const JsonValue& press
   return out;
 }
 
-ReportSection paper_section(const JsonValue& impact, const std::string& impact_source, const JsonValue& pressure,
-                            const std::string& pressure_source) {
-  for (const auto& [doc, source, load] :
-       {std::tuple{&impact, &impact_source, "impact"}, std::tuple{&pressure, &pressure_source, "pressure"}}) {
-    if (!doc->has("load") || doc->operator[]("load").string() != load) {
+ReportSection paper_section(const sweep::CriticalityRecord& impact, const std::string& impact_source,
+                            const sweep::CriticalityRecord& pressure, const std::string& pressure_source) {
+  for (const auto& [record, source, loading] : {std::tuple{&impact, &impact_source, sim::Loading::impact},
+                                                std::tuple{&pressure, &pressure_source, sim::Loading::pressure}}) {
+    if (record->loading != loading) {
+      const std::string load = loading == sim::Loading::impact ? "impact" : "pressure";
       throw InputError(*source + ": not the criticality.json of a" + std::string(load[0] == 'i' ? "n " : " ") + load +
                        " sweep");
     }
   }
-  std::vector<PaperRow> rows;
-  try {
-    rows = paper_rows(impact, pressure);
-  } catch (const InputError& e) {
-    throw InputError(impact_source + " / " + pressure_source + ": " + e.what());
-  }
-  const std::string impact_kind = impact["transition"]["kind"].string();
-  const std::string pressure_kind = pressure["transition"]["kind"].string();
+  const std::vector<PaperRow> rows = paper_rows(impact, pressure);
+  const std::string impact_kind(transition_name(impact.analysis.fit.transition));
+  const std::string pressure_kind(transition_name(pressure.analysis.fit.transition));
   std::ostringstream h;
-  h << "<p>Impact sweep " << html_escape(impact_source) << " (N = " << impact["nodes"].number() << "), pressure sweep "
-    << html_escape(pressure_source) << " (N = " << pressure["nodes"].number()
+  h << "<p>Impact sweep " << html_escape(impact_source) << " (N = " << impact.nodes << "), pressure sweep "
+    << html_escape(pressure_source) << " (N = " << pressure.nodes
     << "). Paper: Wittel et al., PRE 71, 016108 (2005). &sigma; = (ours - paper) / the two errors combined.</p>\n";
   h << "<table>\n<tr><th>quantity</th><th>paper</th><th>ours</th><th>&sigma;</th></tr>\n";
   // The kind, with how far each realization drops within the criterion's step where known.
-  const auto kind_cell = [](const JsonValue& doc) {
-    const std::string drop = realization_drop_text(doc).value;
-    return html_escape(doc["transition"]["kind"].string()) +
+  const auto kind_cell = [](const sweep::CriticalityRecord& r) {
+    const std::string drop = realization_drop_text(r).value;
+    return html_escape(std::string(transition_name(r.analysis.fit.transition))) +
            (drop.empty() ? "" : " (each realization drops " + drop + ")");
   };
   h << "<tr><td>transition (impact)</td><td>continuous</td><td>" << kind_cell(impact) << "</td><td>"
     << (impact_kind == "continuous" ? "agrees" : "differs") << "</td></tr>\n";
   h << "<tr><td>transition (pressure)</td><td>abrupt</td><td>" << kind_cell(pressure) << "</td><td>"
     << (pressure_kind == "abrupt" ? "agrees" : "differs") << "</td></tr>\n";
-  h << "<tr><td>critical point (impact)</td><td>-</td><td>"
-    << with_error(impact["critical"]["value"].number_or_nan(), impact["critical"]["error"].number_or_nan(), 3) << " "
-    << html_escape(impact["unit"].string()) << "</td><td></td></tr>\n";
-  h << "<tr><td>critical point (pressure)</td><td>-</td><td>"
-    << with_error(pressure["critical"]["value"].number_or_nan(), pressure["critical"]["error"].number_or_nan(), 3)
-    << " " << html_escape(pressure["unit"].string()) << "</td><td></td></tr>\n";
+  for (const auto& [name, r] : {std::pair{"impact", &impact}, std::pair{"pressure", &pressure}}) {
+    h << "<tr><td>critical point (" << name << ")</td><td>-</td><td>"
+      << with_error(r->analysis.fit.critical, r->analysis.critical_error, 3) << " "
+      << html_escape(std::string(r->unit())) << "</td><td></td></tr>\n";
+  }
   for (const auto& r : rows) {
     const double s = r.sigmas();
     h << "<tr><td>" << html_escape(r.quantity) << "</td><td>" << with_error(r.paper, r.paper_error, 3) << "</td><td>"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
@@ -39,6 +40,14 @@ void write_exponent(JsonWriter& j, const char* name, double value, const Bootstr
   j.key("replicates").value(s.replicates);
   j.key("paper").value(paper);
   j.end_object();
+}
+
+std::string transition_criterion(const CriticalOptions& copt) {
+  return "abrupt if <Mmax/Mtot> drops by >= " + shortest_decimal(copt.jump) +
+         " between two control values x_i < x_j with (x_j - x_i) / ((x_i + x_j) / 2) <= " +
+         shortest_decimal(copt.max_step) +
+         "; unresolved if only a wider step between neighbours drops that much; "
+         "continuous otherwise";
 }
 
 std::string num(double x) { return std::isfinite(x) ? shortest_decimal(x) : std::string(); }
@@ -128,12 +137,7 @@ void write_transition(JsonWriter& j, const CriticalityAnalysis& a, const Critica
   const CriticalPoint& fit = a.fit;
   j.key("transition").begin_object();
   j.key("kind").value(transition_name(fit.transition));
-  j.key("criterion")
-      .value("abrupt if <Mmax/Mtot> drops by >= " + shortest_decimal(copt.jump) +
-             " between two control values x_i < x_j with (x_j - x_i) / ((x_i + x_j) / 2) <= " +
-             shortest_decimal(copt.max_step) +
-             "; unresolved if only a wider step between neighbours drops that much; "
-             "continuous otherwise");
+  j.key("criterion").value(transition_criterion(copt));
   j.key("largest_drop").value(fit.largest_drop);
   j.key("realization_drop").begin_object();
   j.key("mean").value(a.jumps.drop.mean);
@@ -277,6 +281,158 @@ std::string criticality_collapse_csv(const CriticalityAnalysis& a, const std::st
       ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << ','
            << (c.used ? 1 : 0) << '\n';
   return ccsv.str();
+}
+
+namespace {
+
+MeanWithError read_mean(const JsonValue& v) {
+  return {v["mean"].number_or_nan(), v["error"].number_or_nan(), static_cast<std::size_t>(v["count"].number())};
+}
+
+LineFit read_line(const JsonValue& v) {
+  LineFit f;
+  f.slope = v["slope"].number_or_nan();
+  f.slope_err = v["slope_err"].number_or_nan();
+  f.intercept = v["intercept"].number_or_nan();
+  f.r2 = v["r2"].number_or_nan();
+  f.points = static_cast<std::size_t>(v["points"].number());
+  f.x_low = v["x_low"].number_or_nan();
+  f.x_high = v["x_high"].number_or_nan();
+  return f;
+}
+
+std::vector<double> read_numbers(const JsonValue& v) {
+  std::vector<double> out;
+  for (const auto& x : v.array()) out.push_back(x.number_or_nan());
+  return out;
+}
+
+// An exponent's value into the fit, its spread into the bootstrap.
+void read_exponent(const JsonValue& v, double& value, BootstrapSpread& spread) {
+  value = v["value"].number_or_nan();
+  spread.sd = v["error"].number_or_nan();
+  if (v.has("low")) spread.low = v["low"].number_or_nan();
+  if (v.has("high")) spread.high = v["high"].number_or_nan();
+  if (v.has("replicates")) spread.replicates = static_cast<std::size_t>(v["replicates"].number());
+}
+
+TransitionKind transition_named(const std::string& name) {
+  for (const TransitionKind k : {TransitionKind::abrupt, TransitionKind::continuous, TransitionKind::unresolved}) {
+    if (transition_name(k) == name) return k;
+  }
+  throw InputError("transition.kind '" + name + "': not abrupt, continuous or unresolved");
+}
+
+void read_critical_point(const JsonValue& doc, CriticalityAnalysis& a) {
+  const JsonValue& c = doc["critical"];
+  CriticalPoint& fit = a.fit;
+  fit.critical = c["value"].number_or_nan();
+  a.critical_error = c["error"].number_or_nan();
+  fit.bracket_low = c["bracket_low"].number();
+  fit.bracket_high = c["bracket_high"].number();
+  fit.at_bracket_edge = c["at_bracket_edge"].boolean();
+  fit.peak_second = c["peak_second_fraction"].number_or_nan();
+  fit.peak_average_mass = c["peak_average_mass"].number_or_nan();
+  fit.scan_c = read_numbers(c["scan_c"]);
+  fit.scan_ssr = read_numbers(c["scan_ssr"]);
+  if (c.has("both_branches")) fit.both_branches = c["both_branches"].boolean();
+  if (c.has("grid_resolution")) fit.grid_resolution = c["grid_resolution"].number_or_nan();
+  if (c.has("bootstrap_error")) a.bootstrap.critical.sd = c["bootstrap_error"].number_or_nan();
+  const JsonValue& e = doc["exponents"];
+  read_exponent(e["alpha"], fit.alpha, a.bootstrap.alpha);
+  read_exponent(e["beta"], fit.beta, a.bootstrap.beta);
+  read_exponent(e["gamma"], fit.gamma, a.bootstrap.gamma);
+  read_exponent(e["gamma_below"], fit.gamma_below, a.bootstrap.gamma_below);
+  const JsonValue& lines = doc["lines"];
+  fit.largest_above = read_line(lines["largest_above"]);
+  fit.largest_below = read_line(lines["largest_below"]);
+  fit.mass_above = read_line(lines["mass_above"]);
+  fit.mass_below = read_line(lines["mass_below"]);
+}
+
+void read_transition(const JsonValue& doc, CriticalityRecord& r) {
+  const JsonValue& t = doc["transition"];
+  r.analysis.fit.transition = transition_named(t["kind"].string());
+  r.criterion = t["criterion"].string();
+  r.analysis.fit.largest_drop = t["largest_drop"].number_or_nan();
+  if (t.has("realization_drop")) {  // written since the per-realization drop exists
+    const JsonValue& d = t["realization_drop"];
+    r.analysis.jumps.drop = {d["mean"].number_or_nan(), d["error"].number_or_nan(),
+                             static_cast<std::size_t>(d["seeds"].number_or_nan() > 0 ? d["seeds"].number() : 0.0)};
+    r.analysis.jumps.largest = d["largest"].number_or_nan();
+  }
+}
+
+void read_collapse(const JsonValue& doc, CriticalityAnalysis& a) {
+  const JsonValue& c = doc["collapse"];
+  a.collapse.delta = c["delta"].number_or_nan();
+  a.collapse_bootstrap.delta_sd = c["delta_error"].number_or_nan();
+  a.collapse.tau = c["tau"].number_or_nan();
+  a.collapse_bootstrap.tau_sd = c["tau_error"].number_or_nan();
+  for (const auto& v : c["curves"].array()) {
+    CollapseCurve curve;
+    curve.control = v["control"].number();
+    curve.average_mass = v["average_mass"].number_or_nan();
+    curve.u = read_numbers(v["u"]);
+    curve.density = read_numbers(v["density"]);
+    if (v.has("used")) curve.used = v["used"].boolean();
+    a.collapse.curves.push_back(std::move(curve));
+  }
+  if (!doc.has("tau_mle")) return;
+  const JsonValue& m = doc["tau_mle"];
+  if (m.has("control")) a.mle.control = m["control"].number_or_nan();
+  if (m.has("tau") && std::isfinite(m["tau"].number_or_nan())) {
+    BoundedPowerLawFit f;
+    f.tau = m["tau"].number();
+    f.tau_err = m["tau_err"].number_or_nan();
+    a.mle.fit = f;
+  } else if (m.has("error")) {
+    a.mle.error = m["error"].string();
+  }
+}
+
+}  // namespace
+
+CriticalityRecord criticality_record(const SweepResults& results, const CriticalityAnalysis& analysis,
+                                     const CriticalityOptions& options, const std::string& folder) {
+  CriticalityRecord r;
+  r.folder = folder;
+  r.loading = results.loading;
+  r.nodes = results.nodes;
+  r.run_files = results.events.size();
+  r.bootstrap_replicates = options.bootstrap;
+  r.criterion = transition_criterion(options.critical);
+  r.analysis = analysis;
+  return r;
+}
+
+CriticalityRecord read_criticality_record(const JsonValue& doc, const std::string& source) {
+  try {
+    CriticalityRecord r;
+    const std::string load = doc["load"].string();
+    if (load != "pressure" && load != "impact") throw InputError("load '" + load + "': not pressure or impact");
+    r.loading = load == "pressure" ? sim::Loading::pressure : sim::Loading::impact;
+    if (doc.has("folder")) r.folder = doc["folder"].string();
+    r.nodes = static_cast<std::int64_t>(doc["nodes"].number());
+    r.run_files = static_cast<std::size_t>(doc["run_files"].number());
+    r.bootstrap_replicates = static_cast<std::size_t>(doc["bootstrap_replicates"].number());
+    for (const auto& v : doc["controls"].array()) {
+      ControlAverage c;
+      c.control = v["control"].number();
+      c.events = static_cast<std::size_t>(v["events"].number());
+      c.largest_fraction = read_mean(v["largest_fraction"]);
+      c.second_fraction = read_mean(v["second_fraction"]);
+      c.average_mass = read_mean(v["average_mass"]);
+      c.fragments = read_mean(v["fragments"]);
+      r.analysis.averages.push_back(c);
+    }
+    read_critical_point(doc, r.analysis);
+    read_transition(doc, r);
+    read_collapse(doc, r.analysis);
+    return r;
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  }
 }
 
 }  // namespace shellfrag::sweep

@@ -1,18 +1,29 @@
 // The criticality section from a hand-made criticality.json with the layout `shellfrag
-// criticality` writes (the CLI test runs the real analysis, which draws the same figures).
+// criticality` writes, read through sweep::read_criticality_record (the CLI test runs the real
+// analysis, which draws the same figures).
 #include "shellfrag/report/criticality_section.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/sweep/criticality_analysis.hpp"
+#include "shellfrag/sweep/criticality_json.hpp"
 
 namespace shellfrag::report {
 namespace {
+
+sweep::CriticalityRecord record_of(const std::string& text, const std::string& source = "criticality.json") {
+  return sweep::read_criticality_record(parse_json(text, source), source);
+}
 
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
@@ -124,8 +135,7 @@ std::string criticality_json(bool with_curves = true) {
 }
 
 TEST(CriticalitySection, FiguresForEveryAnalogueOfThePaper) {
-  const JsonValue doc = parse_json(criticality_json(), "criticality.json");
-  const auto figures = criticality_figures(doc, "criticality.json");
+  const auto figures = criticality_figures(record_of(criticality_json()));
   std::vector<std::string> stems;
   for (const auto& f : figures) stems.push_back(f.stem);
   EXPECT_EQ(stems, (std::vector<std::string>{"order-parameter", "average-mass", "fragments", "largest-loglog",
@@ -142,8 +152,7 @@ TEST(CriticalitySection, FiguresForEveryAnalogueOfThePaper) {
 
 TEST(CriticalitySection, SectionShowsTheTableTheFiguresAndItsNumbers) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
-  const JsonValue doc = parse_json(criticality_json(), "criticality.json");
-  const ReportSection s = criticality_section(doc, "criticality.json");
+  const ReportSection s = criticality_section(record_of(criticality_json()));
   EXPECT_EQ(s.id, "criticality");
   EXPECT_EQ(count(s.html, "<svg"), 7u);
   EXPECT_NE(s.html.find("out/&lt;sweep&gt;"), std::string::npos);  // escaped
@@ -160,31 +169,88 @@ TEST(CriticalitySection, SectionShowsTheTableTheFiguresAndItsNumbers) {
 }
 
 TEST(CriticalitySection, WithoutCollapseCurvesThereIsNoCollapseFigure) {
-  const auto figures = criticality_figures(parse_json(criticality_json(false), "c.json"), "c.json");
+  const auto figures = criticality_figures(record_of(criticality_json(false)));
   EXPECT_EQ(figures.size(), 6u);
 }
 
 // Each realization's drop, read once for the criticality section and the paper table: shown
 // when measured, nothing for files of older versions or without two loads within the step.
 TEST(CriticalitySection, RealizationDropIsShownWhereMeasured) {
-  const auto drop = [](const std::string& transition) {
-    return realization_drop_text(parse_json("{\"transition\": " + transition + "}", "c.json"));
+  const auto drop = [](const std::string& realization_drop) {
+    std::string text = criticality_json();
+    const std::string kind = "\"kind\": \"abrupt\"";
+    text.replace(text.find(kind), kind.size(), kind + realization_drop);
+    return realization_drop_text(record_of(text));
   };
   const RealizationDropText measured =
-      drop("{\"kind\": \"abrupt\", \"realization_drop\": {\"mean\": 0.92, \"error\": 0.03, \"seeds\": 4}}");
+      drop(", \"realization_drop\": {\"mean\": 0.92, \"error\": 0.03, \"seeds\": 4, \"largest\": 1}");
   EXPECT_EQ(measured.value, "0.92 &plusmn; 0.03");
   EXPECT_EQ(measured.seeds, 4.0);
-  EXPECT_EQ(drop("{\"kind\": \"abrupt\"}").value, "");
-  EXPECT_EQ(drop("{\"realization_drop\": {\"mean\": null, \"error\": null, \"seeds\": 0}}").value, "");
+  EXPECT_EQ(drop("").value, "");
+  EXPECT_EQ(drop(", \"realization_drop\": {\"mean\": null, \"error\": null, \"seeds\": 0, \"largest\": null}").value,
+            "");
 }
 
-TEST(CriticalitySection, AMissingFieldNamesTheFile) {
+TEST(CriticalitySection, AMissingFieldNamesTheFileAndTheField) {
   try {
-    (void)criticality_figures(parse_json(R"({"controls": []})", "bad.json"), "bad.json");
+    (void)record_of(R"({"load": "pressure", "nodes": 2000, "run_files": 3, "bootstrap_replicates": 9, "controls": []})",
+                    "bad.json");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("critical"), std::string::npos) << e.what();
   }
+  EXPECT_THROW((void)record_of(R"({"load": "explosion"})"), InputError);
+}
+
+// The record read back from criticality.json is the analysis that wrote it: the section built
+// from either is the same.
+TEST(CriticalitySection, TheRecordReadBackDrawsWhatTheAnalysisDraws) {
+  sweep::SweepResults results;
+  results.loading = sim::Loading::impact;
+  results.nodes = 500;
+  for (const double e : {200.0, 300.0, 400.0, 450.0, 500.0, 550.0, 600.0, 700.0, 900.0, 1200.0}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      sweep::SweepEvent ev;
+      ev.control = e;
+      ev.seed = seed;
+      ev.total_mass = 1.0;
+      ev.file = "energy-" + std::to_string(static_cast<int>(e)) + "_seed-" + std::to_string(seed) + ".h5";
+      // A largest piece falling smoothly through E = 500 J, the rest in pieces of 2-20 nodes.
+      const double largest = 1.0 / (1.0 + std::pow(e / 500.0, 6.0)) * (1.0 - 0.02 * seed) + 0.004;
+      ev.masses.push_back(largest);
+      double left = 1.0 - largest;
+      for (int k = 0; left > 1e-9; ++k) {
+        const double piece = std::min(left, 0.002 * (1 + (k * 5 + static_cast<int>(seed)) % 10));
+        ev.masses.push_back(piece);
+        left -= piece;
+      }
+      results.events.push_back(std::move(ev));
+    }
+  }
+  sweep::CriticalityOptions options;
+  options.bootstrap = 10;
+  options.critical.bracket_low = 350;
+  options.critical.bracket_high = 700;
+  options.bracket_text = "350:700";
+  const sweep::CriticalityAnalysis analysis = sweep::analyse_criticality(results, options);
+  const sweep::CriticalityRecord direct = sweep::criticality_record(results, analysis, options, "sweep");
+  const sweep::CriticalityRecord read =
+      record_of(sweep::criticality_json(results, analysis, options, {"sweep", "shellfrag criticality sweep"}));
+  const auto a = criticality_figures(direct), b = criticality_figures(read);
+  EXPECT_EQ(a.size(), 7u);  // the collapse too
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].stem, b[k].stem);
+    EXPECT_EQ(a[k].figure.script, b[k].figure.script) << a[k].stem;
+    ASSERT_EQ(a[k].figure.data.size(), b[k].figure.data.size()) << a[k].stem;
+    for (std::size_t d = 0; d < a[k].figure.data.size(); ++d) {
+      EXPECT_EQ(a[k].figure.data[d].columns, b[k].figure.data[d].columns) << a[k].stem;
+    }
+  }
+  EXPECT_EQ(read.criterion, direct.criterion);
+  EXPECT_EQ(read.analysis.jumps.drop.count, direct.analysis.jumps.drop.count);
+  EXPECT_EQ(read.analysis.mle.fit.has_value(), direct.analysis.mle.fit.has_value());
 }
 
 }  // namespace

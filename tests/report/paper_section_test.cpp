@@ -1,5 +1,5 @@
-// The "Reproducing the paper" table from hand-made criticality.json documents (the fields
-// `shellfrag criticality` writes that the table reads).
+// The "Reproducing the paper" table from hand-made criticality records (the fields the table
+// reads).
 #include "shellfrag/report/paper_section.hpp"
 
 #include <gtest/gtest.h>
@@ -8,23 +8,36 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
-#include "shellfrag/core/json_value.hpp"
+#include "shellfrag/sweep/criticality_json.hpp"
 
 namespace shellfrag::report {
 namespace {
 
-std::string study(const std::string& load, const std::string& kind, double alpha, double alpha_error) {
-  const std::string e = R"({"value": )" + std::to_string(alpha) + R"(, "error": )" + std::to_string(alpha_error) + "}";
-  return R"({"load": ")" + load + R"(", "nodes": 6000, "unit": "J", "transition": {"kind": ")" + kind +
-         R"("}, "critical": {"value": 1752, "error": 1.7}, "exponents": {"alpha": )" + e +
-         R"(, "beta": {"value": 0.31, "error": null}, "gamma": {"value": 0.96, "error": 0.02}},
-         "collapse": {"delta": 2.13, "delta_error": 0.03, "tau": null, "tau_error": null},
-         "tau_mle": {"tau": 1.73, "tau_err": 0.04}})";
+sweep::CriticalityRecord study(sim::Loading loading, TransitionKind kind, double alpha, double alpha_error) {
+  sweep::CriticalityRecord r;
+  r.loading = loading;
+  r.nodes = 6000;
+  auto& a = r.analysis;
+  a.fit.transition = kind;
+  a.fit.critical = 1752;
+  a.critical_error = 1.7;
+  a.fit.alpha = alpha;
+  a.bootstrap.alpha.sd = alpha_error;
+  a.fit.beta = 0.31;  // its error unknown (NaN)
+  a.fit.gamma = 0.96;
+  a.bootstrap.gamma.sd = 0.02;
+  a.collapse.delta = 2.13;
+  a.collapse_bootstrap.delta_sd = 0.03;  // tau of the collapse not measured (NaN)
+  BoundedPowerLawFit mle;
+  mle.tau = 1.73;
+  mle.tau_err = 0.04;
+  a.mle.fit = mle;
+  return r;
 }
 
 TEST(PaperSection, RowsPutOursBesideThePapersWithTheDifferenceInSigmas) {
-  const JsonValue impact = parse_json(study("impact", "continuous", 0.70, 0.03), "i.json");
-  const JsonValue pressure = parse_json(study("pressure", "continuous", 0.43, 0.06), "p.json");
+  const auto impact = study(sim::Loading::impact, TransitionKind::continuous, 0.70, 0.03);
+  const auto pressure = study(sim::Loading::pressure, TransitionKind::continuous, 0.43, 0.06);
   const auto rows = paper_rows(impact, pressure);
   ASSERT_EQ(rows.size(), 11u);
   EXPECT_EQ(rows[0].quantity, "alpha (impact)");
@@ -45,7 +58,7 @@ TEST(PaperSection, RowsPutOursBesideThePapersWithTheDifferenceInSigmas) {
 }
 
 TEST(PaperSection, ALoadMixUpNamesTheFile) {
-  const JsonValue impact = parse_json(study("impact", "continuous", 0.7, 0.03), "i.json");
+  const auto impact = study(sim::Loading::impact, TransitionKind::continuous, 0.7, 0.03);
   try {
     (void)paper_section(impact, "i.json", impact, "second.json");
     FAIL() << "no error";

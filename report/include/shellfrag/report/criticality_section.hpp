@@ -1,7 +1,8 @@
 #pragma once
-// The criticality section of the report, from the criticality.json that `shellfrag criticality
-// DIR` writes: the analogues of Figs. 7-14 of Wittel et al. (PRE 71, 016108, 2005) drawn by
-// gnuplot, and the table of the critical point and exponents beside the paper's values.
+// The criticality section of the report, from the record of `shellfrag criticality DIR`
+// (criticality.json read through sweep::read_criticality_record, or the analysis just made): the analogues of Figs.
+// 7-14 of Wittel et al. (PRE 71, 016108, 2005) drawn by gnuplot, and the table of the critical point and exponents
+// beside the paper's values.
 //
 // Figures (criticality_figures, in this order, each with a file-name stem):
 //   order-parameter   <Mmax/Mtot> and <M2nd/Mtot> against the control value (Figs. 7, 10)
@@ -14,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "shellfrag/core/json_value.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
 #include "shellfrag/report/report_section.hpp"
+#include "shellfrag/sweep/criticality_json.hpp"
 
 namespace shellfrag::report {
 
@@ -25,19 +26,17 @@ struct NamedFigure {
   GnuplotFigure figure;
 };
 
-// InputError (naming `source`) when a field the figures need is missing or of the wrong kind.
-std::vector<NamedFigure> criticality_figures(const JsonValue& criticality, const std::string& source);
+std::vector<NamedFigure> criticality_figures(const sweep::CriticalityRecord& criticality);
 
 // id "criticality"; html = summary paragraph, results table, the figures inline.
-ReportSection criticality_section(const JsonValue& criticality, const std::string& source);
+ReportSection criticality_section(const sweep::CriticalityRecord& criticality);
 
-// Each realization's drop of criticality.json, "0.92 &plusmn; 0.03" (HTML), and the seeds it is
-// the mean over; "" and 0 when the file has none (older versions) or no seed had two loads
-// within the criterion's step.
+// Each realization's drop, "0.92 &plusmn; 0.03" (HTML), and the seeds it is the mean over; ""
+// and 0 when the record has none (older files) or no seed had two loads within the criterion's step.
 struct RealizationDropText {
   std::string value;
   double seeds = 0.0;
 };
-RealizationDropText realization_drop_text(const JsonValue& criticality);
+RealizationDropText realization_drop_text(const sweep::CriticalityRecord& criticality);
 
 }  // namespace shellfrag::report

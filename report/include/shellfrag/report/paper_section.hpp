@@ -1,13 +1,13 @@
 #pragma once
 // "Reproducing the paper": one table of the values Wittel et al. report (PRE 71, 016108, 2005:
 // transition kinds, alpha, beta, gamma, delta, tau of Figs. 7-14) beside ours, from the
-// criticality.json of an impact sweep and of a pressure sweep, with each difference in units
+// criticality records of an impact sweep and of a pressure sweep, with each difference in units
 // of the combined standard error. Built by `shellfrag report` when it is given criticality
 // files of both loadings (the first of each).
 #include <string>
 
-#include "shellfrag/core/json_value.hpp"
 #include "shellfrag/report/report_section.hpp"
+#include "shellfrag/sweep/criticality_json.hpp"
 
 namespace shellfrag::report {
 
@@ -20,10 +20,10 @@ struct PaperRow {
 };
 
 // Rows in the paper's order: transition kinds are text rows of the section, not PaperRows.
-std::vector<PaperRow> paper_rows(const JsonValue& impact, const JsonValue& pressure);
+std::vector<PaperRow> paper_rows(const sweep::CriticalityRecord& impact, const sweep::CriticalityRecord& pressure);
 
-// id "paper"; InputError naming the file when a criticality.json lacks a field.
-ReportSection paper_section(const JsonValue& impact, const std::string& impact_source, const JsonValue& pressure,
-                            const std::string& pressure_source);
+// id "paper"; InputError naming the file when a record is not of its loading.
+ReportSection paper_section(const sweep::CriticalityRecord& impact, const std::string& impact_source,
+                            const sweep::CriticalityRecord& pressure, const std::string& pressure_source);
 
 }  // namespace shellfrag::report
