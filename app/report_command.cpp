@@ -150,7 +150,9 @@ void run_report(const ReportOptions& o) {
       inputs.push_back(files[k].file);
     }
   };
-  add_study(numerics, [&](std::size_t k) { return numerics_section(numerics[k].document, numerics[k].file.path); });
+  add_study(numerics, [&](std::size_t k) {
+    return numerics_section(sim::read_numerics_record(numerics[k].document, numerics[k].file.path));
+  });
   std::vector<sweep::CriticalityRecord> records;
   for (const auto& c : criticality) records.push_back(sweep::read_criticality_record(c.document, c.file.path));
   add_study(criticality, [&](std::size_t k) { return criticality_section(records[k]); });

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/html.hpp"
 
@@ -41,22 +40,22 @@ std::string num(double x, int digits = 3) { return std::isfinite(x) ? significan
 
 }  // namespace
 
-std::optional<GnuplotFigure> work_precision_figure(const JsonValue& study) {
+std::optional<GnuplotFigure> work_precision_figure(const sim::WorkPrecisionStudy& study) {
   GnuplotFigure fig;
-  fig.title = "Work-precision, " + study["scene"].string();
+  fig.title = "Work-precision, " + study.scene_name;
   fig.width_px = 760;
   fig.height_px = 500;
   // integrator -> observable -> (wall, error) of the completed levels; the noise floors.
   std::map<std::string, std::map<std::string, std::vector<std::pair<double, double>>>> curves;
   std::map<std::string, double> floors;
   double wall_min = INFINITY, wall_max = 0.0;
-  for (const JsonValue& p : study["ladder"].array()) {
-    const double error = p["error"].number_or_nan(), wall = p["wall_seconds"].number_or_nan();
-    const std::string& observable = p["observable"].string();
-    const double floor = p["noise_floor"].number_or_nan();
+  for (const sim::LadderPoint& p : study.ladder) {
+    const double error = p.error, wall = p.wall_seconds;
+    const std::string& observable = p.observable;
+    const double floor = p.noise_floor;
     if (std::isfinite(floor) && floor > 0.0) floors[observable] = std::max(floors[observable], floor);
-    if (p["status"].string() != "completed" || !(error > 0.0) || !(wall > 0.0)) continue;
-    curves[p["integrator"].string()][observable].emplace_back(wall, error);
+    if (p.status != "completed" || !(error > 0.0) || !(wall > 0.0)) continue;
+    curves[p.integrator][observable].emplace_back(wall, error);
     wall_min = std::min(wall_min, wall);
     wall_max = std::max(wall_max, wall);
   }
@@ -98,36 +97,28 @@ std::optional<GnuplotFigure> work_precision_figure(const JsonValue& study) {
   return fig;
 }
 
-ReportSection numerics_section(const JsonValue& numerics, std::string_view source) {
-  if (!numerics.has("kind") || !numerics["kind"].is_string() || numerics["kind"].string() != "shellfrag numerics") {
-    throw InputError(std::string(source) +
-                     ": not a numerics.json of shellfrag numerics (no kind 'shellfrag numerics')");
-  }
+ReportSection numerics_section(const sim::NumericsRecord& numerics) {
   ReportSection section;
   section.id = "numerics";
   section.title = "Numerics: error against run time, stability";
   std::ostringstream html;
-  html << "<p>Work-precision study (<code>" << html_escape(numerics["command"].string())
+  html << "<p>Work-precision study (<code>" << html_escape(numerics.command)
        << "</code>): every integrator over a ladder dt<sub>0</sub> 2<sup>-k</sup>, errors against a reference at "
           "a much smaller step; after fracture, the spread over seeds (meshes) is the noise floor.</p>\n";
-  for (const JsonValue& scene : numerics["scenes"].array()) {
-    const JsonValue& s = scene["study"];
-    html << "<h3>" << html_escape(s["scene"].string()) << "</h3>\n<p>" << num(s["nodes"].number(), 6) << " nodes; "
-         << "omega<sub>max</sub> = " << num(s["omega_max_power_iteration"].number(), 4)
-         << " rad/s (power iteration), Gershgorin bound " << num(s["omega_max_gershgorin_bound"].number(), 4)
-         << " rad/s; dt<sub>0</sub> = " << num(s["dt0"].number_or_nan(), 4)
-         << " s; positions compared at t<sub>a</sub> = " << num(s["position_time"].number_or_nan(), 4) << " s.</p>\n";
+  for (const sim::NumericsScene& scene : numerics.scenes) {
+    const sim::WorkPrecisionStudy& s = scene.study;
+    html << "<h3>" << html_escape(s.scene_name) << "</h3>\n<p>" << num(static_cast<double>(s.nodes), 6) << " nodes; "
+         << "omega<sub>max</sub> = " << num(s.omega_power, 4) << " rad/s (power iteration), Gershgorin bound "
+         << num(s.omega_gershgorin, 4) << " rad/s; dt<sub>0</sub> = " << num(s.dt0, 4)
+         << " s; positions compared at t<sub>a</sub> = " << num(s.position_time, 4) << " s.</p>\n";
     if (const auto fig = work_precision_figure(s)) html << render_svg(*fig) << '\n';
-    const auto& orders = s["orders"].array();
-    if (!orders.empty()) {
+    if (!s.orders.empty()) {
       html << "<table class=\"numbers\"><caption>Measured convergence orders (slope of ln error against ln dt)"
               "</caption>\n<tr><th>integrator</th><th>observable</th><th>order</th><th>levels used</th></tr>\n";
-      for (const JsonValue& o : orders) {
-        html << "<tr><td>" << html_escape(o["integrator"].string()) << "</td><td>"
-             << html_escape(o["observable"].string()) << "</td><td>"
-             << (o.has("at_floor") && o["at_floor"].boolean() ? std::string("at floor")
-                                                              : num(o["order"].number_or_nan()))
-             << "</td><td>" << num(o["points"].number(), 3) << "</td></tr>\n";
+      for (const sim::ConvergenceOrder& o : s.orders) {
+        html << "<tr><td>" << html_escape(o.integrator) << "</td><td>" << html_escape(o.observable) << "</td><td>"
+             << (o.at_floor ? std::string("at floor") : num(o.order)) << "</td><td>"
+             << num(static_cast<double>(o.points), 3) << "</td></tr>\n";
       }
       html << "</table>\n";
     }
@@ -135,13 +126,11 @@ ReportSection numerics_section(const JsonValue& numerics, std::string_view sourc
             "</caption>\n<tr><th>integrator</th><th>(omega dt)<sub>max</sub> theory</th><th>accepted dt [s]</th>"
             "<th>blow-up dt [s]</th><th>omega<sub>max</sub> dt there</th><th>Gershgorin omega dt there</th>"
             "<th>run at auto dt</th><th>energy residual</th><th>broken</th></tr>\n";
-    for (const JsonValue& r : s["stability"].array()) {
-      html << "<tr><td>" << html_escape(r["integrator"].string()) << "</td><td>"
-           << num(r["theory_omega_dt"].number(), 4) << "</td><td>" << num(r["accepted_dt"].number()) << "</td><td>"
-           << num(r["blowup_dt"].number_or_nan()) << "</td><td>" << num(r["blowup_omega_dt"].number_or_nan(), 4)
-           << "</td><td>" << num(r["blowup_gershgorin_omega_dt"].number_or_nan(), 4) << "</td><td>"
-           << html_escape(r["auto_status"].string()) << "</td><td>" << num(r["auto_energy_error"].number_or_nan())
-           << "</td><td>" << num(r["auto_broken_fraction"].number_or_nan()) << "</td></tr>\n";
+    for (const sim::StabilityRow& r : s.stability) {
+      html << "<tr><td>" << html_escape(r.integrator) << "</td><td>" << num(r.theory_omega_dt, 4) << "</td><td>"
+           << num(r.accepted_dt) << "</td><td>" << num(r.blowup_dt) << "</td><td>" << num(r.blowup_omega_dt, 4)
+           << "</td><td>" << num(s.omega_gershgorin * r.blowup_dt, 4) << "</td><td>" << html_escape(r.auto_status)
+           << "</td><td>" << num(r.auto_energy_error) << "</td><td>" << num(r.auto_broken_fraction) << "</td></tr>\n";
     }
     html << "</table>\n";
   }
@@ -149,45 +138,49 @@ ReportSection numerics_section(const JsonValue& numerics, std::string_view sourc
   // The numbers shown: per scene, its omegas, orders, stability rows and noise floors.
   section.write_numbers = [numerics](JsonWriter& j) {
     j.begin_object();
-    j.key("command").value(numerics["command"].string());
+    j.key("command").value(numerics.command);
     j.key("scenes").begin_array();
-    for (const JsonValue& scene : numerics["scenes"].array()) {
-      const JsonValue& s = scene["study"];
+    for (const sim::NumericsScene& scene : numerics.scenes) {
+      const sim::WorkPrecisionStudy& s = scene.study;
       j.begin_object();
-      j.key("scene").value(s["scene"].string());
-      j.key("nodes").value(s["nodes"].number());
-      j.key("omega_max_power_iteration").value(s["omega_max_power_iteration"].number());
-      j.key("omega_max_gershgorin_bound").value(s["omega_max_gershgorin_bound"].number());
-      j.key("dt0").value(s["dt0"].number_or_nan());
-      j.key("position_time").value(s["position_time"].number_or_nan());
+      j.key("scene").value(s.scene_name);
+      j.key("nodes").value(s.nodes);
+      j.key("omega_max_power_iteration").value(s.omega_power);
+      j.key("omega_max_gershgorin_bound").value(s.omega_gershgorin);
+      j.key("dt0").value(s.dt0);
+      j.key("position_time").value(s.position_time);
       j.key("orders").begin_array();
-      for (const JsonValue& o : s["orders"].array()) {
+      for (const sim::ConvergenceOrder& o : s.orders) {
         j.begin_object();
-        j.key("integrator").value(o["integrator"].string());
-        j.key("observable").value(o["observable"].string());
-        j.key("order").value(o["order"].number_or_nan());
-        j.key("points").value(o["points"].number());
+        j.key("integrator").value(o.integrator);
+        j.key("observable").value(o.observable);
+        j.key("order").value(o.order);
+        j.key("points").value(o.points);
         j.end_object();
       }
       j.end_array();
       j.key("noise_floors").begin_array();
-      for (const JsonValue& r : s["reference_spread"].array()) {
+      for (const auto& r : s.reference_spread) {
         j.begin_object();
-        j.key("observable").value(r["observable"].string());
-        j.key("mean").value(r["mean"].number_or_nan());
-        j.key("sd").value(r["sd"].number_or_nan());
+        j.key("observable").value(r.observable);
+        j.key("mean").value(r.mean);
+        j.key("sd").value(r.sd);
         j.end_object();
       }
       j.end_array();
       j.key("stability").begin_array();
-      for (const JsonValue& r : s["stability"].array()) {
+      for (const sim::StabilityRow& r : s.stability) {
         j.begin_object();
-        for (const char* key : {"theory_omega_dt", "accepted_dt", "auto_dt", "blowup_dt", "blowup_omega_dt",
-                                "blowup_gershgorin_omega_dt", "auto_energy_error", "auto_broken_fraction"}) {
-          j.key(key).value(r[key].number_or_nan());
-        }
-        j.key("integrator").value(r["integrator"].string());
-        j.key("auto_status").value(r["auto_status"].string());
+        j.key("theory_omega_dt").value(r.theory_omega_dt);
+        j.key("accepted_dt").value(r.accepted_dt);
+        j.key("auto_dt").value(r.auto_dt);
+        j.key("blowup_dt").value(r.blowup_dt);
+        j.key("blowup_omega_dt").value(r.blowup_omega_dt);
+        j.key("blowup_gershgorin_omega_dt").value(s.omega_gershgorin * r.blowup_dt);
+        j.key("auto_energy_error").value(r.auto_energy_error);
+        j.key("auto_broken_fraction").value(r.auto_broken_fraction);
+        j.key("integrator").value(r.integrator);
+        j.key("auto_status").value(r.auto_status);
         j.end_object();
       }
       j.end_array();

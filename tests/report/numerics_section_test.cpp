@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/sim/numerics_record.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -45,8 +48,7 @@ const char* kDocument = R"({
 
 TEST(NumericsSection, BuildsPlotOrdersAndStabilityTableFromTheJson) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed (scripts/setup.sh installs gnuplot-nox)";
-  const JsonValue doc = parse_json(kDocument, "numerics.json");
-  const ReportSection section = numerics_section(doc, "numerics.json");
+  const ReportSection section = numerics_section(sim::read_numerics_record(parse_json(kDocument, "n.json"), "n.json"));
   EXPECT_EQ(section.id, "numerics");
   EXPECT_FALSE(section.title.empty());
   const std::string& html = section.html;
@@ -71,8 +73,8 @@ TEST(NumericsSection, BuildsPlotOrdersAndStabilityTableFromTheJson) {
 }
 
 TEST(NumericsSection, FigureHasOneCurvePerIntegratorAndObservableAndTheNoiseFloor) {
-  const JsonValue doc = parse_json(kDocument, "numerics.json");
-  const auto fig = work_precision_figure(doc["scenes"].array().at(0)["study"]);
+  const auto fig =
+      work_precision_figure(sim::read_numerics_record(parse_json(kDocument, "n.json"), "n.json").scenes.at(0).study);
   ASSERT_TRUE(fig.has_value());
   // verlet position (2 points), gear position (1 completed point), gear broken_curve, its floor.
   ASSERT_EQ(fig->data.size(), 4u);
@@ -83,9 +85,39 @@ TEST(NumericsSection, FigureHasOneCurvePerIntegratorAndObservableAndTheNoiseFloo
 }
 
 TEST(NumericsSection, RefusesOtherDocumentsAndHasNoFigureWithoutALadder) {
-  EXPECT_THROW((void)numerics_section(parse_json(R"({"kind": "fit"})", "x.json"), "x.json"), InputError);
-  const JsonValue empty = parse_json(R"({"scene": "s", "ladder": []})", "y.json");
-  EXPECT_FALSE(work_precision_figure(empty).has_value());
+  EXPECT_THROW((void)sim::read_numerics_record(parse_json(R"({"kind": "fit"})", "x.json"), "x.json"), InputError);
+  sim::WorkPrecisionStudy stability_only;
+  stability_only.scene_name = "s";
+  EXPECT_FALSE(work_precision_figure(stability_only).has_value());
+}
+
+// numerics.json written from a record reads back as that record: the section is the same.
+TEST(NumericsSection, TheRecordWrittenAndReadBackIsTheSame) {
+  const sim::NumericsRecord first = sim::read_numerics_record(parse_json(kDocument, "n.json"), "n.json");
+  const std::string text = sim::numerics_json(first);
+  const sim::NumericsRecord second = sim::read_numerics_record(parse_json(text, "again.json"), "again.json");
+  EXPECT_EQ(sim::numerics_json(second), text);
+  EXPECT_EQ(sim::numerics_ladder_csv(second), sim::numerics_ladder_csv(first));
+  EXPECT_EQ(sim::numerics_stability_csv(second), sim::numerics_stability_csv(first));
+  const auto a = work_precision_figure(first.scenes.at(0).study), b = work_precision_figure(second.scenes.at(0).study);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->script, b->script);
+  ASSERT_EQ(a->data.size(), b->data.size());
+  for (std::size_t k = 0; k < a->data.size(); ++k) EXPECT_EQ(a->data[k].columns, b->data[k].columns);
+  // One row per ladder point, order and stability row, after the header.
+  const std::string ladder = sim::numerics_ladder_csv(first);
+  EXPECT_EQ(std::count(ladder.begin(), ladder.end(), '\n'), 1 + 5);
+  EXPECT_NE(ladder.find("tiny<scene>,gear,1,2e-05,0.9,broken_curve,completed,0.0136,0.00368,0.07,900\n"),
+            std::string::npos)
+      << ladder;
+  try {
+    std::string broken = kDocument;
+    broken.replace(broken.find("\"omega_dt\": 1.8"), 15, "\"omega_dt\": \"x\"");
+    (void)sim::read_numerics_record(parse_json(broken, "broken.json"), "broken.json");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.json: "), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
