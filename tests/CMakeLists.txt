@@ -109,3 +109,26 @@ if(NOT SHELLFRAG_SANITIZE)
                    ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test-output/paraview)
   set_tests_properties(ParaView.OpensTheRunFileAndRendersTheCrackMap PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# Every public header compiles on its own (and twice in one unit: its include guard holds):
+# one generated translation unit per header of every module's include/ folder, built with the
+# project's warnings. A header that leans on what its includer happened to include fails here.
+file(GLOB_RECURSE public_headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/*/include/shellfrag/*.hpp)
+set(self_contained_sources "")
+foreach(header ${public_headers})
+  file(RELATIVE_PATH relative ${CMAKE_SOURCE_DIR} ${header})
+  string(REGEX REPLACE "^[^/]+/include/" "" include_name ${relative})
+  string(MAKE_C_IDENTIFIER ${include_name} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/self_contained/${stem}.cpp)
+  set(text "#include \"${include_name}\"\n#include \"${include_name}\"\n")
+  if(EXISTS ${source})
+    file(READ ${source} old)
+  endif()
+  if(NOT EXISTS ${source} OR NOT old STREQUAL text)
+    file(WRITE ${source} ${text})
+  endif()
+  list(APPEND self_contained_sources ${source})
+endforeach()
+add_library(header_self_containment OBJECT ${self_contained_sources})
+target_link_libraries(header_self_containment PRIVATE shellfrag_report shellfrag_match shellfrag_sweep
+                      shellfrag_imaging shellfrag_sim shellfrag_compare shellfrag_core shellfrag_warnings)
