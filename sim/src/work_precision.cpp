@@ -169,46 +169,33 @@ void validate(const WorkPrecisionOptions& opt) {
           "unknown reference integrator '" + opt.reference_integrator + "'");
 }
 
-WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& scene_name,
-                                      const WorkPrecisionOptions& opt,
-                                      const std::function<void(const std::string&)>& progress) {
-  validate(opt);
-  auto say = [&](const std::string& line) {
-    if (progress) progress(line);
-  };
+namespace {
 
-  Scene base = scene_in;
-  base.threads = opt.threads;
-  base.allow_unstable_dt = true;
-  base.snapshot_every = 0;
-  WorkPrecisionStudy study;
-  study.scene_name = scene_name;
-  double widest = 0.0;  // the largest (omega dt)_max of the table: Verlet's
-  for (const auto& entry : integrator_table) widest = std::max(widest, entry.stable_omega_dt);
+using Say = std::function<void(const std::string&)>;
 
-  auto run = [&](Scene s, const std::string& integrator, double dt) {
-    s.integrator = integrator;
-    s.dt = dt;
-    return simulate(s, {}, OnFailure::return_result);
-  };
+SimulationResult run_at(Scene s, const std::string& integrator, double dt) {
+  s.integrator = integrator;
+  s.dt = dt;
+  return simulate(s, {}, OnFailure::return_result);
+}
 
-  // Reference fracture runs, one per seed; the first also gives omega_max and t_b.
-  {
-    const ShellMesh probe_mesh = make_mesh(base);
-    const ShellModel probe(probe_mesh, model_parameters(base, probe_mesh));
-    const StabilityEstimate e = estimate_stability(probe);
-    study.omega_power = e.power_omega;
-    study.omega_gershgorin = e.gershgorin_omega;
-    study.damping_ratio = e.damping_ratio();
-    study.nodes = static_cast<std::int64_t>(probe.node_count());
-    study.springs = static_cast<std::int64_t>(probe.spring_count());
-  }
-  const double dt0 = kSafety * widest / study.omega_power;
-  study.dt0 = dt0;
+// omega_max (power iteration and Gershgorin), the damping ratio and the mesh's size.
+void measure_mesh(const Scene& base, WorkPrecisionStudy& study) {
+  const ShellMesh probe_mesh = make_mesh(base);
+  const ShellModel probe(probe_mesh, model_parameters(base, probe_mesh));
+  const StabilityEstimate e = estimate_stability(probe);
+  study.omega_power = e.power_omega;
+  study.omega_gershgorin = e.gershgorin_omega;
+  study.damping_ratio = e.damping_ratio();
+  study.nodes = static_cast<std::int64_t>(probe.node_count());
+  study.springs = static_cast<std::int64_t>(probe.spring_count());
+}
+
+// The reference fracture runs, one per seed (none without a ladder, one without fracture);
+// the first also gives the breathing omega and the first break t_b.
+std::vector<FractureRun> reference_runs(const Scene& base, const WorkPrecisionOptions& opt, WorkPrecisionStudy& study,
+                                        const Say& say) {
   const int finest = opt.levels - 1;
-  study.reference_dt = std::ldexp(dt0, -(finest + opt.reference_levels));
-  study.fracture_reference_dt = std::ldexp(dt0, -(finest + opt.fracture_reference_levels));
-
   const int fracture_seeds = opt.ladder && opt.fracture ? opt.seeds : (opt.ladder ? 1 : 0);
   std::vector<FractureRun> reference(static_cast<std::size_t>(fracture_seeds));
   const std::int64_t ref_observe = kFractureObserve << (finest + opt.fracture_reference_levels);
@@ -217,7 +204,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     Scene s = base;
     s.seed = base.seed + static_cast<std::uint64_t>(k);
     s.observe_every = ref_observe;
-    const SimulationResult r = run(s, opt.reference_integrator, study.fracture_reference_dt);
+    const SimulationResult r = run_at(s, opt.reference_integrator, study.fracture_reference_dt);
     if (!r.completed()) {
       throw NumericalError("numerics: the reference run (" + opt.reference_integrator +
                            ", dt = " + shortest_decimal(study.fracture_reference_dt) + " s, seed " +
@@ -233,166 +220,183 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
         " s");
   }
 
-  if (opt.ladder) {
-    // t_a: a multiple of dt_0 (so every level lands on it exactly) near half the first break.
-    if (std::isfinite(study.first_break_time)) {
-      study.position_time = std::floor(0.5 * study.first_break_time / dt0) * dt0;
-    } else {
-      const double periods = 2.0 * 2.0 * std::numbers::pi / study.breathing_omega;
-      study.position_time = std::max(1.0, std::floor(std::min(periods, base.max_time) / dt0)) * dt0;
+  return reference;
+}
+
+// The intact phase: positions at t_a against the reference, the energy residual and the
+// linear breathing solution, per integrator and level.
+void intact_ladder(const Scene& base, const WorkPrecisionOptions& opt, WorkPrecisionStudy& study, const Say& say) {
+  const double dt0 = study.dt0;
+  const int finest = opt.levels - 1;
+  // t_a: a multiple of dt_0 (so every level lands on it exactly) near half the first break.
+  if (std::isfinite(study.first_break_time)) {
+    study.position_time = std::floor(0.5 * study.first_break_time / dt0) * dt0;
+  } else {
+    const double periods = 2.0 * 2.0 * std::numbers::pi / study.breathing_omega;
+    study.position_time = std::max(1.0, std::floor(std::min(periods, base.max_time) / dt0)) * dt0;
+  }
+  if (study.position_time < dt0) study.position_time = kNaN;
+
+  const bool intact_phase = std::isfinite(study.position_time);
+  Scene intact = base;
+  intact.max_time = study.position_time;
+  intact.quiet_time = kNever;
+  std::vector<double> x_ref, x0;
+  if (intact_phase) {
+    auto at = [&](const std::string& integrator, int level) {
+      Scene s = intact;
+      s.observe_every = std::int64_t{1} << level;
+      return run_at(s, integrator, std::ldexp(dt0, -level));
+    };
+    const int ref_level = finest + opt.reference_levels;
+    const SimulationResult ref = at(opt.reference_integrator, ref_level);
+    const SimulationResult finer = at(opt.reference_integrator, ref_level + 1);
+    if (!ref.completed() || !finer.completed()) {
+      throw NumericalError("numerics: the position reference run failed: " + ref.failure + finer.failure);
     }
-    if (study.position_time < dt0) study.position_time = kNaN;
-
-    const bool intact_phase = std::isfinite(study.position_time);
-    Scene intact = base;
-    intact.max_time = study.position_time;
-    intact.quiet_time = kNever;
-    std::vector<double> x_ref, x0;
-    if (intact_phase) {
-      auto at = [&](const std::string& integrator, int level) {
-        Scene s = intact;
-        s.observe_every = std::int64_t{1} << level;
-        return run(s, integrator, std::ldexp(dt0, -level));
-      };
-      const int ref_level = finest + opt.reference_levels;
-      const SimulationResult ref = at(opt.reference_integrator, ref_level);
-      const SimulationResult finer = at(opt.reference_integrator, ref_level + 1);
-      if (!ref.completed() || !finer.completed()) {
-        throw NumericalError("numerics: the position reference run failed: " + ref.failure + finer.failure);
-      }
-      x_ref = ref.final_position;
-      x0 = initial_positions(ref);
-      study.reference_position_error = rms_relative_difference(finer.final_position, x_ref, x0);
-      for (const auto& entry : integrator_table) {
-        const std::string name(entry.name);
-        for (int level = 0; level <= finest; ++level) {
-          const SimulationResult r = at(name, level);
-          const double dt = std::ldexp(dt0, -level);
-          const std::string status(status_name(r.status));
-          const bool ok = r.completed();
-          const auto [dv_lin, amplitude] = breathing(base, r, study.position_time);
-          const double values[3] = {ok ? rms_relative_difference(r.final_position, x_ref, x0) : kNaN,
-                                    ok ? worst_energy_ratio(r.observables) : kNaN,
-                                    ok ? std::abs(r.observables.dv.back() - dv_lin) / amplitude : kNaN};
-          const char* names[3] = {"position", "energy", "breathing"};
-          for (int q = 0; q < 3; ++q) {
-            study.ladder.push_back({name, level, dt, study.omega_power * dt, names[q], status, values[q], kNaN,
-                                    r.stepping_seconds, r.steps});
-          }
-          say(name + " level " + std::to_string(level) + " (intact phase): " + status);
-        }
-      }
-    }
-
-    if (opt.fracture) {
-      std::vector<std::vector<double>> ref_values(4);  // fragments, largest, tau, broken_curve (per seed)
-      for (const auto& f : reference) {
-        ref_values[0].push_back(f.fragments);
-        ref_values[1].push_back(f.largest_fraction);
-        ref_values[2].push_back(f.tau);
-      }
-      // The spread of B(t) over seeds: max over t of the sd across seeds, / springs.
-      double curve_sd = 0.0;
-      const std::size_t longest = [&] {
-        std::size_t m = 0;
-        for (const auto& f : reference) m = std::max(m, f.broken.size());
-        return m;
-      }();
-      for (std::size_t j = 0; j < longest; ++j) {
-        std::vector<double> at_j;
-        for (const auto& f : reference) {
-          at_j.push_back(f.broken.empty() ? kNaN : f.broken[std::min(j, f.broken.size() - 1)] / f.springs);
-        }
-        const double sd = mean_sd(at_j).sd;
-        if (std::isfinite(sd)) curve_sd = std::max(curve_sd, sd);
-      }
-      const char* names[5] = {"fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"};
-      double floors[5];
-      for (int q = 0; q < 3; ++q) {
-        const MeanSd m = mean_sd(ref_values[static_cast<std::size_t>(q)]);
-        floors[q] = q == 0 ? m.sd / m.mean : m.sd;  // fragments: relative, like its error
-        study.reference_spread.push_back({names[q], m.mean, m.sd});
-      }
-      floors[3] = opt.seeds > 1 ? curve_sd : kNaN;
-      floors[4] = kNaN;
-      study.reference_spread.push_back({names[3], kNaN, floors[3]});
-
-      for (const auto& entry : integrator_table) {
-        const std::string name(entry.name);
-        for (int level = 0; level <= finest; ++level) {
-          const double dt = std::ldexp(dt0, -level);
-          const std::int64_t observe = kFractureObserve << level;
-          std::vector<std::vector<double>> errors(5);
-          double wall = 0.0;
-          std::int64_t steps = 0;
-          std::string status = "completed";
-          for (int k = 0; k < opt.seeds; ++k) {
-            Scene s = base;
-            s.seed = base.seed + static_cast<std::uint64_t>(k);
-            s.observe_every = observe;
-            const FractureRun f = fracture_observables(run(s, name, dt), observe);
-            const FractureRun& ref = reference[static_cast<std::size_t>(k)];
-            wall += f.wall;
-            steps += f.steps;
-            if (!f.completed) {
-              status = f.status;
-              continue;
-            }
-            errors[0].push_back(std::abs(f.fragments - ref.fragments) / ref.fragments);
-            errors[1].push_back(std::abs(f.largest_fraction - ref.largest_fraction));
-            errors[2].push_back(std::abs(f.tau - ref.tau));
-            errors[3].push_back(curve_difference(f.broken, ref.broken, f.springs));
-            errors[4].push_back(f.energy);
-          }
-          for (int q = 0; q < 5; ++q) {
-            const double error = status == "completed" ? mean_sd(errors[static_cast<std::size_t>(q)]).mean : kNaN;
-            study.ladder.push_back({name, level, dt, study.omega_power * dt, names[q], status, error, floors[q],
-                                    wall / opt.seeds, steps / opt.seeds});
-          }
-          say(name + " level " + std::to_string(level) + " (fracture, " + std::to_string(opt.seeds) +
-              " seeds): " + status);
-        }
-      }
-    }
-
-    // Convergence orders over the asymptotic range (work_precision.hpp).
-    const int near_reference = finest + opt.fracture_reference_levels - 3;  // finest usable fracture level
+    x_ref = ref.final_position;
+    x0 = initial_positions(ref);
+    study.reference_position_error = rms_relative_difference(finer.final_position, x_ref, x0);
     for (const auto& entry : integrator_table) {
-      for (const std::string observable :
-           {"position", "energy", "fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"}) {
-        const bool against_fracture_reference =
-            observable != "position" && observable != "energy" && observable != "energy_fracture";
-        std::vector<double> dts, errs;
-        bool any = false;
-        for (const auto& p : study.ladder) {
-          if (p.integrator != entry.name || p.observable != observable) continue;
-          any = true;
-          double floor = 1e-13;  // round-off
-          if (p.observable == "position") floor = 10.0 * study.reference_position_error;
-          if (std::isfinite(p.noise_floor)) floor = std::max(floor, p.noise_floor);
-          // Levels beyond half the oscillator limit are not in the asymptotic range.
-          if (p.status == "completed" && p.error > floor && p.omega_dt <= 0.5 * entry.oscillator_omega_dt &&
-              (!against_fracture_reference || p.level <= near_reference)) {
-            dts.push_back(p.dt);
-            errs.push_back(p.error);
-          }
+      const std::string name(entry.name);
+      for (int level = 0; level <= finest; ++level) {
+        const SimulationResult r = at(name, level);
+        const double dt = std::ldexp(dt0, -level);
+        const std::string status(status_name(r.status));
+        const bool ok = r.completed();
+        const auto [dv_lin, amplitude] = breathing(base, r, study.position_time);
+        const double values[3] = {ok ? rms_relative_difference(r.final_position, x_ref, x0) : kNaN,
+                                  ok ? worst_energy_ratio(r.observables) : kNaN,
+                                  ok ? std::abs(r.observables.dv.back() - dv_lin) / amplitude : kNaN};
+        const char* names[3] = {"position", "energy", "breathing"};
+        for (int q = 0; q < 3; ++q) {
+          study.ladder.push_back({name, level, dt, study.omega_power * dt, names[q], status, values[q], kNaN,
+                                  r.stepping_seconds, r.steps});
         }
-        if (!any) continue;
-        ConvergenceOrder o{std::string(entry.name), observable, kNaN, static_cast<int>(dts.size()), false, {}, false};
-        for (std::size_t k = 1; k < dts.size(); ++k) {
-          o.local_slopes.push_back(std::log(errs[k - 1] / errs[k]) / std::log(dts[k - 1] / dts[k]));
-        }
-        o.at_floor = dts.size() < 3;
-        if (!o.local_slopes.empty()) {
-          const auto [lo, hi] = std::minmax_element(o.local_slopes.begin(), o.local_slopes.end());
-          o.curved = *hi - *lo > 0.3;
-        }
-        if (!o.at_floor) o.order = log_log_slope(dts, errs);
-        study.orders.push_back(std::move(o));
+        say(name + " level " + std::to_string(level) + " (intact phase): " + status);
       }
     }
   }
+}
 
+// After fracture: fragments, Mmax/Mtot, tau, B(t) and the energy residual against the
+// reference runs of the same seeds, with the seed spread of the references as noise floors.
+void fracture_ladder(const Scene& base, const WorkPrecisionOptions& opt, const std::vector<FractureRun>& reference,
+                     WorkPrecisionStudy& study, const Say& say) {
+  const double dt0 = study.dt0;
+  const int finest = opt.levels - 1;
+  std::vector<std::vector<double>> ref_values(4);  // fragments, largest, tau, broken_curve (per seed)
+  for (const auto& f : reference) {
+    ref_values[0].push_back(f.fragments);
+    ref_values[1].push_back(f.largest_fraction);
+    ref_values[2].push_back(f.tau);
+  }
+  // The spread of B(t) over seeds: max over t of the sd across seeds, / springs.
+  double curve_sd = 0.0;
+  const std::size_t longest = [&] {
+    std::size_t m = 0;
+    for (const auto& f : reference) m = std::max(m, f.broken.size());
+    return m;
+  }();
+  for (std::size_t j = 0; j < longest; ++j) {
+    std::vector<double> at_j;
+    for (const auto& f : reference) {
+      at_j.push_back(f.broken.empty() ? kNaN : f.broken[std::min(j, f.broken.size() - 1)] / f.springs);
+    }
+    const double sd = mean_sd(at_j).sd;
+    if (std::isfinite(sd)) curve_sd = std::max(curve_sd, sd);
+  }
+  const char* names[5] = {"fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"};
+  double floors[5];
+  for (int q = 0; q < 3; ++q) {
+    const MeanSd m = mean_sd(ref_values[static_cast<std::size_t>(q)]);
+    floors[q] = q == 0 ? m.sd / m.mean : m.sd;  // fragments: relative, like its error
+    study.reference_spread.push_back({names[q], m.mean, m.sd});
+  }
+  floors[3] = opt.seeds > 1 ? curve_sd : kNaN;
+  floors[4] = kNaN;
+  study.reference_spread.push_back({names[3], kNaN, floors[3]});
+
+  for (const auto& entry : integrator_table) {
+    const std::string name(entry.name);
+    for (int level = 0; level <= finest; ++level) {
+      const double dt = std::ldexp(dt0, -level);
+      const std::int64_t observe = kFractureObserve << level;
+      std::vector<std::vector<double>> errors(5);
+      double wall = 0.0;
+      std::int64_t steps = 0;
+      std::string status = "completed";
+      for (int k = 0; k < opt.seeds; ++k) {
+        Scene s = base;
+        s.seed = base.seed + static_cast<std::uint64_t>(k);
+        s.observe_every = observe;
+        const FractureRun f = fracture_observables(run_at(s, name, dt), observe);
+        const FractureRun& ref = reference[static_cast<std::size_t>(k)];
+        wall += f.wall;
+        steps += f.steps;
+        if (!f.completed) {
+          status = f.status;
+          continue;
+        }
+        errors[0].push_back(std::abs(f.fragments - ref.fragments) / ref.fragments);
+        errors[1].push_back(std::abs(f.largest_fraction - ref.largest_fraction));
+        errors[2].push_back(std::abs(f.tau - ref.tau));
+        errors[3].push_back(curve_difference(f.broken, ref.broken, f.springs));
+        errors[4].push_back(f.energy);
+      }
+      for (int q = 0; q < 5; ++q) {
+        const double error = status == "completed" ? mean_sd(errors[static_cast<std::size_t>(q)]).mean : kNaN;
+        study.ladder.push_back({name, level, dt, study.omega_power * dt, names[q], status, error, floors[q],
+                                wall / opt.seeds, steps / opt.seeds});
+      }
+      say(name + " level " + std::to_string(level) + " (fracture, " + std::to_string(opt.seeds) + " seeds): " + status);
+    }
+  }
+}
+
+// Convergence orders over the asymptotic range (work_precision.hpp).
+void convergence_orders(const WorkPrecisionOptions& opt, WorkPrecisionStudy& study) {
+  const int finest = opt.levels - 1;
+  // Convergence orders over the asymptotic range (work_precision.hpp).
+  const int near_reference = finest + opt.fracture_reference_levels - 3;  // finest usable fracture level
+  for (const auto& entry : integrator_table) {
+    for (const std::string observable :
+         {"position", "energy", "fragments", "largest_fraction", "tau", "broken_curve", "energy_fracture"}) {
+      const bool against_fracture_reference =
+          observable != "position" && observable != "energy" && observable != "energy_fracture";
+      std::vector<double> dts, errs;
+      bool any = false;
+      for (const auto& p : study.ladder) {
+        if (p.integrator != entry.name || p.observable != observable) continue;
+        any = true;
+        double floor = 1e-13;  // round-off
+        if (p.observable == "position") floor = 10.0 * study.reference_position_error;
+        if (std::isfinite(p.noise_floor)) floor = std::max(floor, p.noise_floor);
+        // Levels beyond half the oscillator limit are not in the asymptotic range.
+        if (p.status == "completed" && p.error > floor && p.omega_dt <= 0.5 * entry.oscillator_omega_dt &&
+            (!against_fracture_reference || p.level <= near_reference)) {
+          dts.push_back(p.dt);
+          errs.push_back(p.error);
+        }
+      }
+      if (!any) continue;
+      ConvergenceOrder o{std::string(entry.name), observable, kNaN, static_cast<int>(dts.size()), false, {}, false};
+      for (std::size_t k = 1; k < dts.size(); ++k) {
+        o.local_slopes.push_back(std::log(errs[k - 1] / errs[k]) / std::log(dts[k - 1] / dts[k]));
+      }
+      o.at_floor = dts.size() < 3;
+      if (!o.local_slopes.empty()) {
+        const auto [lo, hi] = std::minmax_element(o.local_slopes.begin(), o.local_slopes.end());
+        o.curved = *hi - *lo > 0.3;
+      }
+      if (!o.at_floor) o.order = log_log_slope(dts, errs);
+      study.orders.push_back(std::move(o));
+    }
+  }
+}
+
+// Stability per integrator: the blow-up step by bisection, and the scene at its "auto" step.
+void stability_rows(const Scene& base, const WorkPrecisionOptions& opt, WorkPrecisionStudy& study, const Say& say) {
   // Stability: bisection of the blow-up step on the scene with breaking off.
   // The load at 1% (velocity, pressure; energy 1e-4): the linear regime that omega_max
   // describes. At full load an unbreakable shell strains far (150% at 100 P_c), stiffens
@@ -416,7 +420,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     auto fails = [&](double dt) {
       Scene s = unbreakable;
       s.max_time = static_cast<double>(opt.stability_steps) * dt;
-      const SimulationResult r = run(s, name, dt);
+      const SimulationResult r = run_at(s, name, dt);
       if (!r.completed()) reason = r.failure;
       return !r.completed();
     };
@@ -449,7 +453,7 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
     // The scene as given, at the integrator's "auto" step.
     Scene s = base;
     s.allow_unstable_dt = false;
-    const SimulationResult r = run(s, name, 0.0);
+    const SimulationResult r = run_at(s, name, 0.0);
     row.auto_status = std::string(status_name(r.status));
     row.auto_energy_error = worst_energy_ratio(r.observables);
     row.auto_broken_fraction = static_cast<double>(r.breaks.size()) / static_cast<double>(r.mesh.springs.size());
@@ -460,6 +464,38 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
         row.auto_status);
     study.stability.push_back(row);
   }
+}
+
+}  // namespace
+
+WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& scene_name,
+                                      const WorkPrecisionOptions& opt,
+                                      const std::function<void(const std::string&)>& progress) {
+  validate(opt);
+  const Say say = [&](const std::string& line) {
+    if (progress) progress(line);
+  };
+  Scene base = scene_in;
+  base.threads = opt.threads;
+  base.allow_unstable_dt = true;
+  base.snapshot_every = 0;
+  WorkPrecisionStudy study;
+  study.scene_name = scene_name;
+  double widest = 0.0;  // the largest (omega dt)_max of the table: Verlet's
+  for (const auto& entry : integrator_table) widest = std::max(widest, entry.stable_omega_dt);
+  measure_mesh(base, study);
+  const double dt0 = kSafety * widest / study.omega_power;
+  study.dt0 = dt0;
+  const int finest = opt.levels - 1;
+  study.reference_dt = std::ldexp(dt0, -(finest + opt.reference_levels));
+  study.fracture_reference_dt = std::ldexp(dt0, -(finest + opt.fracture_reference_levels));
+  const std::vector<FractureRun> reference = reference_runs(base, opt, study, say);
+  if (opt.ladder) {
+    intact_ladder(base, opt, study, say);
+    if (opt.fracture) fracture_ladder(base, opt, reference, study, say);
+    convergence_orders(opt, study);
+  }
+  stability_rows(base, opt, study, say);
   return study;
 }
 
