@@ -22,6 +22,7 @@
 #include "shellfrag/compare/fragment_moments.hpp"
 #include "shellfrag/compare/log_binning.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/compare/two_sample_json.hpp"
 #include "shellfrag/compare/two_sample_test.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
@@ -123,16 +124,8 @@ std::vector<UnitAverage> average_per_unit(const std::vector<SampleResult>& resul
   return averages;
 }
 
-void write_json(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
-                const std::vector<UnitAverage>& averages) {
-  JsonWriter j(std::cout);
-  j.begin_object();
-  j.key("written_by").value(written_by());
-  j.key("command").value(command_line());
-  j.key("seed").value(static_cast<std::int64_t>(o.fit.seed));
-  j.key("bootstrap_replicates").value(o.fit.bootstrap);
-  j.key("gof_replicates").value(o.fit.gof);
-  j.key("confidence").value(o.fit.confidence);
+// "fits": one object per estimator row of every sample.
+void write_fits(JsonWriter& j, const std::vector<SampleResult>& results) {
   j.key("fits").begin_array();
   for (const auto& r : results) {
     for (const auto& row : r.table.rows) {
@@ -168,6 +161,10 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     }
   }
   j.end_array();
+}
+
+// "vuong": the likelihood-ratio tests of each sample's power law against the alternatives.
+void write_vuong(JsonWriter& j, const std::vector<SampleResult>& results) {
   j.key("vuong").begin_array();
   for (const auto& r : results) {
     if (!r.table.vuong_error.empty()) {
@@ -188,6 +185,10 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     }
   }
   j.end_array();
+}
+
+// "moments": the paper's single-event moments, and their averages per unit.
+void write_moments(JsonWriter& j, const std::vector<SampleResult>& results, const std::vector<UnitAverage>& averages) {
   j.key("moments").begin_object();
   j.key("events").begin_array();
   for (const auto& r : results) {
@@ -219,6 +220,11 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
   }
   j.end_array();
   j.end_object();
+}
+
+// "comparisons": each pair of samples.
+void write_comparisons(JsonWriter& j, const FitOptions& o, const std::vector<SampleResult>& results,
+                       const std::vector<PairResult>& pairs) {
   j.key("comparisons").begin_array();
   for (const auto& p : pairs) {
     const auto& c = p.c;
@@ -226,24 +232,14 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     j.key("a").value(results[p.a].name);
     j.key("b").value(results[p.b].name);
     j.key("normalisation").value(o.normalise);
-    j.key("cut").value(c.cut);
-    j.key("n_a").value(c.n_a);
-    j.key("n_b").value(c.n_b);
-    j.key("ks").value(c.ks);
-    j.key("ks_p").value(c.ks_p);
-    j.key("ks_p_asymptotic").value(c.ks_p_asymptotic);
-    j.key("ad").value(c.ad);
-    j.key("ad_p").value(c.ad_p);
-    j.key("permutations").value(c.permutations);
-    j.key("tau_a").value(c.fit_a.tau);
-    j.key("tau_b").value(c.fit_b.tau);
-    j.key("tau_difference").value(c.tau_difference);
-    j.key("tau_difference_err").value(c.tau_difference_err);
-    j.key("tau_difference_low").value(c.tau_difference_low);
-    j.key("tau_difference_high").value(c.tau_difference_high);
+    write_two_sample_fields(j, c);
     j.end_object();
   }
   j.end_array();
+}
+
+// "log_bins": each sample's log-binned F(m).
+void write_log_bins(JsonWriter& j, const FitOptions& o, const std::vector<SampleResult>& results) {
   j.key("log_bins").begin_array();
   for (const auto& r : results) {
     j.begin_object();
@@ -260,6 +256,23 @@ void write_json(const FitOptions& o, const std::vector<SampleResult>& results, c
     j.end_object();
   }
   j.end_array();
+}
+
+void write_json(const FitOptions& o, const std::vector<SampleResult>& results, const std::vector<PairResult>& pairs,
+                const std::vector<UnitAverage>& averages) {
+  JsonWriter j(std::cout);
+  j.begin_object();
+  j.key("written_by").value(written_by());
+  j.key("command").value(command_line());
+  j.key("seed").value(static_cast<std::int64_t>(o.fit.seed));
+  j.key("bootstrap_replicates").value(o.fit.bootstrap);
+  j.key("gof_replicates").value(o.fit.gof);
+  j.key("confidence").value(o.fit.confidence);
+  write_fits(j, results);
+  write_vuong(j, results);
+  write_moments(j, results, averages);
+  write_comparisons(j, o, results, pairs);
+  write_log_bins(j, o, results);
   j.end_object();
 }
 

@@ -27,6 +27,7 @@ add_library(shellfrag_compare
   src/power_law_fit.cpp
   src/random_masses.cpp
   src/realization_jumps.cpp
+  src/two_sample_json.cpp
   src/two_sample_test.cpp
   src/vuong_test.cpp)
 target_include_directories(shellfrag_compare PUBLIC include)
