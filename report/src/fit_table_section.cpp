@@ -108,12 +108,8 @@ std::string p_text(const GoodnessOfFit& g) {
   return num(g.p_value, 2);
 }
 
-}  // namespace
-
-std::optional<ReportSection> fit_table_section(const FitResults& fits) {
-  if (fits.samples.empty() && fits.failed.empty()) return std::nullopt;
-  const int pct = static_cast<int>(std::lround(fits.options.confidence * 100));
-  std::ostringstream h;
+// The estimators' table: ML and the LS line per sample, the failed fits first.
+void write_estimator_table(std::ostringstream& h, const FitResults& fits, int pct) {
   h << "<table>\n<tr><th class=\"text\">sample</th><th class=\"text\">method</th><th>n</th><th>n<sub>tail</sub></th>"
        "<th>&tau;</th><th>error</th><th>"
     << pct << "% interval</th><th>x<sub>min</sub></th><th>x<sub>max</sub></th><th>KS</th><th>p</th>"
@@ -153,7 +149,10 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
     << " semi-parametric bootstrap replicates (p &lt; 0.1 rules the power law out). ls_logbin: least-squares line "
        "through the log-binned F(m) from x<sub>min</sub> up; its error is the regression error, not a standard "
        "error of &tau;. x<sub>min</sub>, x<sub>max</sub> in the sample's unit.</p>\n";
+}
 
+// The paper's moments per sample, averaged over its events.
+void write_moment_table(std::ostringstream& h, const FitResults& fits) {
   h << "<table>\n<tr><th "
        "class=\"text\">moments</th><th>M<sub>2</sub>/M<sub>1</sub></th><th>M<sub>max</sub>/M<sub>tot</sub>"
        "</th><th>M<sub>2nd</sub>/M<sub>tot</sub></th><th class=\"text\">unit</th></tr>\n";
@@ -172,57 +171,68 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
   }
   h << "</table>\n<p class=\"note\">Moments per event (each image, each run: M<sub>k</sub> = &sum; m<sup>k</sup> "
        "- M<sub>max</sub><sup>k</sup>), averaged over the events &plusmn; standard error.</p>\n";
+}
 
-  if (!fits.comparisons.empty()) {
-    h << "<h3>Comparisons</h3>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>cut</th>"
-         "<th>n<sub>a</sub></th><th>n<sub>b</sub></th><th>KS D</th><th>p</th><th>AD A&sup2;</th><th>p</th>"
-         "<th class=\"text\">distributions</th></tr>\n";
-    for (const PairComparison& c : fits.comparisons) {
-      h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b) << "</td>";
-      if (!c.result) {
-        h << "<td colspan=\"8\" class=\"text\">not compared: " << html_escape(c.error) << "</td></tr>\n";
-        continue;
-      }
-      const auto& r = *c.result;
-      const bool same = r.ks_p >= 0.05 && r.ad_p >= 0.05;
-      h << "<td>" << num(r.cut) << "</td><td>" << r.n_a << "</td><td>" << r.n_b << "</td><td>" << num(r.ks, 3)
-        << "</td><td>" << num(r.ks_p, 3) << "</td><td>" << num(r.ad, 4) << "</td><td>" << num(r.ad_p, 3)
-        << "</td><td class=\"text " << (same ? "agree\">not told apart" : "disagree\">differ") << "</td></tr>\n";
+// The two-sample tests and tau of each pair, from their own and from one common xmin.
+void write_comparison_tables(std::ostringstream& h, const FitResults& fits, int pct) {
+  h << "<h3>Comparisons</h3>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>cut</th>"
+       "<th>n<sub>a</sub></th><th>n<sub>b</sub></th><th>KS D</th><th>p</th><th>AD A&sup2;</th><th>p</th>"
+       "<th class=\"text\">distributions</th></tr>\n";
+  for (const PairComparison& c : fits.comparisons) {
+    h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b) << "</td>";
+    if (!c.result) {
+      h << "<td colspan=\"8\" class=\"text\">not compared: " << html_escape(c.error) << "</td></tr>\n";
+      continue;
     }
-    h << "</table>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>x<sub>min</sub> a, b</th>"
-         "<th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th><th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th>"
-         "<th>common x<sub>min</sub></th><th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th>"
-         "<th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th><th>"
-      << pct << "% interval</th><th class=\"text\">&tau;</th></tr>\n";
-    for (const PairComparison& c : fits.comparisons) {
-      if (!c.result) continue;
-      const auto& r = *c.result;
-      h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b)
-        << "</td><td>" << num(r.fit_a.xmin, 3) << ", " << num(r.fit_b.xmin, 3) << "</td><td>" << num(r.fit_a.tau)
-        << " &plusmn; " << num(r.fit_a.tau_err, 2) << "</td><td>" << num(r.fit_b.tau) << " &plusmn; "
-        << num(r.fit_b.tau_err, 2) << "</td><td>" << num(r.tau_difference) << " &plusmn; "
-        << num(r.tau_difference_err, 2) << "</td>";
-      if (c.common.error_text.empty()) {
-        h << "<td>" << num(c.common.xmin, 3) << "</td><td>" << num(c.common.a.tau) << " &plusmn; "
-          << num(c.common.a.tau_err, 2) << "</td><td>" << num(c.common.b.tau) << " &plusmn; "
-          << num(c.common.b.tau_err, 2) << "</td><td>" << num(c.common.difference) << " &plusmn; "
-          << num(c.common.error, 2) << "</td><td>[" << num(c.common.low) << ", " << num(c.common.high) << "]</td>";
-      } else {
-        h << "<td colspan=\"5\" class=\"text\">" << html_escape(c.common.error_text) << "</td>";
-      }
-      h << "<td class=\"text " << (c.tau_agree() ? "agree\">agree" : "disagree\">differ") << "</td></tr>\n";
-    }
-    h << "</table>\n<p class=\"note\">Masses divided by one shell's mass (an experiment's total over its images) "
-         "and compared above the larger of the two normalised resolution limits (cut). KS: two-sample "
-         "Kolmogorov-Smirnov, AD: Anderson-Darling (Scholz-Stephens); p-values by "
-      << fits.options.permutations
-      << " label permutations; &ldquo;not told apart&rdquo; when both p &ge; 0.05. &tau;<sub>a</sub>, "
-         "&tau;<sub>b</sub>: maximum likelihood on the compared range, first each from its own x<sub>min</sub> "
-         "(scanned above the cut), then both above one common x<sub>min</sub> (the larger of the two, in "
-         "m/M<sub>tot</sub>): the ML &tau; of a distribution that is not one power law depends on where the fit "
-         "starts, so only the second pair compares like with like. Intervals are normal with the two analytic "
-         "errors; &tau; agree when the common-range interval holds 0.</p>\n";
+    const auto& r = *c.result;
+    const bool same = r.ks_p >= 0.05 && r.ad_p >= 0.05;
+    h << "<td>" << num(r.cut) << "</td><td>" << r.n_a << "</td><td>" << r.n_b << "</td><td>" << num(r.ks, 3)
+      << "</td><td>" << num(r.ks_p, 3) << "</td><td>" << num(r.ad, 4) << "</td><td>" << num(r.ad_p, 3)
+      << "</td><td class=\"text " << (same ? "agree\">not told apart" : "disagree\">differ") << "</td></tr>\n";
   }
+  h << "</table>\n<table>\n<tr><th class=\"text\">a</th><th class=\"text\">b</th><th>x<sub>min</sub> a, b</th>"
+       "<th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th><th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th>"
+       "<th>common x<sub>min</sub></th><th>&tau;<sub>a</sub></th><th>&tau;<sub>b</sub></th>"
+       "<th>&tau;<sub>a</sub> &minus; &tau;<sub>b</sub></th><th>"
+    << pct << "% interval</th><th class=\"text\">&tau;</th></tr>\n";
+  for (const PairComparison& c : fits.comparisons) {
+    if (!c.result) continue;
+    const auto& r = *c.result;
+    h << "<tr><td class=\"text\">" << html_escape(c.a) << "</td><td class=\"text\">" << html_escape(c.b) << "</td><td>"
+      << num(r.fit_a.xmin, 3) << ", " << num(r.fit_b.xmin, 3) << "</td><td>" << num(r.fit_a.tau) << " &plusmn; "
+      << num(r.fit_a.tau_err, 2) << "</td><td>" << num(r.fit_b.tau) << " &plusmn; " << num(r.fit_b.tau_err, 2)
+      << "</td><td>" << num(r.tau_difference) << " &plusmn; " << num(r.tau_difference_err, 2) << "</td>";
+    if (c.common.error_text.empty()) {
+      h << "<td>" << num(c.common.xmin, 3) << "</td><td>" << num(c.common.a.tau) << " &plusmn; "
+        << num(c.common.a.tau_err, 2) << "</td><td>" << num(c.common.b.tau) << " &plusmn; "
+        << num(c.common.b.tau_err, 2) << "</td><td>" << num(c.common.difference) << " &plusmn; "
+        << num(c.common.error, 2) << "</td><td>[" << num(c.common.low) << ", " << num(c.common.high) << "]</td>";
+    } else {
+      h << "<td colspan=\"5\" class=\"text\">" << html_escape(c.common.error_text) << "</td>";
+    }
+    h << "<td class=\"text " << (c.tau_agree() ? "agree\">agree" : "disagree\">differ") << "</td></tr>\n";
+  }
+  h << "</table>\n<p class=\"note\">Masses divided by one shell's mass (an experiment's total over its images) "
+       "and compared above the larger of the two normalised resolution limits (cut). KS: two-sample "
+       "Kolmogorov-Smirnov, AD: Anderson-Darling (Scholz-Stephens); p-values by "
+    << fits.options.permutations
+    << " label permutations; &ldquo;not told apart&rdquo; when both p &ge; 0.05. &tau;<sub>a</sub>, "
+       "&tau;<sub>b</sub>: maximum likelihood on the compared range, first each from its own x<sub>min</sub> "
+       "(scanned above the cut), then both above one common x<sub>min</sub> (the larger of the two, in "
+       "m/M<sub>tot</sub>): the ML &tau; of a distribution that is not one power law depends on where the fit "
+       "starts, so only the second pair compares like with like. Intervals are normal with the two analytic "
+       "errors; &tau; agree when the common-range interval holds 0.</p>\n";
+}
+
+}  // namespace
+
+std::optional<ReportSection> fit_table_section(const FitResults& fits) {
+  if (fits.samples.empty() && fits.failed.empty()) return std::nullopt;
+  const int pct = static_cast<int>(std::lround(fits.options.confidence * 100));
+  std::ostringstream h;
+  write_estimator_table(h, fits, pct);
+  write_moment_table(h, fits);
+  if (!fits.comparisons.empty()) write_comparison_tables(h, fits, pct);
   ReportSection section;
   section.id = "fits";
   section.title = "Fits of tau and comparisons";
