@@ -160,6 +160,107 @@ PowerLawFit fit_power_law(std::span<const double> masses, const PowerLawOptions&
   return fit_power_law(sort_masses(masses, options.kind, where), options, where);
 }
 
+namespace {
+
+// The KS distance of the tail fit at each candidate xmin index, each evaluated once.
+struct KsScan {
+  const SortedMasses& s;
+  MassKind kind;
+  std::vector<double> ks;
+  std::vector<TailFit> fits;
+  std::size_t evaluations = 0;
+
+  KsScan(const SortedMasses& sorted, MassKind k, std::size_t candidates)
+      : s(sorted), kind(k), ks(candidates, nan), fits(candidates) {}
+
+  double eval(std::size_t i) {
+    if (std::isnan(ks[i])) {
+      fits[i] = fit_at(s, i, s.value[i], kind);
+      ks[i] = std::isfinite(fits[i].ks) ? fits[i].ks : std::numeric_limits<double>::infinity();
+      ++evaluations;
+    }
+    return ks[i];
+  }
+  // Best of a set of indices: the smallest KS, the smallest xmin among equals.
+  std::size_t best_of(const std::vector<std::size_t>& idx) {
+    std::size_t b = idx.front();
+    for (const std::size_t i : idx) {
+      if (eval(i) < eval(b) || (eval(i) == eval(b) && i < b)) b = i;
+    }
+    return b;
+  }
+};
+
+// The hierarchical scan: grid_points indices evenly spaced in index and in log tail size,
+// then ever finer grids about the best until neighbours are at most 2 apart.
+std::size_t grid_search(KsScan& scan, std::size_t imax, const PowerLawOptions& options) {
+  const SortedMasses& s = scan.s;
+  const auto best_of = [&](const std::vector<std::size_t>& idx) { return scan.best_of(idx); };
+  const auto eval = [&](std::size_t i) { return scan.eval(i); };
+  std::size_t best = 0;
+  const std::size_t K = options.grid_points;
+  std::vector<std::size_t> level;
+  for (std::size_t j = 0; j < K; ++j) level.push_back((imax * j + (K - 1) / 2) / (K - 1));
+  // Tail sizes evenly spaced in log, from the whole sample down to the smallest tail allowed.
+  const double log_hi = std::log(static_cast<double>(s.at_or_above[0]));
+  const double log_lo = std::log(static_cast<double>(s.at_or_above[imax]));
+  for (std::size_t j = 0; j < K; ++j) {
+    const double target = std::exp(log_hi + (log_lo - log_hi) * static_cast<double>(j) / static_cast<double>(K - 1));
+    // Last index whose tail still holds >= target masses (at_or_above decreases with i).
+    std::size_t lo = 0;
+    std::size_t hi = imax;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi + 1) / 2;
+      if (static_cast<double>(s.at_or_above[mid]) >= target)
+        lo = mid;
+      else
+        hi = mid - 1;
+    }
+    level.push_back(lo);
+  }
+  for (;;) {
+    std::sort(level.begin(), level.end());
+    level.erase(std::unique(level.begin(), level.end()), level.end());
+    best = best_of(level);
+    const auto pos = static_cast<std::size_t>(std::find(level.begin(), level.end(), best) - level.begin());
+    const std::size_t lo = pos > 0 ? level[pos - 1] : 0;
+    const std::size_t hi = pos + 1 < level.size() ? level[pos + 1] : imax;
+    if (hi - lo <= 2) {
+      for (std::size_t i = lo; i <= hi; ++i) eval(i);
+      std::vector<std::size_t> near;
+      for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
+      best = best_of(near);
+      break;
+    }
+    level.clear();
+    const std::size_t span = hi - lo;
+    if (span + 1 <= K) {
+      for (std::size_t i = lo; i <= hi; ++i) level.push_back(i);
+      best = best_of(level);
+      break;
+    }
+    for (std::size_t j = 0; j < K; ++j) level.push_back(lo + (span * j + (K - 1) / 2) / (K - 1));
+  }
+  return best;
+}
+
+// Polish: every candidate within +-w of the best, w spending about exhaustive_work more
+// (the KS curve is flat and noisy near its minimum, where the grid alone may settle on a
+// neighbouring dip).
+std::size_t polish(KsScan& scan, std::size_t best, std::size_t imax, const PowerLawOptions& options) {
+  const std::size_t U = scan.s.distinct();
+  const double per_candidate = static_cast<double>(U - best) * (options.kind == MassKind::discrete ? 3.0 : 1.0);
+  const auto w = static_cast<std::size_t>(std::fmax(2.0, 0.2 * options.exhaustive_work / per_candidate));
+  const std::size_t lo = best > w ? best - w : 0;
+  const std::size_t hi = std::min(imax, best + w);
+  std::vector<std::size_t> near;
+  for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
+  near.push_back(best);
+  return scan.best_of(near);
+}
+
+}  // namespace
+
 PowerLawFit fit_power_law(const SortedMasses& s, const PowerLawOptions& options, std::string_view where) {
   const std::string at(where);
   const std::size_t U = s.distinct();
@@ -213,26 +314,7 @@ PowerLawFit fit_power_law(const SortedMasses& s, const PowerLawOptions& options,
                      std::to_string(std::max<std::size_t>(options.min_tail, 2)) + " above xmin needed)");
   }
   const std::size_t candidates = imax + 1;
-  std::vector<double> ks(candidates, nan);
-  std::vector<TailFit> fits(candidates);
-  std::size_t evaluations = 0;
-  auto eval = [&](std::size_t i) {
-    if (std::isnan(ks[i])) {
-      fits[i] = fit_at(s, i, s.value[i], options.kind);
-      ks[i] = std::isfinite(fits[i].ks) ? fits[i].ks : std::numeric_limits<double>::infinity();
-      ++evaluations;
-    }
-    return ks[i];
-  };
-  // Best of a set of indices: the smallest KS, the smallest xmin among equals.
-  auto best_of = [&](const std::vector<std::size_t>& idx) {
-    std::size_t b = idx.front();
-    for (const std::size_t i : idx) {
-      if (eval(i) < eval(b) || (eval(i) == eval(b) && i < b)) b = i;
-    }
-    return b;
-  };
-
+  KsScan scan(s, options.kind, candidates);
   double work = 0.0;
   for (std::size_t i = 0; i < candidates; ++i) work += static_cast<double>(U - i);
   if (options.kind == MassKind::discrete) work *= 3.0;
@@ -241,67 +323,12 @@ PowerLawFit fit_power_law(const SortedMasses& s, const PowerLawOptions& options,
   if (exhaustive) {
     std::vector<std::size_t> all(candidates);
     for (std::size_t i = 0; i < candidates; ++i) all[i] = i;
-    best = best_of(all);
+    best = scan.best_of(all);
   } else {
-    const std::size_t K = options.grid_points;
-    std::vector<std::size_t> level;
-    for (std::size_t j = 0; j < K; ++j) level.push_back((imax * j + (K - 1) / 2) / (K - 1));
-    // Tail sizes evenly spaced in log, from the whole sample down to the smallest tail allowed.
-    const double log_hi = std::log(static_cast<double>(s.at_or_above[0]));
-    const double log_lo = std::log(static_cast<double>(s.at_or_above[imax]));
-    for (std::size_t j = 0; j < K; ++j) {
-      const double target = std::exp(log_hi + (log_lo - log_hi) * static_cast<double>(j) / static_cast<double>(K - 1));
-      // Last index whose tail still holds >= target masses (at_or_above decreases with i).
-      std::size_t lo = 0;
-      std::size_t hi = imax;
-      while (lo < hi) {
-        const std::size_t mid = (lo + hi + 1) / 2;
-        if (static_cast<double>(s.at_or_above[mid]) >= target)
-          lo = mid;
-        else
-          hi = mid - 1;
-      }
-      level.push_back(lo);
-    }
-    for (;;) {
-      std::sort(level.begin(), level.end());
-      level.erase(std::unique(level.begin(), level.end()), level.end());
-      best = best_of(level);
-      const auto pos = static_cast<std::size_t>(std::find(level.begin(), level.end(), best) - level.begin());
-      const std::size_t lo = pos > 0 ? level[pos - 1] : 0;
-      const std::size_t hi = pos + 1 < level.size() ? level[pos + 1] : imax;
-      if (hi - lo <= 2) {
-        for (std::size_t i = lo; i <= hi; ++i) eval(i);
-        std::vector<std::size_t> near;
-        for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
-        best = best_of(near);
-        break;
-      }
-      level.clear();
-      const std::size_t span = hi - lo;
-      if (span + 1 <= K) {
-        for (std::size_t i = lo; i <= hi; ++i) level.push_back(i);
-        best = best_of(level);
-        break;
-      }
-      for (std::size_t j = 0; j < K; ++j) level.push_back(lo + (span * j + (K - 1) / 2) / (K - 1));
-    }
+    best = polish(scan, grid_search(scan, imax, options), imax, options);
   }
-  if (!exhaustive) {
-    // Polish: every candidate within +-w of the best, w spending about exhaustive_work more
-    // (the KS curve is flat and noisy near its minimum, where the grid alone may settle on a
-    // neighbouring dip).
-    const double per_candidate = static_cast<double>(U - best) * (options.kind == MassKind::discrete ? 3.0 : 1.0);
-    const auto w = static_cast<std::size_t>(std::fmax(2.0, 0.2 * options.exhaustive_work / per_candidate));
-    const std::size_t lo = best > w ? best - w : 0;
-    const std::size_t hi = std::min(imax, best + w);
-    std::vector<std::size_t> near;
-    for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
-    near.push_back(best);
-    best = best_of(near);
-  }
-  out.scan = {exhaustive, candidates, evaluations};
-  return finish(best, s.value[best], fits[best]);
+  out.scan = {exhaustive, candidates, scan.evaluations};
+  return finish(best, s.value[best], scan.fits[best]);
 }
 
 }  // namespace shellfrag
