@@ -99,16 +99,13 @@ LineFit fit_log_line(std::span<const double> x, std::span<const double> y, doubl
   return f;
 }
 
-CriticalPoint find_critical_point(std::span<const ControlAverage> averages, const CriticalOptions& options) {
-  std::vector<ControlAverage> a(averages.begin(), averages.end());
-  std::sort(a.begin(), a.end(), [](const auto& p, const auto& q) { return p.control < q.control; });
-  if (a.size() < options.min_points + 1) {
-    throw InputError("criticality: " + std::to_string(a.size()) + " control values; at least " +
-                     std::to_string(options.min_points + 1) + " needed");
-  }
-  if (!(options.window > 0)) throw InputError("criticality: window must be > 0");
-  CriticalPoint r;
+namespace {
 
+// The drops of <Mmax/Mtot> (between neighbours and within max_step), the peaks of
+// <M2nd/Mtot> and <M2/M1>, and from them the kind of transition. Returns the index of the
+// neighbours' largest drop and of the M2nd peak (the automatic brackets).
+std::pair<std::size_t, std::size_t> classify(const std::vector<ControlAverage>& a, const CriticalOptions& options,
+                                             CriticalPoint& r) {
   // The largest drop of <Mmax/Mtot> between neighbours (classification, pressure bracket).
   std::size_t jump = 0;
   r.largest_drop = -std::numeric_limits<double>::infinity();
@@ -148,8 +145,13 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
   } else {
     r.transition = r.largest_drop >= options.jump ? TransitionKind::unresolved : TransitionKind::continuous;
   }
-  const bool continuous = r.transition == TransitionKind::continuous;
+  return {jump, peak2};
+}
 
+// The interval scanned for c: the given bracket, else the step of the largest drop (abrupt or
+// unresolved), else the neighbours of the M2nd peak (continuous).
+void choose_bracket(const std::vector<ControlAverage>& a, const CriticalOptions& options, std::size_t jump,
+                    std::size_t peak2, bool continuous, CriticalPoint& r) {
   const bool given = std::isfinite(options.bracket_low) || std::isfinite(options.bracket_high);
   if (given) {
     if (!(options.bracket_low < options.bracket_high)) {
@@ -169,19 +171,12 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
     r.bracket_low = a[peak2 - 1].control;
     r.bracket_high = a[peak2 + 1].control;
   }
-  const Branch upper = branch(a, true, r.bracket_low, r.bracket_high, options.window);
-  const Branch lower = branch(a, false, r.bracket_low, r.bracket_high, options.window);
-  if (finite_positive(upper.largest) < options.min_points) {
-    throw InputError("criticality: " + std::to_string(upper.x.size()) + " control values at or above " +
-                     shortest_decimal(r.bracket_high) + " (the bracket's upper end); at least " +
-                     std::to_string(options.min_points) + " needed for the line above the critical point");
-  }
-  const bool want_lower = options.branches == CriticalOptions::Branches::both ||
-                          (options.branches == CriticalOptions::Branches::automatic && continuous);
-  const bool use_lower = want_lower && finite_positive(lower.largest) >= options.min_points;
-  r.both_branches = use_lower;
+}
 
-  // Scan, then golden-section refinement inside the best cell's neighbours.
+// c by the straightness objective: a scan of the bracket, then golden-section refinement
+// inside the best cell's neighbours (the scan's best when the refinement is no better).
+void locate_critical(const Branch& upper, const Branch& lower, bool use_lower, const CriticalOptions& options,
+                     bool continuous, CriticalPoint& r) {
   const double lo = r.bracket_low, hi = r.bracket_high;
   const std::size_t n = std::max<std::size_t>(options.scan_points, 3);
   std::size_t best = 0;
@@ -213,6 +208,37 @@ CriticalPoint find_critical_point(std::span<const ControlAverage> averages, cons
   // A jump is located only to the grid step that holds it: c anywhere in it, uniformly.
   if (!continuous) r.grid_resolution = (hi - lo) / std::sqrt(12.0);
   if (objective(upper, lower, use_lower, r.critical) > r.scan_ssr[best]) r.critical = r.scan_c[best];
+}
+
+}  // namespace
+
+CriticalPoint find_critical_point(std::span<const ControlAverage> averages, const CriticalOptions& options) {
+  std::vector<ControlAverage> a(averages.begin(), averages.end());
+  std::sort(a.begin(), a.end(), [](const auto& p, const auto& q) { return p.control < q.control; });
+  if (a.size() < options.min_points + 1) {
+    throw InputError("criticality: " + std::to_string(a.size()) + " control values; at least " +
+                     std::to_string(options.min_points + 1) + " needed");
+  }
+  if (!(options.window > 0)) throw InputError("criticality: window must be > 0");
+  CriticalPoint r;
+
+  const auto [jump, peak2] = classify(a, options, r);
+  const bool continuous = r.transition == TransitionKind::continuous;
+
+  choose_bracket(a, options, jump, peak2, continuous, r);
+  const Branch upper = branch(a, true, r.bracket_low, r.bracket_high, options.window);
+  const Branch lower = branch(a, false, r.bracket_low, r.bracket_high, options.window);
+  if (finite_positive(upper.largest) < options.min_points) {
+    throw InputError("criticality: " + std::to_string(upper.x.size()) + " control values at or above " +
+                     shortest_decimal(r.bracket_high) + " (the bracket's upper end); at least " +
+                     std::to_string(options.min_points) + " needed for the line above the critical point");
+  }
+  const bool want_lower = options.branches == CriticalOptions::Branches::both ||
+                          (options.branches == CriticalOptions::Branches::automatic && continuous);
+  const bool use_lower = want_lower && finite_positive(lower.largest) >= options.min_points;
+  r.both_branches = use_lower;
+
+  locate_critical(upper, lower, use_lower, options, continuous, r);
 
   const double c = r.critical;
   r.largest_above = fit_log_line(upper.x, upper.largest, c, true);
