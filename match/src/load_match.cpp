@@ -56,13 +56,15 @@ void require_same_loading(imaging::Loading lab, ControlParameter parameter, cons
 
 void check(const MatchOptions& o) {
   if (o.points < 3 || o.points > 1000)
-    throw UsageError("--points " + std::to_string(o.points) + ": must be in [3, 1000]");
-  if (o.refine < 0 || o.refine > 20) throw UsageError("--refine " + std::to_string(o.refine) + ": must be in [0, 20]");
+    throw UsageError(o.names.points + " " + std::to_string(o.points) + ": must be in [3, 1000]");
+  if (o.refine < 0 || o.refine > 20)
+    throw UsageError(o.names.refine + " " + std::to_string(o.refine) + ": must be in [0, 20]");
   if (o.seeds < 2 || o.seeds > 100000) {
-    throw UsageError("--seeds " + std::to_string(o.seeds) +
+    throw UsageError(o.names.seeds + " " + std::to_string(o.seeds) +
                      ": must be in [2, 100000] (the interval needs their spread)");
   }
-  if (!(o.k > 0) || !std::isfinite(o.k)) throw UsageError("--sigmas " + shortest_decimal(o.k) + ": must be > 0");
+  if (!(o.k > 0) || !std::isfinite(o.k))
+    throw UsageError(o.names.sigmas + " " + shortest_decimal(o.k) + ": must be > 0");
 }
 
 struct Search {
@@ -162,7 +164,7 @@ LoadMatch match_load(const MatchOptions& o) {
   if (o.low == 0.0 && o.high == 0.0) {
     if (!(scene.value > 0)) {
       throw UsageError(o.scene.string() + " states no " + std::string(sweep::parameter_scene_key(m.parameter)) +
-                       " > 0 to centre the search on; give --range LO:HI");
+                       " > 0 to centre the search on; give " + o.names.range + " LO:HI");
     }
     m.low = rounded(scene.value / 10.0);
     m.high = rounded(scene.value * 10.0);
@@ -171,7 +173,7 @@ LoadMatch match_load(const MatchOptions& o) {
     m.high = o.high;
   }
   if (!(m.low > 0) || !(m.high > m.low) || !std::isfinite(m.high)) {
-    throw UsageError("--range " + shortest_decimal(m.low) + ":" + shortest_decimal(m.high) +
+    throw UsageError(o.names.range + " " + shortest_decimal(m.low) + ":" + shortest_decimal(m.high) +
                      ": needs 0 < LO < HI (finite)");
   }
 
@@ -204,9 +206,8 @@ LoadMatch match_load(const MatchOptions& o) {
   if ((best == 0 && m.matched.high_bounded) || (best + 1 == m.evaluations.size() && m.matched.low_bounded)) {
     throw InputError("the best match by " + std::string(objective_name(o.objective)) + " lies at the " +
                      (best == 0 ? "lower" : "upper") + " end of the range, " + symbol + " = " +
-                     significant(m.evaluations[best].load, 4) + " " + m.unit +
-                     ": the range cannot bracket it; widen --range (the runs are kept in " +
-                     (o.output_dir / "runs").string() + ")");
+                     significant(m.evaluations[best].load, 4) + " " + m.unit + ": the range cannot bracket it; widen " +
+                     o.names.range + " (the runs are kept in " + (o.output_dir / "runs").string() + ")");
   }
   for (int round = 1; round <= o.refine; ++round) {
     const std::size_t b = m.matched.best;

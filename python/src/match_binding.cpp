@@ -87,6 +87,7 @@ void add_match(py::module_& m) {
         o.k = sigmas;
         o.jobs = jobs;
         o.command = command;
+        o.names = {"points", "refine", "seeds", "sigmas", "load_range"};
         match::LoadMatch result;
         std::string record;
         {

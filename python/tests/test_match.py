@@ -54,8 +54,10 @@ def test_match_refuses_with_the_commands_messages(source_dir, experiment, tmp_pa
     impact = source_dir / "data" / "scenes" / "impact-small.toml"
     with pytest.raises(shellfrag.UsageError, match="objective chi2: must be one of"):
         shellfrag.match(experiment, impact, tmp_path, objective="chi2")
-    with pytest.raises(shellfrag.UsageError, match="--seeds 1: must be in"):
+    with pytest.raises(shellfrag.UsageError, match="^seeds 1: must be in"):  # its keyword, not the flag
         shellfrag.match(experiment, impact, tmp_path, seeds=1)
+    with pytest.raises(shellfrag.UsageError, match="^points 2: must be in"):
+        shellfrag.match(experiment, impact, tmp_path, points=2)
     with pytest.raises(shellfrag.UsageError, match="needs 0 < low < high"):
         shellfrag.match(experiment, impact, tmp_path, load_range=(5, 1))
     assert not (tmp_path / "match.json").exists()

@@ -28,6 +28,12 @@
 
 namespace shellfrag::match {
 
+// How the caller names the options in its messages: the command's flags by default; Python
+// passes its keyword names.
+struct MatchOptionNames {
+  std::string points = "--points", refine = "--refine", seeds = "--seeds", sigmas = "--sigmas", range = "--range";
+};
+
 struct MatchOptions {
   std::filesystem::path experiment;    // `shellfrag scan -o` file, or any mass sample
   std::filesystem::path scene;         // TOML of the model
@@ -46,6 +52,7 @@ struct MatchOptions {
   std::string command;               // stored in the run files and the index
   std::function<void(const sweep::SweepTask&, const sweep::TaskRecord&, std::size_t, std::size_t)> on_finished;
   std::function<void(int round, std::size_t tasks_to_run)> on_round;  // before each round's runs
+  MatchOptionNames names;                                             // in UsageError messages
 };
 
 struct MatchEvaluation {
