@@ -2,6 +2,7 @@
 // runs the shell DEM of a scene and writes its run file (H5MD + fragments + XDMF sidecar).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <iostream>
@@ -18,6 +19,7 @@
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/run_file.hpp"
 #include "shellfrag/sim/simulation.hpp"
+#include "terminal_progress.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -29,13 +31,6 @@ struct SimulateOptions {
   std::optional<std::int64_t> seed;  // signed: "--seed -1" is refused by the scene, not wrapped
   int threads = 1;
 };
-
-void print_progress(const sim::Progress& p) {
-  const double eta = p.time > 0 ? p.wall_seconds * (p.max_time - p.time) / p.time : 0.0;
-  std::fprintf(stderr, "\rstep %lld  t = %.4g s  broken %zu  ETA <= %.0f s   ", static_cast<long long>(p.step), p.time,
-               p.broken, eta);
-  std::fflush(stderr);
-}
 
 void run_simulate(const SimulateOptions& options) {
   if (options.threads < 1 || options.threads > 1024) {
@@ -52,10 +47,18 @@ void run_simulate(const SimulateOptions& options) {
   refuse_overwriting_inputs({{"scene", options.scene}},
                             {{"-o", output}, {"-o (its XDMF sidecar)", sim::xdmf_path(output)}});
 
+  // On a terminal: how far towards max_time (a run that reaches its final state stops sooner,
+  // so the time left is an upper bound), the simulated time and the springs broken so far.
+  // (Off a terminal no callback at all: the loop does not even read the clock.)
+  TerminalProgress line("simulate");
+  const auto show = [&line](const sim::Progress& p) {
+    line.update("stepping to max_time", p.max_time > 0 ? std::min(1.0, p.time / p.max_time) : 0.0,
+                "t = " + significant(p.time, 4) + " s, " + std::to_string(p.broken) + " broken");
+  };
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   const sim::SimulationResult result =
-      sim::simulate(scene, terminal ? std::function<void(const sim::Progress&)>(print_progress) : nullptr);
-  if (terminal) std::fputs("\n", stderr);
+      sim::simulate(scene, terminal ? std::function<void(const sim::Progress&)>(show) : nullptr);
+  line.finish();
 
   sim::RunInfo info{config.resolved(), options.scene, command_line(), scene.seed, options.threads};
   sim::write_run_file(output, result, info);

@@ -18,8 +18,8 @@ class TerminalProgress {
   TerminalProgress& operator=(const TerminalProgress&) = delete;
   ~TerminalProgress() { finish(); }
 
-  // `fraction` of `stage` done, in [0, 1].
-  void update(std::string_view stage, double fraction) {
+  // `fraction` of `stage` done, in [0, 1]; `detail` (may be empty) follows the time left.
+  void update(std::string_view stage, double fraction, std::string_view detail = {}) {
     if (!shown_) return;
     const auto now = Clock::now();
     if (stage != stage_) {
@@ -33,7 +33,9 @@ class TerminalProgress {
     std::string eta;
     if (fraction > 0.02 && fraction < 1)
       eta = "  ETA " + std::to_string(static_cast<long>(elapsed * (1 - fraction) / fraction + 0.5)) + " s";
-    std::fprintf(stderr, "\r%s: %s %3.0f%%%s\033[K", what_.c_str(), stage_.c_str(), 100 * fraction, eta.c_str());
+    const std::string tail = detail.empty() ? std::string() : "  " + std::string(detail);
+    std::fprintf(stderr, "\r%s: %s %3.0f%%%s%s\033[K", what_.c_str(), stage_.c_str(), 100 * fraction, eta.c_str(),
+                 tail.c_str());
     std::fflush(stderr);
     printed_ = true;
   }

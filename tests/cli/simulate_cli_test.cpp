@@ -63,6 +63,21 @@ void check_run_file(const std::filesystem::path& path, const std::string& kind) 
   EXPECT_GT(sample.sample.masses.size(), 20u);
 }
 
+// On a terminal (script(1) gives it one) a run longer than a second shows how far it is
+// towards max_time, the simulated time and the springs broken, on one line that is cleared
+// before the results; the same run in a pipe writes nothing on stderr (the test above).
+TEST(SimulateCli, ShowsProgressOnATerminal) {
+  testing::TempDir dir;
+  const std::string command = "'" + std::string(SHELLFRAG_EXE) + "' simulate " + q(scene("impact-paper.toml")) +
+                              " --set mesh.nodes=6000 --set load.energy=1750 --threads 1 -o " + q(dir / "run.h5");
+  const Result terminal = testing::run_command("script -qec \"" + command + "\" /dev/null");
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.out << terminal.err;
+  EXPECT_TRUE(contains(terminal.out, "\rsimulate: stepping to max_time ")) << terminal.out;
+  EXPECT_TRUE(contains(terminal.out, " broken")) << terminal.out;
+  EXPECT_TRUE(contains(terminal.out, "\r\033[Kwrote ")) << terminal.out;  // the line cleared, then the results
+  EXPECT_TRUE(std::filesystem::exists(dir / "run.h5"));
+}
+
 TEST(SimulateCli, SmallImpactSceneEndToEnd) {
   testing::TempDir dir;
   const auto out = dir / "impact.h5";
