@@ -5,6 +5,7 @@ find_package(tomlplusplus 3 REQUIRED)
 add_library(shellfrag_core
   src/atomic_file.cpp
   src/config.cpp
+  src/csv_text.cpp
   src/errors.cpp
   src/file_guards.cpp
   src/json_value.cpp

@@ -13,7 +13,7 @@ function(shellfrag_test name)
 endfunction()
 
 shellfrag_test(core_tests
-  SOURCES core/atomic_file_test.cpp core/config_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
+  SOURCES core/atomic_file_test.cpp core/config_test.cpp core/csv_text_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
           core/json_writer_test.cpp core/sha256_test.cpp core/json_value_test.cpp
           core/utf8_test.cpp core/memory_budget_test.cpp core/file_guards_test.cpp
   LIBS shellfrag_core)

@@ -5,6 +5,7 @@
 
 #include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/core/csv_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
@@ -27,13 +28,6 @@ void write_column(h5::Group& group, const std::string& name, const std::vector<c
   values.reserve(objects.size());
   for (const auto* o : objects) values.push_back(get(*o));
   group.write(name, std::span<const T>(values));
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 void write_image_group(h5::Group& images, const Experiment& e, std::size_t index) {

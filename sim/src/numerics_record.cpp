@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "shellfrag/core/csv_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -10,15 +11,6 @@
 
 namespace shellfrag::sim {
 namespace {
-
-std::string csv_number(double x) { return std::isfinite(x) ? shortest_decimal(x) : ""; }
-// CSV field: quoted when it holds a comma, quote or line break.
-std::string csv_text(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
   j.begin_object();
@@ -211,7 +203,7 @@ std::string numerics_ladder_csv(const NumericsRecord& record) {
   for (const NumericsScene& scene : record.scenes) {
     const WorkPrecisionStudy& s = scene.study;
     for (const auto& p : s.ladder) {
-      ladder << csv_text(s.scene_name) << ',' << p.integrator << ',' << p.level << ',' << csv_number(p.dt) << ','
+      ladder << csv_field(s.scene_name) << ',' << p.integrator << ',' << p.level << ',' << csv_number(p.dt) << ','
              << csv_number(p.omega_dt) << ',' << p.observable << ',' << p.status << ',' << csv_number(p.error) << ','
              << csv_number(p.noise_floor) << ',' << csv_number(p.wall_seconds) << ',' << p.steps << '\n';
     }
@@ -225,7 +217,7 @@ std::string numerics_orders_csv(const NumericsRecord& record) {
   for (const NumericsScene& scene : record.scenes) {
     const WorkPrecisionStudy& s = scene.study;
     for (const auto& r : s.orders) {
-      orders << csv_text(s.scene_name) << ',' << r.integrator << ',' << r.observable << ',' << csv_number(r.order)
+      orders << csv_field(s.scene_name) << ',' << r.integrator << ',' << r.observable << ',' << csv_number(r.order)
              << ',' << r.points << ',' << (r.at_floor ? "true" : "false") << ',';
       for (std::size_t k = 0; k < r.local_slopes.size(); ++k) orders << (k ? ";" : "") << csv_number(r.local_slopes[k]);
       orders << '\n';
@@ -242,11 +234,11 @@ std::string numerics_stability_csv(const NumericsRecord& record) {
   for (const NumericsScene& scene : record.scenes) {
     const WorkPrecisionStudy& s = scene.study;
     for (const auto& r : s.stability) {
-      stability << csv_text(s.scene_name) << ',' << s.nodes << ',' << csv_number(s.omega_power) << ','
+      stability << csv_field(s.scene_name) << ',' << s.nodes << ',' << csv_number(s.omega_power) << ','
                 << csv_number(s.omega_gershgorin) << ',' << r.integrator << ',' << csv_number(r.theory_omega_dt) << ','
                 << csv_number(r.accepted_dt) << ',' << csv_number(r.auto_dt) << ',' << csv_number(r.stable_dt) << ','
                 << csv_number(r.blowup_dt) << ',' << csv_number(r.blowup_omega_dt) << ','
-                << csv_number(s.omega_gershgorin * r.blowup_dt) << ',' << csv_text(r.blowup_reason) << ','
+                << csv_number(s.omega_gershgorin * r.blowup_dt) << ',' << csv_field(r.blowup_reason) << ','
                 << r.auto_status << ',' << csv_number(r.auto_energy_error) << ',' << csv_number(r.auto_broken_fraction)
                 << ',' << r.auto_fragments << ',' << csv_number(r.auto_wall_seconds) << ',' << r.auto_steps << '\n';
     }

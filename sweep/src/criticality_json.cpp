@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "shellfrag/core/csv_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -49,8 +50,6 @@ std::string transition_criterion(const CriticalOptions& copt) {
          "; unresolved if only a wider step between neighbours drops that much; "
          "continuous otherwise";
 }
-
-std::string num(double x) { return std::isfinite(x) ? shortest_decimal(x) : std::string(); }
 
 // Derived tables: their provenance is criticality.json beside them.
 std::string provenance(const std::string& command) {
@@ -265,10 +264,11 @@ std::string criticality_controls_csv(const CriticalityAnalysis& a, const std::st
   csv << "control,events,largest_fraction,largest_fraction_err,second_fraction,second_fraction_err,"
          "average_mass,average_mass_err,fragments,fragments_err\n";
   for (const auto& c : a.averages) {
-    csv << num(c.control) << ',' << c.events << ',' << num(c.largest_fraction.mean) << ','
-        << num(c.largest_fraction.error) << ',' << num(c.second_fraction.mean) << ',' << num(c.second_fraction.error)
-        << ',' << num(c.average_mass.mean) << ',' << num(c.average_mass.error) << ',' << num(c.fragments.mean) << ','
-        << num(c.fragments.error) << '\n';
+    csv << csv_number(c.control) << ',' << c.events << ',' << csv_number(c.largest_fraction.mean) << ','
+        << csv_number(c.largest_fraction.error) << ',' << csv_number(c.second_fraction.mean) << ','
+        << csv_number(c.second_fraction.error) << ',' << csv_number(c.average_mass.mean) << ','
+        << csv_number(c.average_mass.error) << ',' << csv_number(c.fragments.mean) << ','
+        << csv_number(c.fragments.error) << '\n';
   }
   return csv.str();
 }
@@ -278,8 +278,8 @@ std::string criticality_collapse_csv(const CriticalityAnalysis& a, const std::st
   ccsv << provenance(command) << "control,average_mass,u,density,used\n";
   for (const auto& c : a.collapse.curves)
     for (std::size_t i = 0; i < c.u.size(); ++i)
-      ccsv << num(c.control) << ',' << num(c.average_mass) << ',' << num(c.u[i]) << ',' << num(c.density[i]) << ','
-           << (c.used ? 1 : 0) << '\n';
+      ccsv << csv_number(c.control) << ',' << csv_number(c.average_mass) << ',' << csv_number(c.u[i]) << ','
+           << csv_number(c.density[i]) << ',' << (c.used ? 1 : 0) << '\n';
   return ccsv.str();
 }
 
