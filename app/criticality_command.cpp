@@ -62,8 +62,7 @@ std::string with_error(double v, double e) {
 void print_summary(const CriticalityOptions& o, const sweep::CriticalityOptions& options,
                    const sweep::SweepResults& results, const sweep::CriticalityAnalysis& a) {
   const bool pressure = results.loading == sim::Loading::pressure;
-  const char* unit = pressure ? "Pa" : "J";
-  const char* symbol = pressure ? "P0" : "E0";
+  const std::string unit(sim::load_unit(results.loading)), symbol(sim::load_symbol(results.loading));
   const auto& averages = a.averages;
   const CriticalPoint& fit = a.fit;
   const CriticalBootstrap& boot = a.bootstrap;
@@ -74,7 +73,7 @@ void print_summary(const CriticalityOptions& o, const sweep::CriticalityOptions&
   const auto& mle = a.mle.fit;
   const double max_step = options.critical.max_step;
   const auto paper = [&](const char* name) { return sweep::paper_exponent(name, results.loading); };
-  std::cout << "criticality of " << o.dir << ": " << (pressure ? "pressure" : "impact")
+  std::cout << "criticality of " << o.dir << ": " << sim::loading_name(results.loading)
             << " sweep, N = " << results.nodes << ", " << results.events.size() << " run files, " << averages.size()
             << " control values";
   if (results.skipped_files > 0) {
@@ -89,7 +88,7 @@ void print_summary(const CriticalityOptions& o, const sweep::CriticalityOptions&
       std::cerr << "; " << results.mismatched_files << " listed file(s) hold another task's scene";
     std::cerr << ": analysed the " << results.events.size() << " complete ones\n";
   }
-  std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol, "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
+  std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol.c_str(), "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
               "fragments");
   for (const auto& a : averages) {
     std::printf("  %10s %6zu %18s %18s %18s %14s\n", significant(a.control, 5).c_str(), a.events,

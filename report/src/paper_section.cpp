@@ -72,7 +72,7 @@ ReportSection paper_section(const sweep::CriticalityRecord& impact, const std::s
   for (const auto& [record, source, loading] : {std::tuple{&impact, &impact_source, sim::Loading::impact},
                                                 std::tuple{&pressure, &pressure_source, sim::Loading::pressure}}) {
     if (record->loading != loading) {
-      const std::string load = loading == sim::Loading::impact ? "impact" : "pressure";
+      const std::string load(sim::loading_name(loading));
       throw InputError(*source + ": not the criticality.json of a" + std::string(load[0] == 'i' ? "n " : " ") + load +
                        " sweep");
     }

@@ -13,6 +13,10 @@
 
 namespace shellfrag::sim {
 
+std::string_view loading_name(Loading loading) { return loading == Loading::pressure ? "pressure" : "impact"; }
+std::string_view load_symbol(Loading loading) { return loading == Loading::pressure ? "P0" : "E0"; }
+std::string_view load_unit(Loading loading) { return loading == Loading::pressure ? "Pa" : "J"; }
+
 Scene read_scene(Config& config) {
   Scene s;
   const auto positive = NumberRange::positive();

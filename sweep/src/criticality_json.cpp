@@ -224,9 +224,6 @@ void write_tau_mle(JsonWriter& j, const CriticalityAnalysis& a) {
 
 std::string criticality_json(const SweepResults& results, const CriticalityAnalysis& a, const CriticalityOptions& o,
                              const CriticalityRecordSource& source) {
-  const bool pressure = results.loading == sim::Loading::pressure;
-  const char* unit = pressure ? "Pa" : "J";
-  const char* symbol = pressure ? "P0" : "E0";
   const CriticalBootstrap& boot = a.bootstrap;
   std::ostringstream text;
   JsonWriter j(text);
@@ -238,9 +235,9 @@ std::string criticality_json(const SweepResults& results, const CriticalityAnaly
   j.key("files").begin_array();
   for (const auto& e : results.events) j.value(e.file.filename().string());
   j.end_array();
-  j.key("load").value(pressure ? "pressure" : "impact");
-  j.key("control").value(symbol);
-  j.key("unit").value(unit);
+  j.key("load").value(sim::loading_name(results.loading));
+  j.key("control").value(sim::load_symbol(results.loading));
+  j.key("unit").value(sim::load_unit(results.loading));
   j.key("nodes").value(results.nodes);
   j.key("run_files").value(results.events.size());
   j.key("missing_tasks").value(results.missing_tasks);

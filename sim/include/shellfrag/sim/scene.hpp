@@ -5,6 +5,7 @@
 // Y = 1e9 Pa, eps_c = 0.03, gamma_d = 0.1 kg/s, N ~ 21000.
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace shellfrag {
 class Config;
@@ -14,6 +15,10 @@ namespace shellfrag::sim {
 
 enum class PointProcess { uniform, hard_core };
 enum class Loading { pressure, impact };
+// "pressure" / "impact"; the load's symbol "P0" / "E0" and its unit "Pa" / "J".
+std::string_view loading_name(Loading loading);
+std::string_view load_symbol(Loading loading);
+std::string_view load_unit(Loading loading);
 // Where the gas of a pressure load stops pushing (force_terms.hpp, TrianglePressure):
 //   broken_edge: on every triangle with a broken edge (the gas escapes at the first crack);
 //   open_crack:  on a triangle whose area exceeds (1 + 2 eps_c)^2 times its rest area (the

@@ -39,9 +39,9 @@ struct CriticalityRecord {
   std::size_t bootstrap_replicates = 0;
   std::string criterion;  // the abrupt / continuous criterion in words
   CriticalityAnalysis analysis;
-  [[nodiscard]] std::string_view load() const { return loading == sim::Loading::pressure ? "pressure" : "impact"; }
-  [[nodiscard]] std::string_view control() const { return loading == sim::Loading::pressure ? "P0" : "E0"; }
-  [[nodiscard]] std::string_view unit() const { return loading == sim::Loading::pressure ? "Pa" : "J"; }
+  [[nodiscard]] std::string_view load() const { return sim::loading_name(loading); }
+  [[nodiscard]] std::string_view control() const { return sim::load_symbol(loading); }
+  [[nodiscard]] std::string_view unit() const { return sim::load_unit(loading); }
 };
 
 // The record of an analysis just made (what criticality_json writes, without reading it back).
