@@ -195,8 +195,6 @@ struct KsScan {
 // then ever finer grids about the best until neighbours are at most 2 apart.
 std::size_t grid_search(KsScan& scan, std::size_t imax, const PowerLawOptions& options) {
   const SortedMasses& s = scan.s;
-  const auto best_of = [&](const std::vector<std::size_t>& idx) { return scan.best_of(idx); };
-  const auto eval = [&](std::size_t i) { return scan.eval(i); };
   std::size_t best = 0;
   const std::size_t K = options.grid_points;
   std::vector<std::size_t> level;
@@ -221,22 +219,22 @@ std::size_t grid_search(KsScan& scan, std::size_t imax, const PowerLawOptions& o
   for (;;) {
     std::sort(level.begin(), level.end());
     level.erase(std::unique(level.begin(), level.end()), level.end());
-    best = best_of(level);
+    best = scan.best_of(level);
     const auto pos = static_cast<std::size_t>(std::find(level.begin(), level.end(), best) - level.begin());
     const std::size_t lo = pos > 0 ? level[pos - 1] : 0;
     const std::size_t hi = pos + 1 < level.size() ? level[pos + 1] : imax;
     if (hi - lo <= 2) {
-      for (std::size_t i = lo; i <= hi; ++i) eval(i);
+      for (std::size_t i = lo; i <= hi; ++i) scan.eval(i);
       std::vector<std::size_t> near;
       for (std::size_t i = lo; i <= hi; ++i) near.push_back(i);
-      best = best_of(near);
+      best = scan.best_of(near);
       break;
     }
     level.clear();
     const std::size_t span = hi - lo;
     if (span + 1 <= K) {
       for (std::size_t i = lo; i <= hi; ++i) level.push_back(i);
-      best = best_of(level);
+      best = scan.best_of(level);
       break;
     }
     for (std::size_t j = 0; j < K; ++j) level.push_back(lo + (span * j + (K - 1) / 2) / (K - 1));
