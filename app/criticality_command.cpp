@@ -168,16 +168,11 @@ void run_criticality(const CriticalityOptions& o) {
   CriticalOptions copt;
   if (!o.bracket.empty()) {
     const auto colon = o.bracket.find(':');
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      std::size_t used = 0;
-      copt.bracket_low = std::stod(o.bracket.substr(0, colon), &used);
-      if (used != colon) throw std::invalid_argument("junk");
-      copt.bracket_high = std::stod(o.bracket.substr(colon + 1), &used);
-      if (used != o.bracket.size() - colon - 1) throw std::invalid_argument("junk");
-    } catch (const std::exception&) {
-      throw UsageError("--bracket " + o.bracket + ": expected LO:HI, two numbers (e.g. 400:600)");
-    }
+    const auto lo = colon == std::string::npos ? std::nullopt : parse_whole_number(o.bracket.substr(0, colon));
+    const auto hi = colon == std::string::npos ? std::nullopt : parse_whole_number(o.bracket.substr(colon + 1));
+    if (!lo || !hi) throw UsageError("--bracket " + o.bracket + ": expected LO:HI, two numbers (e.g. 400:600)");
+    copt.bracket_low = *lo;
+    copt.bracket_high = *hi;
     if (!(copt.bracket_low < copt.bracket_high)) {
       throw UsageError("--bracket " + o.bracket + ": LO must be below HI");
     }

@@ -60,14 +60,8 @@ std::pair<double, double> parse_range(const std::string& text) {
   const auto colon = text.find(':');
   auto number = [&](const std::string& part) {
     if (part.empty()) return nan;
-    std::size_t used = 0;
-    double v = nan;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != part.size() || !std::isfinite(v) || v < 0) {
+    const double v = parse_whole_number(part).value_or(nan);
+    if (!std::isfinite(v) || v < 0) {
       throw UsageError("--ls-range '" + text + "': expected LO:HI with numbers >= 0 (either may be empty)");
     }
     return v;

@@ -36,13 +36,8 @@ std::pair<double, double> parse_load_range(const std::string& text) {
   double v[2] = {0, 0};
   const std::string parts[2] = {text.substr(0, colon), text.substr(colon + 1)};
   for (int i = 0; i < 2; ++i) {
-    std::size_t used = 0;
-    try {
-      v[i] = std::stod(parts[i], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (parts[i].empty() || used != parts[i].size() || !std::isfinite(v[i])) throw bad();
+    v[i] = parse_whole_number(parts[i]).value_or(NAN);  // an empty part does not parse
+    if (!std::isfinite(v[i])) throw bad();
   }
   if (!(v[0] > 0 && v[1] > v[0])) throw bad();
   return {v[0], v[1]};

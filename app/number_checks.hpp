@@ -5,12 +5,27 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::app {
+
+// The whole text as a number (std::stod, leading blanks allowed, nothing after it); nullopt
+// otherwise. Not finite values (inf, nan) are returned: the callers decide on them.
+inline std::optional<double> parse_whole_number(const std::string& text) {
+  std::size_t used = 0;
+  double x = 0.0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return x;
+}
 
 // A finite number in [lo, hi] ((lo, hi] when lo_open; hi = the largest double: no upper bound).
 inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
@@ -20,14 +35,9 @@ inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
                 : std::string(lo_open ? "in (" : "in [") + shortest_decimal(lo) + ", " + shortest_decimal(hi) + "]";
   return CLI::Validator(
       [lo, hi, lo_open, range](std::string& text) -> std::string {
-        double x = 0.0;
-        std::size_t used = 0;
-        try {
-          x = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != text.size() || !std::isfinite(x) || x < lo || (lo_open && x == lo) || x > hi) {
+        const std::optional<double> parsed = parse_whole_number(text);
+        const double x = parsed.value_or(NAN);
+        if (!std::isfinite(x) || x < lo || (lo_open && x == lo) || x > hi) {
           return "must be a finite number " + range + ", got " + text;
         }
         return "";
