@@ -45,13 +45,22 @@ Scene read_scene(Config& config) {
     const std::array<std::string, 2> ventings{"broken_edge", "open_crack"};
     s.venting = config.choice("load.venting", "broken_edge", ventings) == "broken_edge" ? Venting::broken_edge
                                                                                         : Venting::open_crack;
-  } else if (config.contains("load.energy")) {
-    s.energy = config.required_number("load.energy", NumberRange::non_negative());
-    if (config.contains("load.velocity")) {
-      throw InputError(config.source() + ": load.velocity and load.energy both given; give one");
-    }
   } else {
-    s.velocity = config.required_number("load.velocity", NumberRange::any());
+    if (config.contains("load.energy")) {
+      s.energy = config.required_number("load.energy", NumberRange::non_negative());
+      if (config.contains("load.velocity")) {
+        throw InputError(config.source() + ": load.velocity and load.energy both given; give one");
+      }
+    } else {
+      s.velocity = config.required_number("load.velocity", NumberRange::any());
+    }
+    const std::array<std::string, 2> motions{"radial", "plate"};
+    s.impact = config.choice("load.impact", "radial", motions) == "radial" ? ImpactMotion::radial : ImpactMotion::plate;
+    if (s.impact == ImpactMotion::plate) {
+      // Softer than a hundredth of the shell lets it sink through the plate by more than a
+      // spring length at the energies of interest; harder than 100 times it only shrinks dt.
+      s.plate_stiffness = config.number("load.plate_stiffness", s.plate_stiffness, NumberRange::closed(0.01, 100.0));
+    }
   }
 
   // One of damping.gamma, damping.ratio, damping.rate (damping_law.hpp); none: gamma = 0.1.

@@ -74,6 +74,15 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     stiffness[s] = parameters.youngs_modulus * parameters.thickness * mesh.dual_length[s] / mesh.rest_length[s];
   }
   triangles = mesh.triangles;
+  if (parameters.plate_stiffness > 0.0) {  // the plate term exists only in plate scenes
+    plate.height = n > 0 ? position[2] : 0.0;
+    for (std::size_t i = 0; i < n; ++i) plate.height = std::min(plate.height, position[3 * i + 2]);
+    plate_stiffness.assign(n, 0.0);
+    for (std::size_t s = 0; s < e; ++s) {
+      plate_stiffness[static_cast<std::size_t>(spring_i[s])] += parameters.plate_stiffness * stiffness[s];
+      plate_stiffness[static_cast<std::size_t>(spring_j[s])] += parameters.plate_stiffness * stiffness[s];
+    }
+  }
   rebuild_active();                  // all springs: active index = spring index until the first compaction
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
     triangle_force_.assign(3 * triangles.size(), 0.0);
@@ -265,6 +274,9 @@ void ShellModel::gather_pass() {
   const bool pressure = !triangle_force_.empty();
   const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
   const NodeDamping damping{parameters_.damping};
+  const bool on_plate = !plate_stiffness.empty();
+  const double* __restrict plate_k = plate_stiffness.data();
+  const double* __restrict x = position.data();
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
@@ -289,6 +301,7 @@ void ShellModel::gather_pass() {
       fy += damping.force(v[3 * i + 1]);
       fz += damping.force(v[3 * i + 2]);
     }
+    if (on_plate) fz += plate.force(plate_k[i], x[3 * i + 2]);
     const double inv_m = inverse_mass[i];
     a[3 * i] = fx * inv_m;
     a[3 * i + 1] = fy * inv_m;
@@ -361,6 +374,12 @@ double ShellModel::elastic_energy() const {
   return blocked_sum(spring_count(), team_, [&](std::size_t s) {
     return intact[s] == 0 ? 0.0 : LinearSpring::energy(stiffness[s], rest_length[s], spring_length(s));
   });
+}
+
+double ShellModel::plate_energy() const {
+  if (plate_stiffness.empty()) return 0.0;
+  return blocked_sum(nodes_, team_,
+                     [&](std::size_t i) { return plate.energy(plate_stiffness[i], position[3 * i + 2]); });
 }
 
 double ShellModel::max_strain() const {

@@ -51,6 +51,8 @@ ModelParameters model_parameters(const Scene& scene, const ResolvedDamping& damp
   p.venting = scene.venting;
   p.damping = damping.gamma;
   p.damping_kind = scene.damping_kind;
+  p.plate_stiffness =
+      scene.loading == Loading::impact && scene.impact == ImpactMotion::plate ? scene.plate_stiffness : 0.0;
   p.threads = static_cast<int>(scene.threads);
   p.parallel_min_nodes = scene.parallel_min_nodes;
   return p;
@@ -77,12 +79,20 @@ void choose_time_step(const Scene& scene, const IntegratorEntry& entry, Simulati
   }
 }
 
-// Impact: the same radial velocity v0 on every node, E0 = M_tot v0^2 / 2.
+// Impact, E0 = M_tot v0^2 / 2: the same radial velocity v0 on every node, or the same velocity
+// v0 towards the plate (-z) on every node.
 void apply_impact(const Scene& scene, ShellModel& model, SimulationResult& result) {
-  result.initial_velocity = scene.energy > 0.0 ? std::sqrt(2.0 * scene.energy / result.total_mass) : scene.velocity;
+  const double v0 = scene.energy > 0.0 ? std::sqrt(2.0 * scene.energy / result.total_mass) : scene.velocity;
+  result.initial_velocity = v0;
   for (std::size_t i = 0; i < model.node_count(); ++i) {
-    const double r = std::hypot(model.position[3 * i], model.position[3 * i + 1], model.position[3 * i + 2]);
-    for (int d = 0; d < 3; ++d) model.velocity[3 * i + d] = result.initial_velocity * model.position[3 * i + d] / r;
+    double* v = &model.velocity[3 * i];
+    const double* x = &model.position[3 * i];
+    if (scene.impact == ImpactMotion::plate) {
+      v[2] = -v0;
+      continue;
+    }
+    const double r = std::hypot(x[0], x[1], x[2]);
+    for (int d = 0; d < 3; ++d) v[d] = v0 * x[d] / r;
   }
 }
 
@@ -212,16 +222,20 @@ class TimeLoop {
     const double elastic = model.elastic_energy();
     const double volume = model.volume();
     const double work = pressure_work_;
-    for (const auto& [value, name] :
-         {std::pair{kinetic, "kinetic energy"}, std::pair{elastic, "elastic energy"}, std::pair{volume, "volume"},
-          std::pair{work, "pressure work"}, std::pair{dissipated_, "dissipated energy"}}) {
+    const bool on_plate = !model.plate_stiffness.empty();
+    // The plate's contact is elastic: what it holds belongs to the stored energy (0 without).
+    const double plate = on_plate ? model.plate_energy() : 0.0;
+    for (const auto& [value, name] : {std::pair{kinetic, "kinetic energy"}, std::pair{elastic, "elastic energy"},
+                                      std::pair{volume, "volume"}, std::pair{work, "pressure work"},
+                                      std::pair{dissipated_, "dissipated energy"}, std::pair{plate, "plate energy"}}) {
       if (!std::isfinite(value)) {
         fail(RunStatus::non_finite, step, time, std::string(name) + " is not finite");
         return false;
       }
     }
-    const double residual = kinetic + elastic + dissipated_ + model.broken_energy() - work - kinetic0_;
-    const double scale = std::max(kinetic0_ + std::abs(work), kinetic + elastic + dissipated_ + model.broken_energy());
+    const double stored = elastic + plate;
+    const double residual = kinetic + stored + dissipated_ + model.broken_energy() - work - kinetic0_;
+    const double scale = std::max(kinetic0_ + std::abs(work), kinetic + stored + dissipated_ + model.broken_energy());
     if (std::abs(residual) > scene_.energy_tolerance * scale) {
       fail(RunStatus::energy_balance, step, time,
            "energy balance residual " + significant(residual, 4) + " J exceeds the tolerance " +
@@ -239,6 +253,7 @@ class TimeLoop {
     obs.kinetic.push_back(kinetic);
     obs.elastic.push_back(elastic);
     obs.pressure_work.push_back(work);
+    if (on_plate) obs.plate.push_back(plate);
     obs.dissipated.push_back(dissipated_);
     obs.broken.push_back(model.broken_energy());
     obs.residual.push_back(residual);

@@ -62,6 +62,15 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     x = y / norm;
   }
   result.power_omega = std::sqrt(std::max(lambda, 0.0));
+  // The plate adds k_w,i to node i's z-z entry of K where the node touches it: at most
+  // max_i k_w,i / m_i to the largest eigenvalue (Weyl's inequality), which both bounds take.
+  double plate_rate2 = 0.0;  // [1/s^2]
+  for (std::size_t i = 0; i < model.plate_stiffness.size(); ++i)
+    plate_rate2 = std::max(plate_rate2, model.plate_stiffness[i] / model.mass[i]);
+  if (plate_rate2 > 0.0) {
+    result.gershgorin_omega = std::sqrt(bound + plate_rate2);
+    result.power_omega = std::sqrt(std::max(lambda, 0.0) + plate_rate2);
+  }
   // The largest damping rate: power iteration on M^-1/2 C M^-1/2 (C = sum gamma e e^T blocks
   // for the spring dashpot; gamma I for node damping: max gamma / m_i).
   const ModelParameters& parameters = model.parameters();

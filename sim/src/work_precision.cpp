@@ -472,6 +472,13 @@ WorkPrecisionStudy run_work_precision(const Scene& scene_in, const std::string& 
                                       const WorkPrecisionOptions& opt,
                                       const std::function<void(const std::string&)>& progress) {
   validate(opt);
+  // Its intact-phase reference is the breathing mode's solution (breathing() above), which a
+  // shell moving onto a plate does not follow.
+  if (scene_in.loading == Loading::impact && scene_in.impact == ImpactMotion::plate) {
+    throw InputError(scene_name +
+                     ": load.impact = \"plate\" has no breathing-mode reference for the numerics study; "
+                     "study the integrators on a radial impact or a pressure scene");
+  }
   const Say say = [&](const std::string& line) {
     if (progress) progress(line);
   };

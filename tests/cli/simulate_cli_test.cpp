@@ -90,6 +90,42 @@ TEST(SimulateCli, SmallImpactSceneEndToEnd) {
   EXPECT_TRUE(contains(xdmf, "impact.h5:/connectivity/triangle_fragment")) << xdmf;
 }
 
+// The mean rest height z / R of the first twentieth of the springs to break.
+double first_breaks_height(const std::filesystem::path& run) {
+  const h5::File file = h5::File::open_read(run);
+  const auto x0 = file.read_doubles("particles/shell/initial_position");
+  const auto springs = file.read_int64("connectivity/springs");
+  const auto broken = file.read_int64("breaks/spring");  // in the order they broke
+  const std::size_t first = broken.size() / 20;
+  double sum = 0.0;
+  for (std::size_t b = 0; b < first; ++b) {
+    const auto s = static_cast<std::size_t>(broken[b]);
+    sum += 0.5 * (x0[3 * static_cast<std::size_t>(springs[2 * s]) + 2] +
+                  x0[3 * static_cast<std::size_t>(springs[2 * s + 1]) + 2]);
+  }
+  return first > 0 ? sum / static_cast<double>(first) : std::nan("");
+}
+
+// The shell dropped on a plate: a complete run file with the plate's energy among the
+// observables, and the load is local: the first springs break where the shell lands
+// (z = -0.89 R on average here), where the radial impact breaks them all over the shell.
+TEST(SimulateCli, PlateSceneEndToEndBreaksWhereTheShellLands) {
+  testing::TempDir dir;
+  const auto out = dir / "plate.h5";
+  const Result r = shellfrag("simulate " + q(scene("impact-plate-small.toml")) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  check_run_file(out, "impact");
+  const h5::File file = h5::File::open_read(out);
+  EXPECT_TRUE(file.has("observables/plate_energy/value"));
+  EXPECT_TRUE(contains(*file.open_group("parameters").string_attribute("scene"), "impact = 'plate'"));
+  EXPECT_LT(first_breaks_height(out), -0.7);
+
+  const auto radial = dir / "radial.h5";
+  ASSERT_EQ(shellfrag("simulate " + q(scene("impact-small.toml")) + " -o " + q(radial)).exit_code, 0);
+  EXPECT_FALSE(h5::File::open_read(radial).has("observables/plate_energy"));  // no plate, no dataset
+  EXPECT_LT(std::abs(first_breaks_height(radial)), 0.3);
+}
+
 TEST(SimulateCli, SmallPressureSceneEndToEndWithSetAndSeed) {
   testing::TempDir dir;
   const auto out = dir / "p.h5";

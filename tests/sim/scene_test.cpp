@@ -48,6 +48,26 @@ TEST(Scene, BadInputNamesKeyAndRange) {
             std::string::npos);
 }
 
+TEST(Scene, ImpactIsRadialUnlessItMeetsAPlate) {
+  Config radial = Config::from_string("[load]\nkind = \"impact\"\nenergy = 100.0\n", "s.toml");
+  EXPECT_EQ(read_scene(radial).impact, ImpactMotion::radial);
+  EXPECT_NE(radial.resolved().find("impact = 'radial'"), std::string::npos) << radial.resolved();
+  Config plate = Config::from_string(
+      "[load]\nkind = \"impact\"\nenergy = 100.0\nimpact = \"plate\"\nplate_stiffness = 3.0\n", "s.toml");
+  const Scene s = read_scene(plate);
+  EXPECT_EQ(s.impact, ImpactMotion::plate);
+  EXPECT_DOUBLE_EQ(s.plate_stiffness, 3.0);
+  EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nimpact = \"wall\"\n").find("plate"), std::string::npos);
+  const std::string soft =
+      error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nimpact = \"plate\"\nplate_stiffness = 0.001\n");
+  EXPECT_NE(soft.find("load.plate_stiffness"), std::string::npos) << soft;
+  EXPECT_NE(soft.find("[0.01, 100]"), std::string::npos) << soft;
+  // The plate's keys mean nothing to a radial impact or a pressure load: unknown there.
+  EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nplate_stiffness = 2.0\n").find("load.plate_stiffness"),
+            std::string::npos);
+  EXPECT_NE(error_of("[load]\npressure = 1.0\nimpact = \"plate\"\n").find("load.impact"), std::string::npos);
+}
+
 TEST(Scene, DampingIsGivenByOneMeasureAndASetReplacesTheFilesOther) {
   Config c = Config::from_string("[load]\npressure = 1.0\n[damping]\nratio = 0.3\nkind = \"node\"\n", "s.toml");
   const Scene s = read_scene(c);

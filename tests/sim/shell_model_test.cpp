@@ -118,6 +118,33 @@ TEST(ShellModel, NodeDampingOpposesVelocity) {
   EXPECT_NEAR(model.dissipation_power(), 0.5 * 16.0, 1e-12);
 }
 
+// The plate sits at the lowest node's height (both at z = 0 here) and pushes a node below it
+// up by k_w d, k_w = plate_stiffness * (its springs' stiffness); a node above feels nothing.
+TEST(ShellModel, PlatePushesUpOnlyTheNodesBelowIt) {
+  auto p = parameters();
+  p.plate_stiffness = 2.0;
+  ShellModel model(two_nodes(), p);
+  EXPECT_EQ(model.plate.height, 0.0);
+  const double k_w = 2.0 * 2.5e5;
+  ASSERT_EQ(model.plate_stiffness.size(), 2u);
+  EXPECT_DOUBLE_EQ(model.plate_stiffness[0], k_w);
+  EXPECT_DOUBLE_EQ(model.plate_stiffness[1], k_w);
+  // The same state without a plate: the term is absent there (no per-node stiffness, no
+  // energy), so the difference of the accelerations is the plate's force alone.
+  ShellModel free(two_nodes(), parameters());
+  EXPECT_TRUE(free.plate_stiffness.empty());
+  for (ShellModel* m : {&model, &free}) {
+    m->position[2] = -0.01;  // node 0 sinks 1 cm into the plate
+    m->position[5] = 0.01;   // node 1 floats 1 cm above it (the spring tilts a little)
+    m->evaluate();
+  }
+  EXPECT_NEAR(model.acceleration[2] - free.acceleration[2], k_w * 0.01 / 2.0, 1e-9);
+  EXPECT_EQ(model.acceleration[5], free.acceleration[5]);
+  EXPECT_EQ(model.acceleration[0], free.acceleration[0]);
+  EXPECT_NEAR(model.plate_energy(), 0.5 * k_w * 0.01 * 0.01, 1e-12);
+  EXPECT_EQ(free.plate_energy(), 0.0);
+}
+
 // One triangle in the plane z = 0 with legs 3 and 4 along x and y: area 6, normal +z; each
 // node gets P0 * 6 / 3 along +z.
 TEST(ShellModel, OneTrianglePressure) {

@@ -83,6 +83,76 @@ TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
   }
 }
 
+// Two equal nodes side by side fall at v0 onto the plate (force_terms.hpp, PlateContact):
+// each is a mass on the contact spring k_w = k (plate_stiffness 1), so it sinks by
+// v0 / omega, omega = sqrt(k_w / m), leaves after half a period pi / omega at +v0 (the contact is
+// elastic), and E_kin + the plate's energy stays E0 meanwhile. The spring between them stays
+// at rest length throughout.
+TEST_P(EveryIntegrator, PlateReturnsAFallingNodeElastically) {
+  ShellMesh mesh;
+  mesh.radius = 1.0;
+  mesh.positions = {{-1, 0, 0}, {1, 0, 0}};
+  mesh.springs = {{0, 1}};
+  mesh.node_area = {2.0, 2.0};
+  mesh.rest_length = {2.0};
+  mesh.dual_length = {0.5};
+  ModelParameters p;
+  p.thickness = 1e-3;
+  p.density = 1000.0;
+  p.plate_stiffness = 1.0;
+  ShellModel model(mesh, p);
+  const double v0 = 2.0, m = model.mass[0], k_w = model.plate_stiffness[0];
+  const double omega = std::sqrt(k_w / m);  // 353.6 rad/s
+  model.velocity[2] = model.velocity[5] = -v0;
+  const double e0 = model.kinetic_energy();
+  const double dt = 1e-3 / omega;
+  auto integrator = find_integrator(std::string(GetParam()))->make();
+  integrator->start(model, dt);
+  double depth = 0.0, worst = 0.0, left = -1.0;
+  for (int step = 1; step <= 10000 && left < 0.0; ++step) {
+    model.set_clock(step, step * dt);
+    integrator->step(model, dt);
+    depth = std::max(depth, -model.position[2]);
+    worst = std::max(worst, std::abs(model.kinetic_energy() + model.plate_energy() - e0));
+    if (model.position[2] >= 0.0 && model.velocity[2] > 0.0) left = step * dt;
+  }
+  EXPECT_NEAR(left, std::numbers::pi / omega, 2.0 * dt);
+  EXPECT_NEAR(depth, v0 / omega, 1e-4 * v0 / omega);
+  EXPECT_NEAR(model.velocity[2], v0, 1e-3 * v0);
+  EXPECT_LT(worst, 1e-5 * e0);
+  EXPECT_EQ(model.position[2], model.position[5]);
+  EXPECT_EQ(model.elastic_energy(), 0.0);
+}
+
+// A whole shell dropped on the plate, undamped and unbreakable: the energy balance holds with
+// the plate's energy in it (residual below 1e-3 of E0 at dt = "auto"), the contact takes some
+// of the energy while it lasts, and nothing of the shell ever sinks through the plate by more
+// than a few percent of a spring's length.
+TEST_P(EveryIntegrator, PlateImpactBalancesEnergyWithThePlatesShare) {
+  Scene scene = small_scene(std::string(GetParam()));
+  scene.impact = ImpactMotion::plate;
+  scene.max_time = 0.03;
+  const SimulationResult r = simulate(scene);
+  ASSERT_TRUE(r.completed()) << r.failure;
+  const Observables& o = r.observables;
+  ASSERT_EQ(o.plate.size(), o.time.size());
+  const double e0 = 0.5 * r.total_mass * scene.velocity * scene.velocity;
+  double worst = 0.0;
+  for (const double res : o.residual) worst = std::max(worst, std::abs(res));
+  EXPECT_LT(worst, 1e-3 * e0);
+  EXPECT_GT(*std::max_element(o.plate.begin(), o.plate.end()), 0.0);
+  EXPECT_GT(*std::max_element(o.elastic.begin(), o.elastic.end()), 0.01 * e0);
+  double lowest = 0.0;
+  for (std::size_t i = 0; i < r.mesh.positions.size(); ++i) lowest = std::min(lowest, r.mesh.positions[i][2]);
+  const double mean_length =
+      std::accumulate(r.mesh.rest_length.begin(), r.mesh.rest_length.end(), 0.0) / r.mesh.rest_length.size();
+  for (std::size_t i = 0; i < r.mesh.positions.size(); ++i) {
+    EXPECT_GT(r.final_position[3 * i + 2], lowest - 0.05 * mean_length) << i;
+  }
+  // The radial impact has no plate: nothing stored for it.
+  EXPECT_TRUE(simulate(small_scene(std::string(GetParam()))).observables.plate.empty());
+}
+
 // Dropping broken springs from the loop must not change a bit: they contribute exact zeros.
 TEST(Simulation, CompactingBrokenSpringsChangesNoBit) {
   Scene scene = small_scene("gear");

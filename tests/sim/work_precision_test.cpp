@@ -214,5 +214,19 @@ TEST(WorkPrecision, LogLogSlopeAndBadOptions) {
   EXPECT_THROW((void)run_work_precision(tiny(), "x", o), InputError);
 }
 
+// The intact-phase reference is the breathing mode's solution, which a shell falling onto a
+// plate does not follow: such a scene is refused by name before any run.
+TEST(WorkPrecision, PlateImpactIsRefusedForWantOfAReference) {
+  Scene scene = tiny();
+  scene.loading = Loading::impact;
+  scene.impact = ImpactMotion::plate;
+  try {
+    (void)run_work_precision(scene, "drop.toml", WorkPrecisionOptions{});
+    FAIL() << "a plate scene was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("drop.toml: load.impact = \"plate\""), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace shellfrag::sim

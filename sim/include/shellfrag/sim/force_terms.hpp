@@ -37,6 +37,20 @@ struct NodeDamping {
   [[nodiscard]] double force(double velocity) const { return -gamma * velocity; }
 };
 
+// A rigid, frictionless plate z = height below the shell (impact on a plate, scene.hpp):
+// a node that sinks below it by d = height - z > 0 is pushed up by F_z = k_w d [N] and stores
+// k_w d^2 / 2 [J] (a penalty contact: elastic, so the plate takes no energy for good; k_w per
+// node, shell_model.hpp). Above the plate nothing acts.
+struct PlateContact {
+  double height = 0.0;  // [m]
+  [[nodiscard]] double depth(double z) const { return height > z ? height - z : 0.0; }
+  [[nodiscard]] double force(double k, double z) const { return k * depth(z); }
+  [[nodiscard]] double energy(double k, double z) const {
+    const double d = depth(z);
+    return 0.5 * k * d * d;
+  }
+};
+
 // Internal pressure on a triangle (a, b, c), counter-clockwise seen from outside:
 // F = P0 A n with the current area A and outward normal n, i.e. P0 (b - a) x (c - a) / 2,
 // shared equally by the three nodes: each gets P0 (b - a) x (c - a) / 6 [N]. A triangle over

@@ -24,6 +24,13 @@ std::string_view load_unit(Loading loading);
 //   open_crack:  on a triangle whose area exceeds (1 + 2 eps_c)^2 times its rest area (the
 //                crack under it has opened wider than an intact triangle can stretch).
 enum class Venting { broken_edge, open_crack };
+// How an impact puts E0 = M_tot v0^2 / 2 into the shell (simulation.cpp, apply_impact):
+//   radial: every node moves outwards at v0 (the breathing mode: a uniform load, like the
+//           pressure);
+//   plate:  the whole shell moves at v0 towards a rigid, frictionless plate z = z_min that its
+//           lowest node touches at t = 0 (force_terms.hpp, PlateContact; the egg-drop of the
+//           experiments).
+enum class ImpactMotion { radial, plate };
 enum class DampingKind { spring, node };
 // How [damping] states its strength (damping_law.hpp): the coefficient itself, the damping
 // ratio zeta of the breathing mode, or that mode's damping rate 2 zeta omega.
@@ -49,8 +56,11 @@ struct Scene {
   Loading loading = Loading::pressure;
   double pressure = 0.0;  // P0 [Pa] (pressure scenes)
   Venting venting = Venting::broken_edge;
-  double velocity = 0.0;  // v0 [m/s] radial, outwards (impact scenes; from energy if given)
+  double velocity = 0.0;  // v0 [m/s] (impact scenes; from energy if given): outwards or towards the plate
   double energy = 0.0;    // E0 = M_tot v0^2 / 2 [J] when given instead of velocity, else 0
+  ImpactMotion impact = ImpactMotion::radial;
+  // Plate: node i's contact stiffness k_w,i = plate_stiffness * sum_j k_ij (its springs') [1].
+  double plate_stiffness = 1.0;
   // [damping]
   // damping.gamma [kg/s] per spring or node, damping.ratio [1] or damping.rate [1/s] (one of
   // them; 0 = none), in the unit of damping_measure.

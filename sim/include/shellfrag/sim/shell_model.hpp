@@ -29,6 +29,8 @@ struct ModelParameters {
   Venting venting = Venting::broken_edge;
   double damping = 0.0;  // gamma [kg/s]; 0: no damping term at all
   DampingKind damping_kind = DampingKind::spring;
+  // Impact on a plate: k_w,i = plate_stiffness * sum_j k_ij [1]; 0: no plate term at all.
+  double plate_stiffness = 0.0;
   int threads = 1;
   // Below this many nodes everything runs on one thread: a step is then too short for the
   // fork/join of a thread team to pay (results are the same either way).
@@ -66,6 +68,10 @@ class ShellModel {
   std::vector<double> stiffness, rest_length;
   std::vector<std::uint8_t> intact;
   std::vector<std::array<std::int32_t, 3>> triangles;
+  // The plate (only with parameters().plate_stiffness > 0): its height, the lowest node's z at
+  // construction [m], and each node's contact stiffness k_w,i [N/m] (empty without a plate).
+  PlateContact plate;
+  std::vector<double> plate_stiffness;
 
   // The step and time stamped on breaks found by the next evaluate().
   void set_clock(std::int64_t step, double time) {
@@ -88,6 +94,7 @@ class ShellModel {
   // Observables (deterministic reductions).
   [[nodiscard]] double kinetic_energy() const;                   // sum m |v|^2 / 2 [J]
   [[nodiscard]] double elastic_energy() const;                   // sum over intact springs k (L-L0)^2 / 2 [J]
+  [[nodiscard]] double plate_energy() const;                     // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
   [[nodiscard]] double max_strain() const;                       // largest (L-L0)/L0 of an intact spring, 0 if none
   [[nodiscard]] double volume() const;                           // sum over triangles a.(b x c) / 6 [m^3]
   [[nodiscard]] std::array<double, 3> momentum() const;          // [kg m/s]

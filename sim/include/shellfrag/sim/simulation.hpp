@@ -27,7 +27,8 @@ struct Observables {
                                          // equals P0 (V - V0) while the surface is intact
   std::vector<double> dissipated;        // integral of the damping power, sum over steps P dt
   std::vector<double> broken;            // sum of k (L - L0)^2 / 2 of springs at their break
-  std::vector<double> residual;          // E_kin + E_el + dissipated + broken - W - E_kin(0)
+  std::vector<double> plate;             // sum k_w d^2 / 2 held by the plate's contact (plate scenes only)
+  std::vector<double> residual;          // E_kin + E_el + plate + dissipated + broken - W - E_kin(0)
   std::vector<double> volume;            // V [m^3]
   std::vector<double> dv;                // (V - V0) / V0
   std::vector<std::int64_t> intact;      // intact springs

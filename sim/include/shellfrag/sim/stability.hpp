@@ -15,6 +15,8 @@ struct StabilityEstimate {
   // Rayleigh quotient of a power iteration on M^-1/2 K M^-1/2 (a lower bound converging to
   // omega_max from below) [rad/s].
   double power_omega = 0.0;
+  // With a plate (impact on a plate) both add max_i k_w,i / m_i to omega^2: the contact's
+  // stiffness on the stiffest node, an upper bound of its share (Weyl's inequality).
   std::int64_t iterations = 0;
   // Largest damping rate of the dashpots: largest eigenvalue of M^-1 C (C: sum gamma e_ij
   // e_ij^T blocks for the spring dashpot, power iteration as for K; node damping: max
