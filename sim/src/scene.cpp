@@ -37,6 +37,7 @@ Scene read_scene(Config& config) {
   s.thickness = config.number("material.thickness", s.thickness, positive);
   s.density = config.number("material.density", s.density, positive);
   s.breaking_strain = config.number("material.breaking_strain", s.breaking_strain, positive);
+  s.bending_rigidity = config.number("material.bending_rigidity", s.bending_rigidity, NumberRange::non_negative());
 
   const std::array<std::string, 2> loadings{"pressure", "impact"};
   s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;

@@ -93,10 +93,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     if (parameters.venting == Venting::broken_edge) triangle_springs_.resize(triangles.size());
     for (std::size_t t = 0; t < triangle_springs_.size(); ++t) {
       for (int c = 0; c < 3; ++c) {
-        const auto [a, b] = std::minmax(triangles[t][c], triangles[t][(c + 1) % 3]);
-        const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a)];
-        const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(a) + 1];  // (all active)
-        triangle_springs_[t][c] = static_cast<std::int32_t>(std::lower_bound(first, last, b) - spring_j.begin());
+        triangle_springs_[t][c] = spring_between(triangles[t][c], triangles[t][(c + 1) % 3]);
       }
     }
     if (parameters.venting == Venting::open_crack) {
@@ -113,6 +110,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     }
     block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
   }
+  if (parameters.bending_rigidity > 0.0) build_hinges();         // the bending term exists only when asked for
   const auto blocks = static_cast<std::size_t>(block_count(n));  // the spring pass runs over node blocks
   block_power_.assign(blocks, 0.0);
   block_broken_energy_.assign(blocks, 0.0);
@@ -123,6 +121,77 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
 // The intact springs in spring order, with node i's ("plus") springs one contiguous range and
 // the slots where node j finds the other share. Broken springs contribute exactly 0 to every
 // sum, so dropping them changes no bit of the result; it only saves their evaluation.
+std::int32_t ShellModel::spring_between(std::int32_t a, std::int32_t b) const {
+  const auto [lo, hi] = std::minmax(a, b);  // the springs of node lo: one range sorted by j (all active)
+  const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(lo)];
+  const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(lo) + 1];
+  return static_cast<std::int32_t>(std::lower_bound(first, last, hi) - spring_j.begin());
+}
+
+HingeBending::Dihedral ShellModel::hinge_dihedral(const Hinge& hinge) const {
+  std::array<std::array<double, 3>, 4> x{};
+  for (std::size_t c = 0; c < 4; ++c) {
+    const auto node = static_cast<std::size_t>(hinge.nodes[c]);
+    x[c] = {position[3 * node], position[3 * node + 1], position[3 * node + 2]};
+  }
+  return HingeBending::dihedral(x[0], x[1], x[2], x[3]);
+}
+
+bool ShellModel::hinge_whole(const Hinge& hinge, const HingeBending::Dihedral& now) const {
+  bool whole =
+      now.area2[0] >= kCrushedArea2 * hinge.rest_area2[0] && now.area2[1] >= kCrushedArea2 * hinge.rest_area2[1];
+  for (const std::int32_t s : hinge.springs) whole = whole && intact[static_cast<std::size_t>(s)] != 0;
+  return whole;
+}
+
+// One hinge per spring with a triangle on either side: the edge a -> b as the first triangle
+// (a, b, c) runs (counter-clockwise seen from outside), so the second is (b, a, d).
+void ShellModel::build_hinges() {
+  const std::size_t e = spring_count();
+  constexpr std::int32_t none = -1;
+  std::vector<std::array<std::int32_t, 3>> first(e, {none, none, none});  // a, b, c of the first triangle
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t a = t[k], b = t[(k + 1) % 3], other = t[(k + 2) % 3];
+      const auto s = static_cast<std::size_t>(spring_between(a, b));
+      if (first[s][0] == none) {
+        first[s] = {a, b, other};
+        continue;
+      }
+      const auto [fa, fb, c] = first[s];
+      Hinge hinge;
+      hinge.nodes = {c, fa, fb, other};
+      hinge.springs = {static_cast<std::int32_t>(s), spring_between(fa, c), spring_between(fb, c),
+                       spring_between(fa, other), spring_between(fb, other)};
+      auto area = [&](std::int32_t p, std::int32_t q, std::int32_t r) {
+        const auto u = edge_vector(p, q), v = edge_vector(p, r);
+        return 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2) +
+                               std::pow(u[0] * v[1] - u[1] * v[0], 2));
+      };
+      const double l0 = rest_length[s];
+      hinge.stiffness = 2.0 * parameters_.bending_rigidity * l0 * l0 / (area(fa, fb, c) + area(fb, fa, other));
+      const HingeBending::Dihedral rest = hinge_dihedral(hinge);
+      hinge.rest_angle = rest.angle;
+      hinge.rest_area2 = rest.area2;
+      hinges.push_back(hinge);
+    }
+  }
+  hinge_intact.assign(hinges.size(), 1);
+  hinge_force_.assign(12 * hinges.size(), 0.0);
+  // Node n's hinge corners (4 h + corner), in hinge order: the gather sums them in that order.
+  build_csr(
+      nodes_, hinges.size(), 4, [&](std::size_t h, int c) { return hinges[h].nodes[c]; }, hinge_begin_, hinge_of_);
+  for (std::size_t n = 0; n < nodes_; ++n) {
+    for (auto k = static_cast<std::size_t>(hinge_begin_[n]); k < static_cast<std::size_t>(hinge_begin_[n + 1]); ++k) {
+      const auto h = static_cast<std::size_t>(hinge_of_[k]);
+      const auto& nodes = hinges[h].nodes;
+      const auto corner = std::find(nodes.begin(), nodes.end(), static_cast<std::int32_t>(n)) - nodes.begin();
+      hinge_of_[k] = static_cast<std::int32_t>(4 * h + static_cast<std::size_t>(corner));
+    }
+  }
+  block_hinge_lost_energy_.assign(static_cast<std::size_t>(block_count(hinges.size())), 0.0);
+}
+
 void ShellModel::rebuild_active() {
   const std::size_t n = nodes_;
   active_id_.clear();
@@ -265,6 +334,39 @@ void ShellModel::pressure_pass() {
   }
 }
 
+// Each hinge's force on its four nodes; a hinge with a broken spring is lost (booked once, by an
+// evaluation that may break springs) and pushes no more.
+void ShellModel::bending_pass(bool break_springs) {
+  const std::size_t nh = hinges.size();
+  double* __restrict f = hinge_force_.data();
+  const std::int64_t blocks = block_count(nh);
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    double lost = 0.0;
+    const std::size_t end = std::min(nh, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t h = static_cast<std::size_t>(b) * kBlock; h < end; ++h) {
+      const Hinge& hinge = hinges[h];
+      double* fh = f + 12 * h;
+      std::fill(fh, fh + 12, 0.0);
+      if (hinge_intact[h] == 0) continue;
+      const HingeBending::Dihedral dihedral = hinge_dihedral(hinge);
+      const double delta = dihedral.defined ? HingeBending::deviation(dihedral.angle, hinge.rest_angle) : 0.0;
+      if (!hinge_whole(hinge, dihedral)) {
+        if (break_springs) {
+          hinge_intact[h] = 0;
+          lost += HingeBending::energy(hinge.stiffness, delta);
+        }
+        continue;
+      }
+      const double moment = -hinge.stiffness * delta;  // force = -dE/dx = -k_h delta grad phi
+      for (std::size_t c = 0; c < 4; ++c) {
+        for (std::size_t d = 0; d < 3; ++d) fh[3 * c + d] = moment * dihedral.gradient[c][d];
+      }
+    }
+    block_hinge_lost_energy_[static_cast<std::size_t>(b)] = lost;
+  }
+}
+
 void ShellModel::gather_pass() {
   const std::size_t n = nodes_;
   const double* __restrict force = node_force_.data();
@@ -274,6 +376,8 @@ void ShellModel::gather_pass() {
   const bool pressure = !triangle_force_.empty();
   const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
   const NodeDamping damping{parameters_.damping};
+  const bool bending = !hinges.empty();
+  const double* __restrict fh = hinge_force_.data();
   const bool on_plate = !plate_stiffness.empty();
   const double* __restrict plate_k = plate_stiffness.data();
   const double* __restrict x = position.data();
@@ -294,6 +398,14 @@ void ShellModel::gather_pass() {
         fx += ft[3 * t];
         fy += ft[3 * t + 1];
         fz += ft[3 * t + 2];
+      }
+    }
+    if (bending) {
+      for (auto k = static_cast<std::size_t>(hinge_begin_[i]); k < static_cast<std::size_t>(hinge_begin_[i + 1]); ++k) {
+        const auto corner = static_cast<std::size_t>(hinge_of_[k]);
+        fx += fh[3 * corner];
+        fy += fh[3 * corner + 1];
+        fz += fh[3 * corner + 2];
       }
     }
     if (node_damping) {
@@ -320,6 +432,13 @@ void ShellModel::evaluate(bool break_springs) {
   if (!triangle_force_.empty()) {
     pressure_pass();
     for (const double p : block_pressure_power_) pressure_power_ += p;
+  }
+  if (!hinges.empty()) {
+    bending_pass(break_springs);
+    for (double& lost : block_hinge_lost_energy_) {
+      broken_energy_ += lost;
+      lost = 0.0;
+    }
   }
   gather_pass();
   // Merge in block order: breaks sorted by spring within a step, independent of threads.
@@ -373,6 +492,18 @@ double ShellModel::spring_length(std::size_t s) const {
 double ShellModel::elastic_energy() const {
   return blocked_sum(spring_count(), team_, [&](std::size_t s) {
     return intact[s] == 0 ? 0.0 : LinearSpring::energy(stiffness[s], rest_length[s], spring_length(s));
+  });
+}
+
+double ShellModel::bending_energy() const {
+  if (hinges.empty()) return 0.0;
+  return blocked_sum(hinges.size(), team_, [&](std::size_t h) {
+    const Hinge& hinge = hinges[h];
+    if (hinge_intact[h] == 0) return 0.0;
+    const HingeBending::Dihedral dihedral = hinge_dihedral(hinge);
+    return dihedral.defined && hinge_whole(hinge, dihedral)
+               ? HingeBending::energy(hinge.stiffness, HingeBending::deviation(dihedral.angle, hinge.rest_angle))
+               : 0.0;
   });
 }
 

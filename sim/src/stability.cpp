@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -27,8 +28,31 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     stiffness_sum[i] += model.stiffness[s];
     stiffness_sum[j] += model.stiffness[s];
   }
+  // Bending hinges, linearised at rest: K_h = k_h g g^T with g = grad phi of the hinge's four
+  // nodes (force_terms.hpp); the bound takes its block row sums, k_h |g_i| sum_c |g_c| on node i.
+  std::vector<std::array<Eigen::Vector3d, 4>> hinge_gradient(model.hinges.size());
+  std::vector<double> hinge_row(un, 0.0);
+  for (std::size_t h = 0; h < model.hinges.size(); ++h) {
+    const auto& hinge = model.hinges[h];
+    std::array<std::array<double, 3>, 4> x{};
+    for (std::size_t c = 0; c < 4; ++c) {
+      const auto node = static_cast<std::size_t>(hinge.nodes[c]);
+      x[c] = {model.position[3 * node], model.position[3 * node + 1], model.position[3 * node + 2]};
+    }
+    const auto dihedral = HingeBending::dihedral(x[0], x[1], x[2], x[3]);
+    double norm_sum = 0.0;
+    for (std::size_t c = 0; c < 4; ++c) {
+      hinge_gradient[h][c] = Eigen::Vector3d(dihedral.gradient[c][0], dihedral.gradient[c][1], dihedral.gradient[c][2]);
+      norm_sum += hinge_gradient[h][c].norm();
+    }
+    for (std::size_t c = 0; c < 4; ++c) {
+      hinge_row[static_cast<std::size_t>(hinge.nodes[c])] += hinge.stiffness * hinge_gradient[h][c].norm() * norm_sum;
+    }
+  }
   double bound = 0.0;
-  for (std::size_t i = 0; i < un; ++i) bound = std::max(bound, 2.0 * stiffness_sum[i] / model.mass[i]);
+  for (std::size_t i = 0; i < un; ++i) {
+    bound = std::max(bound, (2.0 * stiffness_sum[i] + hinge_row[i]) / model.mass[i]);
+  }
   result.gershgorin_omega = std::sqrt(bound);
   // Power iteration on S = M^-1/2 K M^-1/2 (symmetric, same eigenvalues as M^-1 K).
   Eigen::VectorXd inv_sqrt_mass(n);
@@ -49,6 +73,14 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
       const Eigen::Vector3d f = model.stiffness[s] * stretch * u;
       y.col(i) += f * inv_sqrt_mass[i];
       y.col(j) -= f * inv_sqrt_mass[j];
+    }
+    for (std::size_t h = 0; h < model.hinges.size(); ++h) {  // + K_h: k_h g (g . x)
+      const auto& nodes = model.hinges[h].nodes;
+      double along = 0.0;
+      for (std::size_t c = 0; c < 4; ++c) along += hinge_gradient[h][c].dot(x.col(nodes[c])) * inv_sqrt_mass[nodes[c]];
+      for (std::size_t c = 0; c < 4; ++c) {
+        y.col(nodes[c]) -= model.hinges[h].stiffness * along * hinge_gradient[h][c] * inv_sqrt_mass[nodes[c]];
+      }
     }
     y = -y;                            // S x = M^-1/2 K M^-1/2 x; the loop built -K
     lambda = x.cwiseProduct(y).sum();  // Rayleigh quotient (|x| = 1)

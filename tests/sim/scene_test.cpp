@@ -68,6 +68,15 @@ TEST(Scene, ImpactIsRadialUnlessItMeetsAPlate) {
   EXPECT_NE(error_of("[load]\npressure = 1.0\nimpact = \"plate\"\n").find("load.impact"), std::string::npos);
 }
 
+TEST(Scene, BendingRigidityIsOffUnlessGiven) {
+  Config plain = Config::from_string("[load]\npressure = 1.0\n", "s.toml");
+  EXPECT_EQ(read_scene(plain).bending_rigidity, 0.0);
+  Config bent = Config::from_string("[load]\npressure = 1.0\n[material]\nbending_rigidity = 0.5\n", "s.toml");
+  EXPECT_DOUBLE_EQ(read_scene(bent).bending_rigidity, 0.5);
+  EXPECT_NE(error_of("[load]\npressure = 1.0\n[material]\nbending_rigidity = -1.0\n").find("material.bending_rigidity"),
+            std::string::npos);
+}
+
 TEST(Scene, DampingIsGivenByOneMeasureAndASetReplacesTheFilesOther) {
   Config c = Config::from_string("[load]\npressure = 1.0\n[damping]\nratio = 0.3\nkind = \"node\"\n", "s.toml");
   const Scene s = read_scene(c);

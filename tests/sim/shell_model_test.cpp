@@ -212,6 +212,134 @@ TEST(ShellModel, TotalSpringForceIsZero) {
   EXPECT_GT(scale, 0.0);
 }
 
+// The bending hinges on a randomly deformed sphere: the force is minus the gradient of
+// bending_energy() (central differences), zero at rest and under a uniform expansion (angles
+// unchanged), and it exerts no net force or torque.
+TEST(ShellModel, BendingForceIsTheGradientOfItsEnergy) {
+  const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(200, 1.0, 4), 1.0);
+  auto p = parameters();
+  p.breaking_strain = 10.0;
+  p.youngs_modulus = 0.0;  // springs without stiffness: the bending term alone
+  p.bending_rigidity = 2.0;
+  ShellModel model(mesh, p);
+  ASSERT_EQ(model.hinges.size(), model.spring_count());  // a closed shell: one hinge per edge
+  const std::vector<double> rest = model.position;
+  std::mt19937_64 engine(5);
+  for (auto& x : model.position) x += 2e-2 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
+  model.evaluate();
+  std::vector<double> force(model.position.size());
+  for (std::size_t k = 0; k < force.size(); ++k) force[k] = model.mass[k / 3] * model.acceleration[k];
+  ASSERT_GT(model.bending_energy(), 0.0);
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < model.position.size(); k += 7) {
+    const double h = 1e-6, x = model.position[k];
+    model.position[k] = x + h;
+    const double up = model.bending_energy();
+    model.position[k] = x - h;
+    const double down = model.bending_energy();
+    model.position[k] = x;
+    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force[k]));
+    largest = std::max(largest, std::abs(force[k]));
+  }
+  EXPECT_LT(worst, 1e-6 * largest);
+  std::array<double, 3> total{}, torque{};
+  for (std::size_t i = 0; i < model.node_count(); ++i) {
+    const double* x = &model.position[3 * i];
+    const double* f = &force[3 * i];
+    for (int d = 0; d < 3; ++d) total[d] += f[d];
+    torque[0] += x[1] * f[2] - x[2] * f[1];
+    torque[1] += x[2] * f[0] - x[0] * f[2];
+    torque[2] += x[0] * f[1] - x[1] * f[0];
+  }
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(total[d], 0.0, 1e-10 * largest) << d;
+    EXPECT_NEAR(torque[d], 0.0, 1e-10 * largest) << d;
+  }
+  // At rest, and blown up uniformly by 30%, every angle is its rest angle: no force, no energy
+  // (to round-off, 1e-12 of the deformed state's largest force).
+  for (const double scale : {1.0, 1.3}) {
+    for (std::size_t k = 0; k < rest.size(); ++k) model.position[k] = scale * rest[k];
+    model.evaluate();
+    EXPECT_LT(model.bending_energy(), 1e-20) << scale;
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      EXPECT_LT(std::abs(model.mass[k / 3] * model.acceleration[k]), 1e-12 * largest) << scale << " " << k;
+    }
+  }
+}
+
+// Two triangles (a, b, c) and (b, a, d) flat in z = 0 share the edge ab (length 1, areas 0.4
+// each): one hinge, k_h = 2 D 1^2 / 0.8. Folding d about ab by alpha costs k_h alpha^2 / 2; the
+// hinge is lost for good when a spring of either triangle breaks (its energy then joins the
+// broken energy) or when a triangle is crushed below a quarter of its area.
+ShellMesh two_triangles() {
+  ShellMesh m;
+  m.radius = 1.0;
+  m.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.8, 0}, {0.5, -0.8, 0}};
+  m.triangles = {{0, 1, 2}, {1, 0, 3}};
+  m.springs = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}};
+  m.node_area = {1.0, 1.0, 1.0, 1.0};
+  for (const auto& [i, j] : m.springs) {
+    m.rest_length.push_back(std::hypot(m.positions[j][0] - m.positions[i][0], m.positions[j][1] - m.positions[i][1]));
+  }
+  m.dual_length = {0.5, 0.5, 0.5, 0.5, 0.5};
+  return m;
+}
+
+TEST(ShellModel, HingeBendsLikeAFoldAndIsLostWithItsTriangles) {
+  auto p = parameters();
+  p.bending_rigidity = 3.0;
+  const double k_h = 2.0 * 3.0 / 0.8;
+  const auto fold = [](ShellModel& model, double alpha) {
+    model.position[10] = -0.8 * std::cos(alpha);
+    model.position[11] = 0.8 * std::sin(alpha);
+  };
+  ShellModel model(two_triangles(), p);
+  ASSERT_EQ(model.hinges.size(), 1u);
+  EXPECT_DOUBLE_EQ(model.hinges[0].stiffness, k_h);
+  for (const double alpha : {0.3, -0.2, 1.0}) {
+    fold(model, alpha);
+    model.evaluate();
+    EXPECT_NEAR(model.bending_energy(), 0.5 * k_h * alpha * alpha, 1e-12) << alpha;
+    // The fold's moment k_h alpha turns d back: the force on d is k_h alpha / 0.8 (lever arm
+    // 0.8), across the triangle (a, b, d).
+    const double force_z = model.mass[3] * model.acceleration[11], force_y = model.mass[3] * model.acceleration[10];
+    EXPECT_NEAR(std::hypot(force_y, force_z), k_h * std::abs(alpha) / 0.8, 1e-9) << alpha;
+    EXPECT_LT(force_z * alpha, 0.0) << alpha;
+  }
+  // Crushing c towards ab (area 0.075 < 0.4 / 4) frees the fold for good.
+  ShellModel crushed(two_triangles(), p);
+  fold(crushed, 0.3);
+  crushed.position[7] = 0.15;
+  crushed.evaluate();
+  EXPECT_EQ(crushed.hinge_intact[0], 0);
+  EXPECT_EQ(crushed.bending_energy(), 0.0);
+  EXPECT_EQ(crushed.acceleration[11], 0.0);
+  EXPECT_TRUE(crushed.breaks().empty());  // no spring broke
+  // A broken spring of triangle (a, b, d): the hinge's energy at that moment is lost with it.
+  ShellModel broken(two_triangles(), p);
+  fold(broken, 0.3);
+  broken.evaluate();
+  const double held = broken.bending_energy();
+  broken.position[0] = -0.1;  // a moves away from d and c: ad and ac stretch past eps_c
+  const double at_break = ShellModel(broken).bending_energy();  // the same state, nothing broken yet
+  broken.evaluate();
+  ASSERT_FALSE(broken.breaks().empty());
+  EXPECT_EQ(broken.hinge_intact[0], 0);
+  EXPECT_EQ(broken.bending_energy(), 0.0);
+  double springs_lost = 0.0;
+  for (const auto& b : broken.breaks()) {
+    const auto s = static_cast<std::size_t>(b.spring);
+    const double stretch = b.strain * broken.rest_length[s];
+    springs_lost += 0.5 * broken.stiffness[s] * stretch * stretch;
+  }
+  EXPECT_GT(held, 0.0);
+  EXPECT_GT(at_break, 0.0);
+  EXPECT_NEAR(broken.broken_energy() - springs_lost, at_break, 1e-9 * broken.broken_energy());
+  broken.position[0] = 0.0;  // back where it was: the fold stays free
+  broken.evaluate();
+  EXPECT_EQ(broken.bending_energy(), 0.0);
+}
+
 TEST(Fragments, ComponentsOrderedByMassAndSummingToTheTotal) {
   // Chain 0-1-2 and pair 3-4 and single 5; springs 2-3 broken.
   const std::vector<std::int32_t> i{0, 1, 2, 3}, j{1, 2, 3, 4};

@@ -4,6 +4,7 @@
 // them are written once, in shell_model.cpp; a scene composes only the terms it uses.
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace shellfrag::sim {
 
@@ -49,6 +50,60 @@ struct PlateContact {
     const double d = depth(z);
     return 0.5 * k * d * d;
   }
+};
+
+// Bending across an edge: a hinge of the two triangles (a, b, c) and (b, a, d) that share the
+// edge ab, with the dihedral angle phi of the chain c-a-b-d (pi when flat, sign by the
+// right-hand rule about b - a). Energy k_h (phi - phi0)^2 / 2 [J] about the rest angle phi0,
+// force -k_h (phi - phi0) grad phi on each of the four nodes (they sum to zero, and so do their
+// torques). k_h = 2 D L0^2 / (A1 + A2) [J] (shell_model.cpp): on a regular triangular net this
+// is a plate of bending rigidity D with the net's own Poisson ratio 1/3. A uniform expansion
+// keeps every angle, so the breathing mode feels nothing.
+struct HingeBending {
+  struct Dihedral {
+    double angle = 0.0;                               // phi [rad], in (-pi, pi]
+    std::array<std::array<double, 3>, 4> gradient{};  // d phi / d x of c, a, b, d [1/m]
+    bool defined = false;                             // false where a triangle is degenerate
+    std::array<double, 2> area2{};                    // (2 A)^2 of the triangles (c, a, b), (a, b, d) [m^4]
+  };
+  using Vec = std::array<double, 3>;
+  [[nodiscard]] static Dihedral dihedral(const Vec& c, const Vec& a, const Vec& b, const Vec& d) {
+    const Vec b1{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
+    const Vec b2{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const Vec b3{d[0] - b[0], d[1] - b[1], d[2] - b[2]};
+    const Vec m = cross(b1, b2), n = cross(b2, b3);
+    const double m2 = dot(m, m), n2 = dot(n, n), l2 = dot(b2, b2);
+    Dihedral out;
+    out.area2 = {m2, n2};
+    // A triangle folded flat onto its edge has no normal: no angle, no force.
+    if (!(m2 > 1e-24 * l2 * l2 && n2 > 1e-24 * l2 * l2)) return out;
+    const double l = std::sqrt(l2);
+    out.angle = std::atan2(l * dot(b1, n), dot(m, n));
+    const double s1 = dot(b1, b2) / l2, s3 = dot(b3, b2) / l2;
+    auto& [gc, ga, gb, gd] = out.gradient;
+    for (int k = 0; k < 3; ++k) {
+      gc[k] = -l / m2 * m[k];
+      gd[k] = l / n2 * n[k];
+      ga[k] = (-s1 - 1.0) * gc[k] + s3 * gd[k];
+      gb[k] = (-s3 - 1.0) * gd[k] + s1 * gc[k];
+    }
+    out.defined = true;
+    return out;
+  }
+  // phi - phi0 taken into (-pi, pi]: a hinge that folds through flat does not jump.
+  [[nodiscard]] static double deviation(double angle, double rest) {
+    double delta = angle - rest;
+    if (delta > std::numbers::pi) delta -= 2.0 * std::numbers::pi;
+    if (delta <= -std::numbers::pi) delta += 2.0 * std::numbers::pi;
+    return delta;
+  }
+  [[nodiscard]] static double energy(double k, double delta) { return 0.5 * k * delta * delta; }
+
+ private:
+  static Vec cross(const Vec& u, const Vec& v) {
+    return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  }
+  static double dot(const Vec& u, const Vec& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
 };
 
 // Internal pressure on a triangle (a, b, c), counter-clockwise seen from outside:

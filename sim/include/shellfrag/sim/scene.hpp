@@ -52,6 +52,9 @@ struct Scene {
   double thickness = 5e-5;        // th [m]
   double density = 1300.0;        // rho [kg/m^3]
   double breaking_strain = 0.03;  // eps_c
+  // D [J] of the bending hinges (force_terms.hpp, HingeBending); 0: none, the paper's springs
+  // alone. The paper's shell as a plate would have Y th^3 / (12 (1 - 1/9)) = 1.17e-5 J.
+  double bending_rigidity = 0.0;
   // [load]
   Loading loading = Loading::pressure;
   double pressure = 0.0;  // P0 [Pa] (pressure scenes)

@@ -29,6 +29,9 @@ struct ModelParameters {
   Venting venting = Venting::broken_edge;
   double damping = 0.0;  // gamma [kg/s]; 0: no damping term at all
   DampingKind damping_kind = DampingKind::spring;
+  // Plate bending rigidity D [J] of the hinges (force_terms.hpp, HingeBending); 0: no bending
+  // term at all (the paper's net of springs).
+  double bending_rigidity = 0.0;
   // Impact on a plate: k_w,i = plate_stiffness * sum_j k_ij [1]; 0: no plate term at all.
   double plate_stiffness = 0.0;
   int threads = 1;
@@ -72,6 +75,20 @@ class ShellModel {
   // construction [m], and each node's contact stiffness k_w,i [N/m] (empty without a plate).
   PlateContact plate;
   std::vector<double> plate_stiffness;
+  // Bending hinges (only with parameters().bending_rigidity > 0): one per spring between its two
+  // triangles, with the nodes (c, a, b, d) of the chain c-a-b-d, the five springs of the two
+  // triangles, k_h = 2 D L0^2 / (A1 + A2) [J] and the rest angle phi0 [rad]. A hinge bends
+  // while all five springs are intact (a crack through either triangle frees the fold) and is
+  // lost for good after; its energy then joins broken_energy().
+  struct Hinge {
+    std::array<std::int32_t, 4> nodes{};
+    std::array<std::int32_t, 5> springs{};
+    double stiffness = 0.0;
+    double rest_angle = 0.0;
+    std::array<double, 2> rest_area2{};  // (2 A)^2 of its triangles at rest [m^4]
+  };
+  std::vector<Hinge> hinges;
+  std::vector<std::uint8_t> hinge_intact;
 
   // The step and time stamped on breaks found by the next evaluate().
   void set_clock(std::int64_t step, double time) {
@@ -88,15 +105,17 @@ class ShellModel {
   [[nodiscard]] double dissipation_power() const { return dissipation_power_; }  // [W]
   [[nodiscard]] double pressure_power() const { return pressure_power_; }        // sum F . v [W]
   [[nodiscard]] const std::vector<SpringBreak>& breaks() const { return breaks_; }
-  [[nodiscard]] double broken_energy() const { return broken_energy_; }  // sum k (L-L0)^2/2 at break [J]
+  // sum k (L-L0)^2/2 of the springs at their break, plus the hinges' energy when lost [J]
+  [[nodiscard]] double broken_energy() const { return broken_energy_; }
   [[nodiscard]] std::size_t intact_count() const { return spring_count() - breaks_.size(); }
 
   // Observables (deterministic reductions).
-  [[nodiscard]] double kinetic_energy() const;                   // sum m |v|^2 / 2 [J]
-  [[nodiscard]] double elastic_energy() const;                   // sum over intact springs k (L-L0)^2 / 2 [J]
-  [[nodiscard]] double plate_energy() const;                     // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
-  [[nodiscard]] double max_strain() const;                       // largest (L-L0)/L0 of an intact spring, 0 if none
-  [[nodiscard]] double volume() const;                           // sum over triangles a.(b x c) / 6 [m^3]
+  [[nodiscard]] double kinetic_energy() const;  // sum m |v|^2 / 2 [J]
+  [[nodiscard]] double elastic_energy() const;  // sum over intact springs k (L-L0)^2 / 2 [J]
+  [[nodiscard]] double bending_energy() const;  // sum over bending hinges k_h (phi - phi0)^2 / 2 [J]; 0 without
+  [[nodiscard]] double plate_energy() const;    // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
+  [[nodiscard]] double max_strain() const;      // largest (L-L0)/L0 of an intact spring, 0 if none
+  [[nodiscard]] double volume() const;          // sum over triangles a.(b x c) / 6 [m^3]
   [[nodiscard]] std::array<double, 3> momentum() const;          // [kg m/s]
   [[nodiscard]] std::array<double, 3> angular_momentum() const;  // about 0 [kg m^2/s]
   [[nodiscard]] double total_mass() const { return total_mass_; }
@@ -105,6 +124,13 @@ class ShellModel {
   template <class Dashpot>
   void spring_pass(const Dashpot& dashpot, bool break_springs);
   void pressure_pass();
+  void bending_pass(bool break_springs);
+  void build_hinges();
+  [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
+  [[nodiscard]] HingeBending::Dihedral hinge_dihedral(const Hinge& hinge) const;
+  // All five springs intact and neither triangle crushed below a quarter of its rest area.
+  [[nodiscard]] bool hinge_whole(const Hinge& hinge, const HingeBending::Dihedral& now) const;
+  static constexpr double kCrushedArea2 = 1.0 / 16.0;  // (A / A0)^2 below which a hinge is crushed
   void gather_pass();
   void rebuild_active();
   [[nodiscard]] double spring_length(std::size_t s) const;                                // |x_j - x_i| of spring s [m]
@@ -130,6 +156,9 @@ class ShellModel {
   std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge (broken_edge venting)
   std::vector<double>
       triangle_vent_force2_;  // |pressure force per node|^2 above which a triangle vents (open_crack) [N^2]
+  // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
+  std::vector<double> hinge_force_, block_hinge_lost_energy_;
+  std::vector<std::int32_t> hinge_begin_, hinge_of_;
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;

@@ -26,9 +26,10 @@ struct Observables {
   std::vector<double> pressure_work;     // W = sum over steps of the pressure power sum F . v dt;
                                          // equals P0 (V - V0) while the surface is intact
   std::vector<double> dissipated;        // integral of the damping power, sum over steps P dt
-  std::vector<double> broken;            // sum of k (L - L0)^2 / 2 of springs at their break
+  std::vector<double> broken;            // sum of k (L - L0)^2 / 2 of springs at their break (and of hinges lost)
+  std::vector<double> bending;           // sum k_h (phi - phi0)^2 / 2 of the bending hinges (with bending only)
   std::vector<double> plate;             // sum k_w d^2 / 2 held by the plate's contact (plate scenes only)
-  std::vector<double> residual;          // E_kin + E_el + plate + dissipated + broken - W - E_kin(0)
+  std::vector<double> residual;          // E_kin + E_el + bending + plate + dissipated + broken - W - E_kin(0)
   std::vector<double> volume;            // V [m^3]
   std::vector<double> dv;                // (V - V0) / V0
   std::vector<std::int64_t> intact;      // intact springs
