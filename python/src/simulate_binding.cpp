@@ -41,6 +41,7 @@ py::dict observables_dict(sim::Observables&& o) {
   d["elastic_energy"] = to_numpy(std::move(o.elastic));
   d["pressure_work"] = to_numpy(std::move(o.pressure_work));
   if (!o.bending.empty()) d["bending_energy"] = to_numpy(std::move(o.bending));  // with bending only
+  if (!o.angular.empty()) d["angular_energy"] = to_numpy(std::move(o.angular));  // with angular springs only
   if (!o.plate.empty()) d["plate_energy"] = to_numpy(std::move(o.plate));        // plate scenes only
   d["dissipated_energy"] = to_numpy(std::move(o.dissipated));
   d["broken_spring_energy"] = to_numpy(std::move(o.broken));

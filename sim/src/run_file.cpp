@@ -147,6 +147,7 @@ void write_observables(h5::File& file, const SimulationResult& r) {
   write_series(obs, "elastic_energy", o, o.elastic, "J");
   write_series(obs, "pressure_work", o, o.pressure_work, "J");
   if (!o.bending.empty()) write_series(obs, "bending_energy", o, o.bending, "J");  // with bending only
+  if (!o.angular.empty()) write_series(obs, "angular_energy", o, o.angular, "J");  // with angular springs only
   if (!o.plate.empty()) write_series(obs, "plate_energy", o, o.plate, "J");        // plate scenes only
   write_series(obs, "dissipated_energy", o, o.dissipated, "J");
   write_series(obs, "broken_spring_energy", o, o.broken, "J");

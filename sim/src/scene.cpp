@@ -38,6 +38,9 @@ Scene read_scene(Config& config) {
   s.density = config.number("material.density", s.density, positive);
   s.breaking_strain = config.number("material.breaking_strain", s.breaking_strain, positive);
   s.bending_rigidity = config.number("material.bending_rigidity", s.bending_rigidity, NumberRange::non_negative());
+  // Stiffer than 100 times the springs' own scale the corners set dt alone.
+  s.angular_stiffness =
+      config.number("material.angular_stiffness", s.angular_stiffness, NumberRange::closed(0.0, 100.0));
 
   const std::array<std::string, 2> loadings{"pressure", "impact"};
   s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;

@@ -28,9 +28,10 @@ double blocked_sum(std::size_t count, int threads, Term term) {
   return total;
 }
 
-// CSR lists: for each node the items (in ascending order) whose `node_of(item, c)` is it.
+// CSR lists: for each node the items (in ascending order) whose `node_of(item, c)` is it; with
+// `slots`, each as per_item * item + c (which of the item's nodes it is).
 void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of, std::vector<std::int32_t>& begin,
-               std::vector<std::int32_t>& list) {
+               std::vector<std::int32_t>& list, bool slots = false) {
   begin.assign(nodes + 1, 0);
   for (std::size_t t = 0; t < items; ++t) {
     for (int c = 0; c < per_item; ++c) ++begin[static_cast<std::size_t>(node_of(t, c)) + 1];
@@ -39,8 +40,10 @@ void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of,
   list.assign(static_cast<std::size_t>(begin[nodes]), 0);
   std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
   for (std::size_t t = 0; t < items; ++t) {
-    for (int c = 0; c < per_item; ++c)
-      list[static_cast<std::size_t>(fill[node_of(t, c)]++)] = static_cast<std::int32_t>(t);
+    for (int c = 0; c < per_item; ++c) {
+      const std::size_t entry = slots ? static_cast<std::size_t>(per_item) * t + static_cast<std::size_t>(c) : t;
+      list[static_cast<std::size_t>(fill[node_of(t, c)]++)] = static_cast<std::int32_t>(entry);
+    }
   }
 }
 
@@ -111,6 +114,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     block_pressure_power_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
   }
   if (parameters.bending_rigidity > 0.0) build_hinges();         // the bending term exists only when asked for
+  if (parameters.angular_stiffness > 0.0) build_corners();       // and so does the angular one
   const auto blocks = static_cast<std::size_t>(block_count(n));  // the spring pass runs over node blocks
   block_power_.assign(blocks, 0.0);
   block_broken_energy_.assign(blocks, 0.0);
@@ -180,16 +184,51 @@ void ShellModel::build_hinges() {
   hinge_force_.assign(12 * hinges.size(), 0.0);
   // Node n's hinge corners (4 h + corner), in hinge order: the gather sums them in that order.
   build_csr(
-      nodes_, hinges.size(), 4, [&](std::size_t h, int c) { return hinges[h].nodes[c]; }, hinge_begin_, hinge_of_);
-  for (std::size_t n = 0; n < nodes_; ++n) {
-    for (auto k = static_cast<std::size_t>(hinge_begin_[n]); k < static_cast<std::size_t>(hinge_begin_[n + 1]); ++k) {
-      const auto h = static_cast<std::size_t>(hinge_of_[k]);
-      const auto& nodes = hinges[h].nodes;
-      const auto corner = std::find(nodes.begin(), nodes.end(), static_cast<std::int32_t>(n)) - nodes.begin();
-      hinge_of_[k] = static_cast<std::int32_t>(4 * h + static_cast<std::size_t>(corner));
+      nodes_, hinges.size(), 4, [&](std::size_t h, int c) { return hinges[h].nodes[c]; }, hinge_begin_, hinge_of_,
+      /*slots=*/true);
+  block_hinge_lost_energy_.assign(static_cast<std::size_t>(block_count(hinges.size())), 0.0);
+}
+
+CornerAngle::Angle ShellModel::corner_angle(const Corner& corner) const {
+  std::array<std::array<double, 3>, 3> x{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto node = static_cast<std::size_t>(corner.nodes[c]);
+    x[c] = {position[3 * node], position[3 * node + 1], position[3 * node + 2]};
+  }
+  return CornerAngle::angle(x[0], x[1], x[2]);
+}
+
+bool ShellModel::corner_whole(const Corner& corner, const CornerAngle::Angle& now) const {
+  return now.cross2 >= kCrushedArea2 * corner.rest_cross2 && intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
+         intact[static_cast<std::size_t>(corner.springs[1])] != 0;
+}
+
+// Three corners per triangle (a, b, c): at a between b and c, at b between c and a, at c
+// between a and b.
+void ShellModel::build_corners() {
+  const double lambda = parameters_.angular_stiffness;
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) {
+      Corner corner;
+      corner.nodes = {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
+      corner.springs = {spring_between(corner.nodes[0], corner.nodes[1]),
+                        spring_between(corner.nodes[0], corner.nodes[2])};
+      const auto s1 = static_cast<std::size_t>(corner.springs[0]), s2 = static_cast<std::size_t>(corner.springs[1]);
+      corner.stiffness =
+          0.5 * lambda *
+          (stiffness[s1] * rest_length[s1] * rest_length[s1] + stiffness[s2] * rest_length[s2] * rest_length[s2]);
+      const CornerAngle::Angle rest = corner_angle(corner);
+      corner.rest_angle = rest.angle;
+      corner.rest_cross2 = rest.cross2;
+      corners.push_back(corner);
     }
   }
-  block_hinge_lost_energy_.assign(static_cast<std::size_t>(block_count(hinges.size())), 0.0);
+  corner_intact.assign(corners.size(), 1);
+  corner_force_.assign(9 * corners.size(), 0.0);
+  build_csr(
+      nodes_, corners.size(), 3, [&](std::size_t c, int k) { return corners[c].nodes[k]; }, corner_begin_, corner_of_,
+      /*slots=*/true);
+  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(corners.size())), 0.0);
 }
 
 void ShellModel::rebuild_active() {
@@ -367,6 +406,39 @@ void ShellModel::bending_pass(bool break_springs) {
   }
 }
 
+// Each corner's force on its three nodes; a corner with a broken spring or a crushed triangle is
+// lost (booked once, by an evaluation that may break springs) and pushes no more.
+void ShellModel::angular_pass(bool break_springs) {
+  const std::size_t nc = corners.size();
+  double* __restrict f = corner_force_.data();
+  const std::int64_t blocks = block_count(nc);
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    double lost = 0.0;
+    const std::size_t end = std::min(nc, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t c = static_cast<std::size_t>(b) * kBlock; c < end; ++c) {
+      const Corner& corner = corners[c];
+      double* fc = f + 9 * c;
+      std::fill(fc, fc + 9, 0.0);
+      if (corner_intact[c] == 0) continue;
+      const CornerAngle::Angle angle = corner_angle(corner);
+      const double delta = angle.defined ? angle.angle - corner.rest_angle : 0.0;
+      if (!corner_whole(corner, angle)) {
+        if (break_springs) {
+          corner_intact[c] = 0;
+          lost += 0.5 * corner.stiffness * delta * delta;
+        }
+        continue;
+      }
+      const double moment = -corner.stiffness * delta;  // force = -dE/dx = -k_a delta grad theta
+      for (std::size_t k = 0; k < 3; ++k) {
+        for (std::size_t d = 0; d < 3; ++d) fc[3 * k + d] = moment * angle.gradient[k][d];
+      }
+    }
+    block_corner_lost_energy_[static_cast<std::size_t>(b)] = lost;
+  }
+}
+
 void ShellModel::gather_pass() {
   const std::size_t n = nodes_;
   const double* __restrict force = node_force_.data();
@@ -378,6 +450,8 @@ void ShellModel::gather_pass() {
   const NodeDamping damping{parameters_.damping};
   const bool bending = !hinges.empty();
   const double* __restrict fh = hinge_force_.data();
+  const bool angular = !corners.empty();
+  const double* __restrict fc = corner_force_.data();
   const bool on_plate = !plate_stiffness.empty();
   const double* __restrict plate_k = plate_stiffness.data();
   const double* __restrict x = position.data();
@@ -408,6 +482,15 @@ void ShellModel::gather_pass() {
         fz += fh[3 * corner + 2];
       }
     }
+    if (angular) {
+      for (auto k = static_cast<std::size_t>(corner_begin_[i]); k < static_cast<std::size_t>(corner_begin_[i + 1]);
+           ++k) {
+        const auto slot = static_cast<std::size_t>(corner_of_[k]);
+        fx += fc[3 * slot];
+        fy += fc[3 * slot + 1];
+        fz += fc[3 * slot + 2];
+      }
+    }
     if (node_damping) {
       fx += damping.force(v[3 * i]);
       fy += damping.force(v[3 * i + 1]);
@@ -436,6 +519,13 @@ void ShellModel::evaluate(bool break_springs) {
   if (!hinges.empty()) {
     bending_pass(break_springs);
     for (double& lost : block_hinge_lost_energy_) {
+      broken_energy_ += lost;
+      lost = 0.0;
+    }
+  }
+  if (!corners.empty()) {
+    angular_pass(break_springs);
+    for (double& lost : block_corner_lost_energy_) {
       broken_energy_ += lost;
       lost = 0.0;
     }
@@ -504,6 +594,18 @@ double ShellModel::bending_energy() const {
     return dihedral.defined && hinge_whole(hinge, dihedral)
                ? HingeBending::energy(hinge.stiffness, HingeBending::deviation(dihedral.angle, hinge.rest_angle))
                : 0.0;
+  });
+}
+
+double ShellModel::angular_energy() const {
+  if (corners.empty()) return 0.0;
+  return blocked_sum(corners.size(), team_, [&](std::size_t c) {
+    const Corner& corner = corners[c];
+    if (corner_intact[c] == 0) return 0.0;
+    const CornerAngle::Angle angle = corner_angle(corner);
+    if (!angle.defined || !corner_whole(corner, angle)) return 0.0;
+    const double delta = angle.angle - corner.rest_angle;
+    return 0.5 * corner.stiffness * delta * delta;
   });
 }
 

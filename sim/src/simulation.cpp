@@ -48,6 +48,7 @@ ModelParameters model_parameters(const Scene& scene, const ResolvedDamping& damp
   p.density = scene.density;
   p.breaking_strain = scene.breaking_strain;
   p.bending_rigidity = scene.bending_rigidity;
+  p.angular_stiffness = scene.angular_stiffness;
   p.pressure = scene.loading == Loading::pressure ? scene.pressure : 0.0;
   p.venting = scene.venting;
   p.damping = damping.gamma;
@@ -228,16 +229,18 @@ class TimeLoop {
     const double plate = on_plate ? model.plate_energy() : 0.0;
     const bool bending = !model.hinges.empty();
     const double bent = bending ? model.bending_energy() : 0.0;
+    const bool angular = !model.corners.empty();
+    const double turned = angular ? model.angular_energy() : 0.0;
     for (const auto& [value, name] :
          {std::pair{kinetic, "kinetic energy"}, std::pair{elastic, "elastic energy"}, std::pair{volume, "volume"},
           std::pair{work, "pressure work"}, std::pair{dissipated_, "dissipated energy"},
-          std::pair{plate, "plate energy"}, std::pair{bent, "bending energy"}}) {
+          std::pair{plate, "plate energy"}, std::pair{bent, "bending energy"}, std::pair{turned, "angular energy"}}) {
       if (!std::isfinite(value)) {
         fail(RunStatus::non_finite, step, time, std::string(name) + " is not finite");
         return false;
       }
     }
-    const double stored = elastic + bent + plate;
+    const double stored = elastic + bent + turned + plate;
     const double residual = kinetic + stored + dissipated_ + model.broken_energy() - work - kinetic0_;
     const double scale = std::max(kinetic0_ + std::abs(work), kinetic + stored + dissipated_ + model.broken_energy());
     if (std::abs(residual) > scene_.energy_tolerance * scale) {
@@ -259,6 +262,7 @@ class TimeLoop {
     obs.pressure_work.push_back(work);
     if (on_plate) obs.plate.push_back(plate);
     if (bending) obs.bending.push_back(bent);
+    if (angular) obs.angular.push_back(turned);
     obs.dissipated.push_back(dissipated_);
     obs.broken.push_back(model.broken_energy());
     obs.residual.push_back(residual);

@@ -28,30 +28,50 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     stiffness_sum[i] += model.stiffness[s];
     stiffness_sum[j] += model.stiffness[s];
   }
-  // Bending hinges, linearised at rest: K_h = k_h g g^T with g = grad phi of the hinge's four
-  // nodes (force_terms.hpp); the bound takes its block row sums, k_h |g_i| sum_c |g_c| on node i.
-  std::vector<std::array<Eigen::Vector3d, 4>> hinge_gradient(model.hinges.size());
-  std::vector<double> hinge_row(un, 0.0);
-  for (std::size_t h = 0; h < model.hinges.size(); ++h) {
-    const auto& hinge = model.hinges[h];
-    std::array<std::array<double, 3>, 4> x{};
-    for (std::size_t c = 0; c < 4; ++c) {
-      const auto node = static_cast<std::size_t>(hinge.nodes[c]);
-      x[c] = {model.position[3 * node], model.position[3 * node + 1], model.position[3 * node + 2]};
+  // The many-node terms, linearised at rest: each adds k g g^T, with g the gradient of its
+  // angle over its nodes (a bending hinge: 4 nodes, k_h; an angular corner: 3 nodes, k_a). The
+  // bound takes their block row sums, k |g_i| sum_c |g_c| on node i.
+  struct RankOne {
+    std::array<std::int32_t, 4> nodes{};
+    std::size_t count = 0;
+    std::array<Eigen::Vector3d, 4> gradient{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                            Eigen::Vector3d::Zero()};
+    double stiffness = 0.0;
+  };
+  std::vector<RankOne> rank_one;
+  const auto add = [&](const auto& nodes, const auto& gradient, double k) {
+    RankOne term;
+    term.count = nodes.size();
+    term.stiffness = k;
+    for (std::size_t c = 0; c < nodes.size(); ++c) {
+      term.nodes[c] = nodes[c];
+      term.gradient[c] = Eigen::Vector3d(gradient[c][0], gradient[c][1], gradient[c][2]);
     }
-    const auto dihedral = HingeBending::dihedral(x[0], x[1], x[2], x[3]);
+    rank_one.push_back(term);
+  };
+  const auto at = [&](std::int32_t node) {
+    const auto i = static_cast<std::size_t>(node);
+    return std::array<double, 3>{model.position[3 * i], model.position[3 * i + 1], model.position[3 * i + 2]};
+  };
+  for (const auto& hinge : model.hinges) {
+    const auto& n = hinge.nodes;
+    add(n, HingeBending::dihedral(at(n[0]), at(n[1]), at(n[2]), at(n[3])).gradient, hinge.stiffness);
+  }
+  for (const auto& corner : model.corners) {
+    const auto& n = corner.nodes;
+    add(n, CornerAngle::angle(at(n[0]), at(n[1]), at(n[2])).gradient, corner.stiffness);
+  }
+  std::vector<double> rank_one_row(un, 0.0);
+  for (const RankOne& term : rank_one) {
     double norm_sum = 0.0;
-    for (std::size_t c = 0; c < 4; ++c) {
-      hinge_gradient[h][c] = Eigen::Vector3d(dihedral.gradient[c][0], dihedral.gradient[c][1], dihedral.gradient[c][2]);
-      norm_sum += hinge_gradient[h][c].norm();
-    }
-    for (std::size_t c = 0; c < 4; ++c) {
-      hinge_row[static_cast<std::size_t>(hinge.nodes[c])] += hinge.stiffness * hinge_gradient[h][c].norm() * norm_sum;
+    for (std::size_t c = 0; c < term.count; ++c) norm_sum += term.gradient[c].norm();
+    for (std::size_t c = 0; c < term.count; ++c) {
+      rank_one_row[static_cast<std::size_t>(term.nodes[c])] += term.stiffness * term.gradient[c].norm() * norm_sum;
     }
   }
   double bound = 0.0;
   for (std::size_t i = 0; i < un; ++i) {
-    bound = std::max(bound, (2.0 * stiffness_sum[i] + hinge_row[i]) / model.mass[i]);
+    bound = std::max(bound, (2.0 * stiffness_sum[i] + rank_one_row[i]) / model.mass[i]);
   }
   result.gershgorin_omega = std::sqrt(bound);
   // Power iteration on S = M^-1/2 K M^-1/2 (symmetric, same eigenvalues as M^-1 K).
@@ -74,12 +94,13 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
       y.col(i) += f * inv_sqrt_mass[i];
       y.col(j) -= f * inv_sqrt_mass[j];
     }
-    for (std::size_t h = 0; h < model.hinges.size(); ++h) {  // + K_h: k_h g (g . x)
-      const auto& nodes = model.hinges[h].nodes;
+    for (const RankOne& term : rank_one) {  // + k g (g . x)
       double along = 0.0;
-      for (std::size_t c = 0; c < 4; ++c) along += hinge_gradient[h][c].dot(x.col(nodes[c])) * inv_sqrt_mass[nodes[c]];
-      for (std::size_t c = 0; c < 4; ++c) {
-        y.col(nodes[c]) -= model.hinges[h].stiffness * along * hinge_gradient[h][c] * inv_sqrt_mass[nodes[c]];
+      for (std::size_t c = 0; c < term.count; ++c) {
+        along += term.gradient[c].dot(x.col(term.nodes[c])) * inv_sqrt_mass[term.nodes[c]];
+      }
+      for (std::size_t c = 0; c < term.count; ++c) {
+        y.col(term.nodes[c]) -= term.stiffness * along * term.gradient[c] * inv_sqrt_mass[term.nodes[c]];
       }
     }
     y = -y;                            // S x = M^-1/2 K M^-1/2 x; the loop built -K

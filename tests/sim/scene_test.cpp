@@ -68,12 +68,18 @@ TEST(Scene, ImpactIsRadialUnlessItMeetsAPlate) {
   EXPECT_NE(error_of("[load]\npressure = 1.0\nimpact = \"plate\"\n").find("load.impact"), std::string::npos);
 }
 
-TEST(Scene, BendingRigidityIsOffUnlessGiven) {
+TEST(Scene, BendingAndAngularRigidityAreOffUnlessGiven) {
   Config plain = Config::from_string("[load]\npressure = 1.0\n", "s.toml");
-  EXPECT_EQ(read_scene(plain).bending_rigidity, 0.0);
+  const Scene none = read_scene(plain);
+  EXPECT_EQ(none.bending_rigidity, 0.0);
+  EXPECT_EQ(none.angular_stiffness, 0.0);
   Config bent = Config::from_string("[load]\npressure = 1.0\n[material]\nbending_rigidity = 0.5\n", "s.toml");
   EXPECT_DOUBLE_EQ(read_scene(bent).bending_rigidity, 0.5);
   EXPECT_NE(error_of("[load]\npressure = 1.0\n[material]\nbending_rigidity = -1.0\n").find("material.bending_rigidity"),
+            std::string::npos);
+  Config turned = Config::from_string("[load]\npressure = 1.0\n[material]\nangular_stiffness = 0.3\n", "s.toml");
+  EXPECT_DOUBLE_EQ(read_scene(turned).angular_stiffness, 0.3);
+  EXPECT_NE(error_of("[load]\npressure = 1.0\n[material]\nangular_stiffness = 200.0\n").find("[0, 100]"),
             std::string::npos);
 }
 

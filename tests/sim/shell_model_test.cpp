@@ -340,6 +340,84 @@ TEST(ShellModel, HingeBendsLikeAFoldAndIsLostWithItsTriangles) {
   EXPECT_EQ(broken.bending_energy(), 0.0);
 }
 
+// The angular springs on a randomly deformed sphere: the force is minus the gradient of the
+// elastic plus angular energy, and beside the same model without them the difference vanishes
+// at rest and under a uniform expansion (every corner keeps its angle).
+TEST(ShellModel, AngularForceIsTheGradientOfItsEnergy) {
+  const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(200, 1.0, 4), 1.0);
+  auto p = parameters();
+  p.breaking_strain = 10.0;
+  ShellModel central(mesh, p);
+  p.angular_stiffness = 0.5;
+  ShellModel model(mesh, p);
+  ASSERT_EQ(model.corners.size(), 3 * model.triangles.size());
+  const std::vector<double> rest = model.position;
+  std::mt19937_64 engine(6);
+  for (auto& x : model.position) x += 2e-2 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
+  model.evaluate();
+  ASSERT_GT(model.angular_energy(), 0.0);
+  const auto energy = [&] { return model.elastic_energy() + model.angular_energy(); };
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < model.position.size(); k += 7) {
+    const double force = model.mass[k / 3] * model.acceleration[k];
+    const double h = 1e-7, x = model.position[k];
+    model.position[k] = x + h;
+    const double up = energy();
+    model.position[k] = x - h;
+    const double down = energy();
+    model.position[k] = x;
+    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force));
+    largest = std::max(largest, std::abs(force));
+  }
+  EXPECT_LT(worst, 1e-6 * largest);
+  for (const double scale : {1.0, 1.2}) {
+    for (std::size_t k = 0; k < rest.size(); ++k) model.position[k] = central.position[k] = scale * rest[k];
+    model.evaluate();
+    central.evaluate();
+    EXPECT_LT(model.angular_energy(), 1e-12 * model.elastic_energy() + 1e-20) << scale;
+    for (std::size_t k = 0; k < rest.size(); ++k) {
+      EXPECT_LT(std::abs(model.mass[k / 3] * (model.acceleration[k] - central.acceleration[k])), 1e-12 * largest)
+          << scale << " " << k;
+    }
+  }
+}
+
+// One triangle with angular springs: k_a = lambda (k L^2 + k' L'^2) / 2 at each corner; a
+// broken spring takes the two corners it bounds with it, their energy at that moment joining
+// the broken energy, and the third corner (between two intact springs) stays.
+TEST(ShellModel, CornersAreLostWithTheirSprings) {
+  auto p = parameters();
+  p.angular_stiffness = 0.2;
+  ShellModel model(right_triangle(), p);
+  ASSERT_EQ(model.corners.size(), 3u);
+  // Corner at node 0 between 0-1 (L = 3, k = Y th 1 / 3) and 0-2 (L = 4, k = Y th 1 / 4).
+  const double k01 = 1e9 * 1e-3 / 3.0, k02 = 1e9 * 1e-3 / 4.0;
+  EXPECT_NEAR(model.corners[0].stiffness, 0.5 * 0.2 * (k01 * 9.0 + k02 * 16.0), 1e-6);
+  EXPECT_NEAR(model.corners[0].rest_angle, std::numbers::pi / 2.0, 1e-12);
+  model.position[6] = 0.5;  // node 2 moves along x and z: every corner's angle changes
+  model.position[8] = 0.3;
+  model.position[3] = 3.0 * 1.031;  // node 1 stretches 0-1 past eps_c (and 1-2 with it)
+  const double at_break = ShellModel(model).angular_energy();
+  model.evaluate();
+  ASSERT_FALSE(model.breaks().empty());
+  double springs_lost = 0.0;
+  std::vector<std::uint8_t> broken(3, 0);
+  for (const auto& b : model.breaks()) {
+    const auto s = static_cast<std::size_t>(b.spring);
+    broken[s] = 1;
+    const double stretch = b.strain * model.rest_length[s];
+    springs_lost += 0.5 * model.stiffness[s] * stretch * stretch;
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    const auto& springs = model.corners[c].springs;
+    const bool lost = broken[static_cast<std::size_t>(springs[0])] || broken[static_cast<std::size_t>(springs[1])];
+    EXPECT_EQ(model.corner_intact[c], lost ? 0 : 1) << c;
+  }
+  const double kept = model.angular_energy();
+  EXPECT_LT(kept, at_break);
+  EXPECT_NEAR(model.broken_energy() - springs_lost, at_break - kept, 1e-9 * model.broken_energy());
+}
+
 TEST(Fragments, ComponentsOrderedByMassAndSummingToTheTotal) {
   // Chain 0-1-2 and pair 3-4 and single 5; springs 2-3 broken.
   const std::vector<std::int32_t> i{0, 1, 2, 3}, j{1, 2, 3, 4};

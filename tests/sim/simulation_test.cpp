@@ -153,27 +153,34 @@ TEST_P(EveryIntegrator, PlateImpactBalancesEnergyWithThePlatesShare) {
   EXPECT_TRUE(simulate(small_scene(std::string(GetParam()))).observables.plate.empty());
 }
 
-// The same with bending hinges as stiff as 1e5 times the paper's plate rigidity: the
-// stability estimate takes them in (a smaller automatic dt), the balance holds with the bending
-// energy in it, and a uniform expansion stores none (the breathing impact keeps its angles;
-// the mesh's disorder makes it a little non-affine).
-TEST_P(EveryIntegrator, ConservesEnergyWithBendingHinges) {
+// The same with the many-node terms: bending hinges as stiff as 1e5 times the paper's plate
+// rigidity, or angular springs at the corners (lambda = 1). The stability estimate takes them in
+// (a smaller automatic dt), the balance holds with their energy in it, and a uniform expansion
+// stores little in them (the breathing impact keeps every angle; the mesh's disorder makes it
+// a little non-affine).
+TEST_P(EveryIntegrator, ConservesEnergyWithBendingHingesOrAngularSprings) {
   Scene scene = small_scene(std::string(GetParam()));
   const SimulationResult plain = simulate(scene);
-  scene.bending_rigidity = 1.0;
-  const SimulationResult r = simulate(scene);
-  EXPECT_GT(r.stability.power_omega, plain.stability.power_omega);
-  EXPECT_LT(r.dt, plain.dt);
-  const Observables& o = r.observables;
-  ASSERT_EQ(o.bending.size(), o.time.size());
   EXPECT_TRUE(plain.observables.bending.empty());
-  const double e0 = 0.5 * r.total_mass * scene.velocity * scene.velocity;
-  double worst = 0.0;
-  for (const double res : o.residual) worst = std::max(worst, std::abs(res));
-  EXPECT_LT(worst, 2e-4 * e0);
-  const double most_bent = *std::max_element(o.bending.begin(), o.bending.end());
-  EXPECT_GT(most_bent, 0.0);
-  EXPECT_LT(most_bent, 0.01 * e0);
+  EXPECT_TRUE(plain.observables.angular.empty());
+  for (const bool bending : {true, false}) {
+    Scene s = scene;
+    (bending ? s.bending_rigidity : s.angular_stiffness) = 1.0;
+    const SimulationResult r = simulate(s);
+    EXPECT_GT(r.stability.power_omega, plain.stability.power_omega) << bending;
+    EXPECT_LT(r.dt, plain.dt) << bending;
+    const Observables& o = r.observables;
+    const std::vector<double>& stored = bending ? o.bending : o.angular;
+    ASSERT_EQ(stored.size(), o.time.size()) << bending;
+    EXPECT_TRUE((bending ? o.angular : o.bending).empty()) << bending;
+    const double e0 = 0.5 * r.total_mass * s.velocity * s.velocity;
+    double worst = 0.0;
+    for (const double res : o.residual) worst = std::max(worst, std::abs(res));
+    EXPECT_LT(worst, 2e-4 * e0) << bending;
+    const double most = *std::max_element(stored.begin(), stored.end());
+    EXPECT_GT(most, 0.0) << bending;
+    EXPECT_LT(most, 0.01 * e0) << bending;
+  }
 }
 
 // Dropping broken springs from the loop must not change a bit: they contribute exact zeros.
@@ -296,15 +303,16 @@ TEST(Simulation, SameSeedSameResultWithOneAndTwoThreads) {
   EXPECT_NE(simulate(scene).fragments.mass, one.fragments.mass);
 }
 
-// The plate and the bending hinges keep the bits of any thread count too (each term is one pass
+// The plate, the bending hinges and the angular springs keep the bits of any thread count too (each term is one pass
 // over fixed blocks, gathered per node in a fixed order).
-TEST(Simulation, PlateAndBendingGiveTheSameBitsWithOneAndTwoThreads) {
+TEST(Simulation, PlateBendingAndAngularTermsGiveTheSameBitsWithOneAndTwoThreads) {
   Scene scene = small_scene("verlet");
   scene.nodes = 600;
   scene.breaking_strain = 0.03;
   scene.impact = ImpactMotion::plate;
   scene.velocity = 60.0;
   scene.bending_rigidity = 0.5;
+  scene.angular_stiffness = 0.3;
   scene.damping = 0.1;
   scene.max_time = 0.004;
   scene.parallel_min_nodes = 0;
@@ -315,6 +323,7 @@ TEST(Simulation, PlateAndBendingGiveTheSameBitsWithOneAndTwoThreads) {
   ASSERT_GT(one.breaks.size(), 20u);
   EXPECT_EQ(one.final_position, two.final_position);
   EXPECT_EQ(one.observables.bending, two.observables.bending);
+  EXPECT_EQ(one.observables.angular, two.observables.angular);
   EXPECT_EQ(one.observables.plate, two.observables.plate);
   EXPECT_EQ(one.observables.residual, two.observables.residual);
   EXPECT_EQ(one.fragments.mass, two.fragments.mass);

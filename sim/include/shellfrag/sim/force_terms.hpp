@@ -8,6 +8,15 @@
 
 namespace shellfrag::sim {
 
+// Three-vectors of the many-body terms below [m].
+namespace vec3 {
+using Vec = std::array<double, 3>;
+inline Vec cross(const Vec& u, const Vec& v) {
+  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+}
+inline double dot(const Vec& u, const Vec& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+}  // namespace vec3
+
 // Linear elastic spring (the paper's beam reduced to its axial part):
 // tension T = k (L - L0) [N], energy k (L - L0)^2 / 2 [J], strain (L - L0) / L0.
 struct LinearSpring {
@@ -66,20 +75,20 @@ struct HingeBending {
     bool defined = false;                             // false where a triangle is degenerate
     std::array<double, 2> area2{};                    // (2 A)^2 of the triangles (c, a, b), (a, b, d) [m^4]
   };
-  using Vec = std::array<double, 3>;
+  using Vec = vec3::Vec;
   [[nodiscard]] static Dihedral dihedral(const Vec& c, const Vec& a, const Vec& b, const Vec& d) {
     const Vec b1{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
     const Vec b2{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     const Vec b3{d[0] - b[0], d[1] - b[1], d[2] - b[2]};
-    const Vec m = cross(b1, b2), n = cross(b2, b3);
-    const double m2 = dot(m, m), n2 = dot(n, n), l2 = dot(b2, b2);
+    const Vec m = vec3::cross(b1, b2), n = vec3::cross(b2, b3);
+    const double m2 = vec3::dot(m, m), n2 = vec3::dot(n, n), l2 = vec3::dot(b2, b2);
     Dihedral out;
     out.area2 = {m2, n2};
     // A triangle folded flat onto its edge has no normal: no angle, no force.
     if (!(m2 > 1e-24 * l2 * l2 && n2 > 1e-24 * l2 * l2)) return out;
     const double l = std::sqrt(l2);
-    out.angle = std::atan2(l * dot(b1, n), dot(m, n));
-    const double s1 = dot(b1, b2) / l2, s3 = dot(b3, b2) / l2;
+    out.angle = std::atan2(l * vec3::dot(b1, n), vec3::dot(m, n));
+    const double s1 = vec3::dot(b1, b2) / l2, s3 = vec3::dot(b3, b2) / l2;
     auto& [gc, ga, gb, gd] = out.gradient;
     for (int k = 0; k < 3; ++k) {
       gc[k] = -l / m2 * m[k];
@@ -98,12 +107,44 @@ struct HingeBending {
     return delta;
   }
   [[nodiscard]] static double energy(double k, double delta) { return 0.5 * k * delta * delta; }
+};
 
- private:
-  static Vec cross(const Vec& u, const Vec& v) {
-    return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+// Angular rigidity at a triangle's corner: the angle theta at node i between its springs to j
+// and k, theta = atan2(|u x v|, u . v) with u = x_j - x_i, v = x_k - x_i; energy
+// k_a (theta - theta0)^2 / 2 [J] about the rest angle, force -k_a (theta - theta0) grad theta
+// with grad_j theta = -e_j / |u| (e_j: the unit vector in the corner's plane perpendicular to u,
+// towards v), grad_k likewise, grad_i = -(grad_j + grad_k). The in-plane bending of a beam net
+// reduced to its corners: it keeps a diluted net rigid, and a uniform expansion keeps every
+// angle. k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J] (shell_model.cpp).
+struct CornerAngle {
+  using Vec = vec3::Vec;
+  struct Angle {
+    double angle = 0.0;                               // theta [rad], in [0, pi]
+    std::array<std::array<double, 3>, 3> gradient{};  // d theta / d x of i, j, k [1/m]
+    bool defined = false;                             // false where the corner is folded flat
+    double cross2 = 0.0;                              // |u x v|^2 = (2 A)^2 of the triangle [m^4]
+  };
+  [[nodiscard]] static Angle angle(const Vec& i, const Vec& j, const Vec& k) {
+    const Vec u{j[0] - i[0], j[1] - i[1], j[2] - i[2]};
+    const Vec v{k[0] - i[0], k[1] - i[1], k[2] - i[2]};
+    const Vec n = vec3::cross(u, v);
+    Angle out;
+    out.cross2 = vec3::dot(n, n);
+    const double uu = vec3::dot(u, u), vv = vec3::dot(v, v), uv = vec3::dot(u, v);
+    // Folded flat (sin theta ~ 0) the corner's plane, and so grad theta, is not defined.
+    if (!(out.cross2 > 1e-24 * uu * vv)) return out;
+    const double cross = std::sqrt(out.cross2);
+    out.angle = std::atan2(cross, uv);
+    // e_j |u| |v| sin = |u|^2 v - (u.v) u, so grad_j = -(uu v - uv u) / (|u|^2 |u x v|).
+    auto& [gi, gj, gk] = out.gradient;
+    for (int d = 0; d < 3; ++d) {
+      gj[d] = -(uu * v[d] - uv * u[d]) / (uu * cross);
+      gk[d] = -(vv * u[d] - uv * v[d]) / (vv * cross);
+      gi[d] = -(gj[d] + gk[d]);
+    }
+    out.defined = true;
+    return out;
   }
-  static double dot(const Vec& u, const Vec& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
 };
 
 // Internal pressure on a triangle (a, b, c), counter-clockwise seen from outside:

@@ -32,6 +32,9 @@ struct ModelParameters {
   // Plate bending rigidity D [J] of the hinges (force_terms.hpp, HingeBending); 0: no bending
   // term at all (the paper's net of springs).
   double bending_rigidity = 0.0;
+  // Angular rigidity lambda of the triangles' corners, k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2)
+  // / 2 (force_terms.hpp, CornerAngle) [1]; 0: no angular term at all.
+  double angular_stiffness = 0.0;
   // Impact on a plate: k_w,i = plate_stiffness * sum_j k_ij [1]; 0: no plate term at all.
   double plate_stiffness = 0.0;
   int threads = 1;
@@ -89,6 +92,20 @@ class ShellModel {
   };
   std::vector<Hinge> hinges;
   std::vector<std::uint8_t> hinge_intact;
+  // Angular springs (only with parameters().angular_stiffness > 0): one per corner i of each
+  // triangle (i, j, k), with its springs ij and ik, k_a [J], the rest angle theta0 [rad] and the
+  // triangle's (2 A)^2 at rest. A corner acts while both springs are intact and its triangle is
+  // not crushed below a quarter of its rest area, and is lost for good after (its energy then
+  // joins broken_energy()).
+  struct Corner {
+    std::array<std::int32_t, 3> nodes{};
+    std::array<std::int32_t, 2> springs{};
+    double stiffness = 0.0;
+    double rest_angle = 0.0;
+    double rest_cross2 = 0.0;  // [m^4]
+  };
+  std::vector<Corner> corners;
+  std::vector<std::uint8_t> corner_intact;
 
   // The step and time stamped on breaks found by the next evaluate().
   void set_clock(std::int64_t step, double time) {
@@ -113,6 +130,7 @@ class ShellModel {
   [[nodiscard]] double kinetic_energy() const;  // sum m |v|^2 / 2 [J]
   [[nodiscard]] double elastic_energy() const;  // sum over intact springs k (L-L0)^2 / 2 [J]
   [[nodiscard]] double bending_energy() const;  // sum over bending hinges k_h (phi - phi0)^2 / 2 [J]; 0 without
+  [[nodiscard]] double angular_energy() const;  // sum over corners k_a (theta - theta0)^2 / 2 [J]; 0 without
   [[nodiscard]] double plate_energy() const;    // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
   [[nodiscard]] double max_strain() const;      // largest (L-L0)/L0 of an intact spring, 0 if none
   [[nodiscard]] double volume() const;          // sum over triangles a.(b x c) / 6 [m^3]
@@ -126,11 +144,16 @@ class ShellModel {
   void pressure_pass();
   void bending_pass(bool break_springs);
   void build_hinges();
+  void angular_pass(bool break_springs);
+  void build_corners();
+  [[nodiscard]] CornerAngle::Angle corner_angle(const Corner& corner) const;
+  // Both springs intact and the triangle not crushed below a quarter of its rest area.
+  [[nodiscard]] bool corner_whole(const Corner& corner, const CornerAngle::Angle& now) const;
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
   [[nodiscard]] HingeBending::Dihedral hinge_dihedral(const Hinge& hinge) const;
   // All five springs intact and neither triangle crushed below a quarter of its rest area.
   [[nodiscard]] bool hinge_whole(const Hinge& hinge, const HingeBending::Dihedral& now) const;
-  static constexpr double kCrushedArea2 = 1.0 / 16.0;  // (A / A0)^2 below which a hinge is crushed
+  static constexpr double kCrushedArea2 = 1.0 / 16.0;  // (A / A0)^2 below which a triangle is crushed
   void gather_pass();
   void rebuild_active();
   [[nodiscard]] double spring_length(std::size_t s) const;                                // |x_j - x_i| of spring s [m]
@@ -159,6 +182,9 @@ class ShellModel {
   // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
   std::vector<double> hinge_force_, block_hinge_lost_energy_;
   std::vector<std::int32_t> hinge_begin_, hinge_of_;
+  // Corner forces, xyz per (corner, node) at 3 c + node, gathered via corner_begin_ / corner_of_.
+  std::vector<double> corner_force_, block_corner_lost_energy_;
+  std::vector<std::int32_t> corner_begin_, corner_of_;
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;

@@ -20,18 +20,19 @@ namespace shellfrag::sim {
 // Time series sampled every `observe_every` steps (and at the last step). Energies [J].
 struct Observables {
   std::vector<std::int64_t> step;
-  std::vector<double> time;              // [s]
-  std::vector<double> kinetic;           // E_kin = sum m v^2 / 2
-  std::vector<double> elastic;           // E_el = sum over intact springs k (L - L0)^2 / 2
-  std::vector<double> pressure_work;     // W = sum over steps of the pressure power sum F . v dt;
-                                         // equals P0 (V - V0) while the surface is intact
-  std::vector<double> dissipated;        // integral of the damping power, sum over steps P dt
-  std::vector<double> broken;            // sum of k (L - L0)^2 / 2 of springs at their break (and of hinges lost)
-  std::vector<double> bending;           // sum k_h (phi - phi0)^2 / 2 of the bending hinges (with bending only)
-  std::vector<double> plate;             // sum k_w d^2 / 2 held by the plate's contact (plate scenes only)
-  std::vector<double> residual;          // E_kin + E_el + bending + plate + dissipated + broken - W - E_kin(0)
-  std::vector<double> volume;            // V [m^3]
-  std::vector<double> dv;                // (V - V0) / V0
+  std::vector<double> time;           // [s]
+  std::vector<double> kinetic;        // E_kin = sum m v^2 / 2
+  std::vector<double> elastic;        // E_el = sum over intact springs k (L - L0)^2 / 2
+  std::vector<double> pressure_work;  // W = sum over steps of the pressure power sum F . v dt;
+                                      // equals P0 (V - V0) while the surface is intact
+  std::vector<double> dissipated;     // integral of the damping power, sum over steps P dt
+  std::vector<double> broken;    // sum of k (L - L0)^2 / 2 of springs at their break (and of hinges and corners lost)
+  std::vector<double> bending;   // sum k_h (phi - phi0)^2 / 2 of the bending hinges (with bending only)
+  std::vector<double> angular;   // sum k_a (theta - theta0)^2 / 2 of the corners (with angular springs only)
+  std::vector<double> plate;     // sum k_w d^2 / 2 held by the plate's contact (plate scenes only)
+  std::vector<double> residual;  // E_kin + E_el + bending + angular + plate + dissipated + broken - W - E_kin(0)
+  std::vector<double> volume;    // V [m^3]
+  std::vector<double> dv;        // (V - V0) / V0
   std::vector<std::int64_t> intact;      // intact springs
   std::vector<double> largest_fragment;  // mass of the heaviest fragment [kg]
   std::vector<double> max_strain;        // largest strain (L - L0) / L0 of an intact spring

@@ -1,8 +1,8 @@
 #pragma once
 // The stability limit of explicit time stepping on the shell: dt < (omega dt)_max / omega_max
 // with omega_max^2 the largest eigenvalue of M^-1 K (K: stiffness matrix of the springs,
-// linearised at the rest state, K = sum_ij k_ij e_ij e_ij^T blocks, plus k_h g g^T of each bending
-// hinge with g its angle's gradient, where the scene bends).
+// linearised at the rest state, K = sum_ij k_ij e_ij e_ij^T blocks, plus k g g^T of each bending
+// hinge and angular corner, g its angle's gradient, where the scene has them).
 #include <cstdint>
 
 namespace shellfrag::sim {
