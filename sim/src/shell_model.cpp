@@ -189,16 +189,16 @@ void ShellModel::build_hinges() {
   block_hinge_lost_energy_.assign(static_cast<std::size_t>(block_count(hinges.size())), 0.0);
 }
 
-CornerAngle::Angle ShellModel::corner_angle(const Corner& corner) const {
-  std::array<std::array<double, 3>, 3> x{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    const auto node = static_cast<std::size_t>(corner.nodes[c]);
-    x[c] = {position[3 * node], position[3 * node + 1], position[3 * node + 2]};
-  }
-  return CornerAngle::angle(x[0], x[1], x[2]);
+CornerAngle::Cosine ShellModel::corner_cosine(const Corner& corner) const {
+  const double* x = position.data();
+  const auto at = [x](std::int32_t node) {
+    const double* p = x + 3 * static_cast<std::size_t>(node);
+    return std::array<double, 3>{p[0], p[1], p[2]};
+  };
+  return CornerAngle::cosine(at(corner.nodes[0]), at(corner.nodes[1]), at(corner.nodes[2]));
 }
 
-bool ShellModel::corner_whole(const Corner& corner, const CornerAngle::Angle& now) const {
+bool ShellModel::corner_whole(const Corner& corner, const CornerAngle::Cosine& now) const {
   return now.cross2 >= kCrushedArea2 * corner.rest_cross2 && intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
          intact[static_cast<std::size_t>(corner.springs[1])] != 0;
 }
@@ -217,8 +217,9 @@ void ShellModel::build_corners() {
       corner.stiffness =
           0.5 * lambda *
           (stiffness[s1] * rest_length[s1] * rest_length[s1] + stiffness[s2] * rest_length[s2] * rest_length[s2]);
-      const CornerAngle::Angle rest = corner_angle(corner);
-      corner.rest_angle = rest.angle;
+      const CornerAngle::Cosine rest = corner_cosine(corner);
+      corner.rest_cosine = rest.cosine;
+      corner.cosine_stiffness = CornerAngle::cosine_stiffness(corner.stiffness, rest.cosine);
       corner.rest_cross2 = rest.cross2;
       corners.push_back(corner);
     }
@@ -419,20 +420,20 @@ void ShellModel::angular_pass(bool break_springs) {
     for (std::size_t c = static_cast<std::size_t>(b) * kBlock; c < end; ++c) {
       const Corner& corner = corners[c];
       double* fc = f + 9 * c;
-      std::fill(fc, fc + 9, 0.0);
-      if (corner_intact[c] == 0) continue;
-      const CornerAngle::Angle angle = corner_angle(corner);
-      const double delta = angle.defined ? angle.angle - corner.rest_angle : 0.0;
-      if (!corner_whole(corner, angle)) {
+      if (corner_intact[c] == 0) continue;  // its forces were zeroed when it was lost
+      const CornerAngle::Cosine now = corner_cosine(corner);
+      if (!corner_whole(corner, now)) {
+        std::fill(fc, fc + 9, 0.0);
         if (break_springs) {
           corner_intact[c] = 0;
-          lost += 0.5 * corner.stiffness * delta * delta;
+          lost += CornerAngle::energy(corner.cosine_stiffness, now.cosine, corner.rest_cosine);
         }
         continue;
       }
-      const double moment = -corner.stiffness * delta;  // force = -dE/dx = -k_a delta grad theta
+      // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta
+      const double moment = -corner.cosine_stiffness * (now.cosine - corner.rest_cosine);
       for (std::size_t k = 0; k < 3; ++k) {
-        for (std::size_t d = 0; d < 3; ++d) fc[3 * k + d] = moment * angle.gradient[k][d];
+        for (std::size_t d = 0; d < 3; ++d) fc[3 * k + d] = moment * now.gradient[k][d];
       }
     }
     block_corner_lost_energy_[static_cast<std::size_t>(b)] = lost;
@@ -602,10 +603,9 @@ double ShellModel::angular_energy() const {
   return blocked_sum(corners.size(), team_, [&](std::size_t c) {
     const Corner& corner = corners[c];
     if (corner_intact[c] == 0) return 0.0;
-    const CornerAngle::Angle angle = corner_angle(corner);
-    if (!angle.defined || !corner_whole(corner, angle)) return 0.0;
-    const double delta = angle.angle - corner.rest_angle;
-    return 0.5 * corner.stiffness * delta * delta;
+    const CornerAngle::Cosine now = corner_cosine(corner);
+    return corner_whole(corner, now) ? CornerAngle::energy(corner.cosine_stiffness, now.cosine, corner.rest_cosine)
+                                     : 0.0;
   });
 }
 

@@ -29,7 +29,8 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     stiffness_sum[j] += model.stiffness[s];
   }
   // The many-node terms, linearised at rest: each adds k g g^T, with g the gradient of its
-  // angle over its nodes (a bending hinge: 4 nodes, k_h; an angular corner: 3 nodes, k_a). The
+  // angle over its nodes (a bending hinge: 4 nodes, k_h and grad phi; an angular corner: 3 nodes,
+  // k_a / sin^2 theta0 and grad cos theta). The
   // bound takes their block row sums, k |g_i| sum_c |g_c| on node i.
   struct RankOne {
     std::array<std::int32_t, 4> nodes{};
@@ -59,7 +60,7 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
   }
   for (const auto& corner : model.corners) {
     const auto& n = corner.nodes;
-    add(n, CornerAngle::angle(at(n[0]), at(n[1]), at(n[2])).gradient, corner.stiffness);
+    add(n, CornerAngle::cosine(at(n[0]), at(n[1]), at(n[2])).gradient, corner.cosine_stiffness);
   }
   std::vector<double> rank_one_row(un, 0.0);
   for (const RankOne& term : rank_one) {

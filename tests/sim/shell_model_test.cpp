@@ -393,7 +393,8 @@ TEST(ShellModel, CornersAreLostWithTheirSprings) {
   // Corner at node 0 between 0-1 (L = 3, k = Y th 1 / 3) and 0-2 (L = 4, k = Y th 1 / 4).
   const double k01 = 1e9 * 1e-3 / 3.0, k02 = 1e9 * 1e-3 / 4.0;
   EXPECT_NEAR(model.corners[0].stiffness, 0.5 * 0.2 * (k01 * 9.0 + k02 * 16.0), 1e-6);
-  EXPECT_NEAR(model.corners[0].rest_angle, std::numbers::pi / 2.0, 1e-12);
+  EXPECT_NEAR(model.corners[0].rest_cosine, 0.0, 1e-12);  // a right angle
+  EXPECT_DOUBLE_EQ(model.corners[0].cosine_stiffness, model.corners[0].stiffness);
   model.position[6] = 0.5;  // node 2 moves along x and z: every corner's angle changes
   model.position[8] = 0.3;
   model.position[3] = 3.0 * 1.031;  // node 1 stretches 0-1 past eps_c (and 1-2 with it)

@@ -2,6 +2,7 @@
 // The force terms of the shell model (PRE 71, 016108, section "Simulations"), each a small
 // value type with a pure evaluate. The loops over springs, triangles and nodes that apply
 // them are written once, in shell_model.cpp; a scene composes only the terms it uses.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -110,40 +111,47 @@ struct HingeBending {
 };
 
 // Angular rigidity at a triangle's corner: the angle theta at node i between its springs to j
-// and k, theta = atan2(|u x v|, u . v) with u = x_j - x_i, v = x_k - x_i; energy
-// k_a (theta - theta0)^2 / 2 [J] about the rest angle, force -k_a (theta - theta0) grad theta
-// with grad_j theta = -e_j / |u| (e_j: the unit vector in the corner's plane perpendicular to u,
-// towards v), grad_k likewise, grad_i = -(grad_j + grad_k). The in-plane bending of a beam net
-// reduced to its corners: it keeps a diluted net rigid, and a uniform expansion keeps every
-// angle. k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J] (shell_model.cpp).
+// and k, cos theta = u . v / (|u| |v|) with u = x_j - x_i, v = x_k - x_i; energy
+// k_a (cos theta - cos theta0)^2 / (2 sin^2 theta0) [J], which is k_a (theta - theta0)^2 / 2 to
+// second order about the rest angle and needs no inverse trigonometry (the angle pass is as
+// cheap as the spring pass) nor any division by sin theta (no singular direction when the
+// corner folds flat). Force -k_a (cos theta - cos theta0) / sin^2 theta0 grad cos theta with
+// grad_j = (v/|v| - cos theta u/|u|) / |u|, grad_k likewise, grad_i = -(grad_j + grad_k). The
+// in-plane bending of a beam net reduced to its corners: it keeps a diluted net rigid, and a
+// uniform expansion keeps every angle. k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J]
+// (shell_model.cpp).
 struct CornerAngle {
   using Vec = vec3::Vec;
-  struct Angle {
-    double angle = 0.0;                               // theta [rad], in [0, pi]
-    std::array<std::array<double, 3>, 3> gradient{};  // d theta / d x of i, j, k [1/m]
-    bool defined = false;                             // false where the corner is folded flat
+  struct Cosine {
+    double cosine = 0.0;                              // cos theta
+    std::array<std::array<double, 3>, 3> gradient{};  // d cos theta / d x of i, j, k [1/m]
     double cross2 = 0.0;                              // |u x v|^2 = (2 A)^2 of the triangle [m^4]
   };
-  [[nodiscard]] static Angle angle(const Vec& i, const Vec& j, const Vec& k) {
+  [[nodiscard]] static Cosine cosine(const Vec& i, const Vec& j, const Vec& k) {
     const Vec u{j[0] - i[0], j[1] - i[1], j[2] - i[2]};
     const Vec v{k[0] - i[0], k[1] - i[1], k[2] - i[2]};
-    const Vec n = vec3::cross(u, v);
-    Angle out;
-    out.cross2 = vec3::dot(n, n);
     const double uu = vec3::dot(u, u), vv = vec3::dot(v, v), uv = vec3::dot(u, v);
-    // Folded flat (sin theta ~ 0) the corner's plane, and so grad theta, is not defined.
-    if (!(out.cross2 > 1e-24 * uu * vv)) return out;
-    const double cross = std::sqrt(out.cross2);
-    out.angle = std::atan2(cross, uv);
-    // e_j |u| |v| sin = |u|^2 v - (u.v) u, so grad_j = -(uu v - uv u) / (|u|^2 |u x v|).
+    Cosine out;
+    out.cross2 = std::max(0.0, uu * vv - uv * uv);  // Lagrange's identity
+    if (!(uu > 0.0 && vv > 0.0)) return out;        // a spring of zero length: no angle
+    const double inv = 1.0 / std::sqrt(uu * vv);
+    out.cosine = uv * inv;
+    const double cu = out.cosine / uu, cv = out.cosine / vv;
     auto& [gi, gj, gk] = out.gradient;
     for (int d = 0; d < 3; ++d) {
-      gj[d] = -(uu * v[d] - uv * u[d]) / (uu * cross);
-      gk[d] = -(vv * u[d] - uv * v[d]) / (vv * cross);
+      gj[d] = v[d] * inv - cu * u[d];
+      gk[d] = u[d] * inv - cv * v[d];
       gi[d] = -(gj[d] + gk[d]);
     }
-    out.defined = true;
     return out;
+  }
+  // k_a / sin^2 theta0 [J]: the coefficient of (cos theta - cos theta0)^2 / 2.
+  [[nodiscard]] static double cosine_stiffness(double k, double rest_cosine) {
+    return k / std::max(1e-12, 1.0 - rest_cosine * rest_cosine);
+  }
+  [[nodiscard]] static double energy(double cosine_stiffness, double cosine, double rest_cosine) {
+    const double delta = cosine - rest_cosine;
+    return 0.5 * cosine_stiffness * delta * delta;
   }
 };
 

@@ -93,15 +93,16 @@ class ShellModel {
   std::vector<Hinge> hinges;
   std::vector<std::uint8_t> hinge_intact;
   // Angular springs (only with parameters().angular_stiffness > 0): one per corner i of each
-  // triangle (i, j, k), with its springs ij and ik, k_a [J], the rest angle theta0 [rad] and the
+  // triangle (i, j, k), with its springs ij and ik, k_a / sin^2 theta0 [J], cos theta0 and the
   // triangle's (2 A)^2 at rest. A corner acts while both springs are intact and its triangle is
   // not crushed below a quarter of its rest area, and is lost for good after (its energy then
   // joins broken_energy()).
   struct Corner {
     std::array<std::int32_t, 3> nodes{};
     std::array<std::int32_t, 2> springs{};
-    double stiffness = 0.0;
-    double rest_angle = 0.0;
+    double stiffness = 0.0;         // k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J]
+    double cosine_stiffness = 0.0;  // k_a / sin^2 theta0 [J]
+    double rest_cosine = 0.0;
     double rest_cross2 = 0.0;  // [m^4]
   };
   std::vector<Corner> corners;
@@ -130,10 +131,11 @@ class ShellModel {
   [[nodiscard]] double kinetic_energy() const;  // sum m |v|^2 / 2 [J]
   [[nodiscard]] double elastic_energy() const;  // sum over intact springs k (L-L0)^2 / 2 [J]
   [[nodiscard]] double bending_energy() const;  // sum over bending hinges k_h (phi - phi0)^2 / 2 [J]; 0 without
-  [[nodiscard]] double angular_energy() const;  // sum over corners k_a (theta - theta0)^2 / 2 [J]; 0 without
-  [[nodiscard]] double plate_energy() const;    // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
-  [[nodiscard]] double max_strain() const;      // largest (L-L0)/L0 of an intact spring, 0 if none
-  [[nodiscard]] double volume() const;          // sum over triangles a.(b x c) / 6 [m^3]
+  // sum over corners k_a (cos theta - cos theta0)^2 / (2 sin^2 theta0) [J]; 0 without
+  [[nodiscard]] double angular_energy() const;
+  [[nodiscard]] double plate_energy() const;                     // sum k_w,i d_i^2 / 2 [J]; 0 without a plate
+  [[nodiscard]] double max_strain() const;                       // largest (L-L0)/L0 of an intact spring, 0 if none
+  [[nodiscard]] double volume() const;                           // sum over triangles a.(b x c) / 6 [m^3]
   [[nodiscard]] std::array<double, 3> momentum() const;          // [kg m/s]
   [[nodiscard]] std::array<double, 3> angular_momentum() const;  // about 0 [kg m^2/s]
   [[nodiscard]] double total_mass() const { return total_mass_; }
@@ -146,9 +148,9 @@ class ShellModel {
   void build_hinges();
   void angular_pass(bool break_springs);
   void build_corners();
-  [[nodiscard]] CornerAngle::Angle corner_angle(const Corner& corner) const;
+  [[nodiscard]] CornerAngle::Cosine corner_cosine(const Corner& corner) const;
   // Both springs intact and the triangle not crushed below a quarter of its rest area.
-  [[nodiscard]] bool corner_whole(const Corner& corner, const CornerAngle::Angle& now) const;
+  [[nodiscard]] bool corner_whole(const Corner& corner, const CornerAngle::Cosine& now) const;
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
   [[nodiscard]] HingeBending::Dihedral hinge_dihedral(const Hinge& hinge) const;
   // All five springs intact and neither triangle crushed below a quarter of its rest area.
