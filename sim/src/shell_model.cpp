@@ -466,32 +466,19 @@ void ShellModel::gather_pass() {
       fy += force[3 * k + 1];
       fz += force[3 * k + 2];
     }
-    if (pressure) {
-      for (auto k = static_cast<std::size_t>(triangle_begin_[i]); k < static_cast<std::size_t>(triangle_begin_[i + 1]);
-           ++k) {
-        const auto t = static_cast<std::size_t>(triangle_of_[k]);
-        fx += ft[3 * t];
-        fy += ft[3 * t + 1];
-        fz += ft[3 * t + 2];
+    // Then each many-node term's share, listed per node in item order (build_csr).
+    const auto add = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& list,
+                         const double* __restrict f) {
+      for (auto k = static_cast<std::size_t>(begin[i]); k < static_cast<std::size_t>(begin[i + 1]); ++k) {
+        const auto slot = static_cast<std::size_t>(list[k]);
+        fx += f[3 * slot];
+        fy += f[3 * slot + 1];
+        fz += f[3 * slot + 2];
       }
-    }
-    if (bending) {
-      for (auto k = static_cast<std::size_t>(hinge_begin_[i]); k < static_cast<std::size_t>(hinge_begin_[i + 1]); ++k) {
-        const auto corner = static_cast<std::size_t>(hinge_of_[k]);
-        fx += fh[3 * corner];
-        fy += fh[3 * corner + 1];
-        fz += fh[3 * corner + 2];
-      }
-    }
-    if (angular) {
-      for (auto k = static_cast<std::size_t>(corner_begin_[i]); k < static_cast<std::size_t>(corner_begin_[i + 1]);
-           ++k) {
-        const auto slot = static_cast<std::size_t>(corner_of_[k]);
-        fx += fc[3 * slot];
-        fy += fc[3 * slot + 1];
-        fz += fc[3 * slot + 2];
-      }
-    }
+    };
+    if (pressure) add(triangle_begin_, triangle_of_, ft);
+    if (bending) add(hinge_begin_, hinge_of_, fh);
+    if (angular) add(corner_begin_, corner_of_, fc);
     if (node_damping) {
       fx += damping.force(v[3 * i]);
       fy += damping.force(v[3 * i + 1]);
