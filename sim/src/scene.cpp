@@ -37,10 +37,16 @@ Scene read_scene(Config& config) {
   s.thickness = config.number("material.thickness", s.thickness, positive);
   s.density = config.number("material.density", s.density, positive);
   s.breaking_strain = config.number("material.breaking_strain", s.breaking_strain, positive);
-  s.bending_rigidity = config.number("material.bending_rigidity", s.bending_rigidity, NumberRange::non_negative());
-  // Stiffer than 100 times the springs' own scale the corners set dt alone.
-  s.angular_stiffness =
-      config.number("material.angular_stiffness", s.angular_stiffness, NumberRange::closed(0.0, 100.0));
+  // The optional terms enter the resolved scene only when the scene names them: a scene stores
+  // only what it uses, and the scenes (and sweep folders) from before these terms resolve as
+  // they did.
+  if (config.contains("material.bending_rigidity")) {
+    s.bending_rigidity = config.required_number("material.bending_rigidity", NumberRange::non_negative());
+  }
+  if (config.contains("material.angular_stiffness")) {
+    // Stiffer than 100 times the springs' own scale the corners set dt alone.
+    s.angular_stiffness = config.required_number("material.angular_stiffness", NumberRange::closed(0.0, 100.0));
+  }
 
   const std::array<std::string, 2> loadings{"pressure", "impact"};
   s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;
@@ -59,7 +65,10 @@ Scene read_scene(Config& config) {
       s.velocity = config.required_number("load.velocity", NumberRange::any());
     }
     const std::array<std::string, 2> motions{"radial", "plate"};
-    s.impact = config.choice("load.impact", "radial", motions) == "radial" ? ImpactMotion::radial : ImpactMotion::plate;
+    if (config.contains("load.impact")) {  // (radial when absent, and then not in the resolved scene)
+      s.impact =
+          config.choice("load.impact", "radial", motions) == "radial" ? ImpactMotion::radial : ImpactMotion::plate;
+    }
     if (s.impact == ImpactMotion::plate) {
       // Softer than a hundredth of the shell lets it sink through the plate by more than a
       // spring length at the energies of interest; harder than 100 times it only shrinks dt.

@@ -51,10 +51,15 @@ TEST(Scene, BadInputNamesKeyAndRange) {
 TEST(Scene, ImpactIsRadialUnlessItMeetsAPlate) {
   Config radial = Config::from_string("[load]\nkind = \"impact\"\nenergy = 100.0\n", "s.toml");
   EXPECT_EQ(read_scene(radial).impact, ImpactMotion::radial);
-  EXPECT_NE(radial.resolved().find("impact = 'radial'"), std::string::npos) << radial.resolved();
+  // An option left out stays out of the resolved scene, which thus reads as before the option
+  // existed (a sweep folder of that time resumes without running anything again).
+  EXPECT_EQ(radial.resolved().find("impact = "), std::string::npos) << radial.resolved();
+  EXPECT_EQ(radial.resolved().find("bending_rigidity"), std::string::npos) << radial.resolved();
+  EXPECT_EQ(radial.resolved().find("angular_stiffness"), std::string::npos) << radial.resolved();
   Config plate = Config::from_string(
       "[load]\nkind = \"impact\"\nenergy = 100.0\nimpact = \"plate\"\nplate_stiffness = 3.0\n", "s.toml");
   const Scene s = read_scene(plate);
+  EXPECT_NE(plate.resolved().find("impact = 'plate'"), std::string::npos) << plate.resolved();
   EXPECT_EQ(s.impact, ImpactMotion::plate);
   EXPECT_DOUBLE_EQ(s.plate_stiffness, 3.0);
   EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nimpact = \"wall\"\n").find("plate"), std::string::npos);
