@@ -70,6 +70,10 @@ Scene read_scene(Config& config) {
           config.choice("load.impact", "radial", motions) == "radial" ? ImpactMotion::radial : ImpactMotion::plate;
     }
     if (s.impact == ImpactMotion::plate) {
+      if (s.velocity < 0.0) {
+        throw InputError(config.source() + ": load.velocity = " + shortest_decimal(s.velocity) +
+                         " m/s: a shell moving away from the plate never meets it; give v0 >= 0 (towards it)");
+      }
       // Softer than a hundredth of the shell lets it sink through the plate by more than a
       // spring length at the energies of interest; harder than 100 times it only shrinks dt.
       s.plate_stiffness = config.number("load.plate_stiffness", s.plate_stiffness, NumberRange::closed(0.01, 100.0));

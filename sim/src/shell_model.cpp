@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace shellfrag::sim {
 namespace {
@@ -129,7 +131,12 @@ std::int32_t ShellModel::spring_between(std::int32_t a, std::int32_t b) const {
   const auto [lo, hi] = std::minmax(a, b);  // the springs of node lo: one range sorted by j (all active)
   const auto first = spring_j.begin() + plus_begin_[static_cast<std::size_t>(lo)];
   const auto last = spring_j.begin() + plus_begin_[static_cast<std::size_t>(lo) + 1];
-  return static_cast<std::int32_t>(std::lower_bound(first, last, hi) - spring_j.begin());
+  const auto found = std::lower_bound(first, last, hi);
+  // Every triangle edge of a shell mesh is a spring; a mesh without one is a bug, not input.
+  if (found == last || *found != hi) {
+    throw std::logic_error("shell mesh: no spring between nodes " + std::to_string(lo) + " and " + std::to_string(hi));
+  }
+  return static_cast<std::int32_t>(found - spring_j.begin());
 }
 
 HingeBending::Dihedral ShellModel::hinge_dihedral(const Hinge& hinge) const {

@@ -31,7 +31,9 @@ double worst_energy_ratio(const Observables& o) {
   if (o.kinetic.empty()) return kNaN;
   const double kinetic0 = o.kinetic.front();
   for (std::size_t k = 0; k < o.residual.size(); ++k) {
-    const double content = o.kinetic[k] + o.elastic[k] + o.dissipated[k] + o.broken[k];
+    // The stored energy of the optional terms, where the scene has them (as the run monitor).
+    const double stored = (o.bending.empty() ? 0.0 : o.bending[k]) + (o.angular.empty() ? 0.0 : o.angular[k]);
+    const double content = o.kinetic[k] + o.elastic[k] + stored + o.dissipated[k] + o.broken[k];
     const double scale = std::max(kinetic0 + std::abs(o.pressure_work[k]), content);
     if (scale > 0.0) worst = std::max(worst, std::abs(o.residual[k]) / scale);
   }

@@ -63,6 +63,8 @@ TEST(Scene, ImpactIsRadialUnlessItMeetsAPlate) {
   EXPECT_EQ(s.impact, ImpactMotion::plate);
   EXPECT_DOUBLE_EQ(s.plate_stiffness, 3.0);
   EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nimpact = \"wall\"\n").find("plate"), std::string::npos);
+  EXPECT_NE(error_of("[load]\nkind = \"impact\"\nvelocity = -5.0\nimpact = \"plate\"\n").find("load.velocity = -5"),
+            std::string::npos);
   const std::string soft =
       error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nimpact = \"plate\"\nplate_stiffness = 0.001\n");
   EXPECT_NE(soft.find("load.plate_stiffness"), std::string::npos) << soft;

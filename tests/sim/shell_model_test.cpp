@@ -306,10 +306,14 @@ TEST(ShellModel, HingeBendsLikeAFoldAndIsLostWithItsTriangles) {
     EXPECT_NEAR(std::hypot(force_y, force_z), k_h * std::abs(alpha) / 0.8, 1e-9) << alpha;
     EXPECT_LT(force_z * alpha, 0.0) << alpha;
   }
-  // Crushing c towards ab (area 0.075 < 0.4 / 4) frees the fold for good.
+  // Crushing c towards ab (area 0.075 < 0.4 / 4) frees the fold for good; an evaluation that
+  // may not break (Gear's start-up) changes nothing of that.
   ShellModel crushed(two_triangles(), p);
   fold(crushed, 0.3);
   crushed.position[7] = 0.15;
+  crushed.evaluate(/*break_springs=*/false);
+  EXPECT_EQ(crushed.hinge_intact[0], 1);
+  EXPECT_EQ(crushed.broken_energy(), 0.0);
   crushed.evaluate();
   EXPECT_EQ(crushed.hinge_intact[0], 0);
   EXPECT_EQ(crushed.bending_energy(), 0.0);
@@ -399,6 +403,10 @@ TEST(ShellModel, CornersAreLostWithTheirSprings) {
   model.position[8] = 0.3;
   model.position[3] = 3.0 * 1.031;  // node 1 stretches 0-1 past eps_c (and 1-2 with it)
   const double at_break = ShellModel(model).angular_energy();
+  model.evaluate(/*break_springs=*/false);  // Gear's start-up: nothing broken, nothing lost
+  EXPECT_TRUE(model.breaks().empty());
+  EXPECT_EQ(model.broken_energy(), 0.0);
+  for (const auto alive : model.corner_intact) EXPECT_EQ(alive, 1);
   model.evaluate();
   ASSERT_FALSE(model.breaks().empty());
   double springs_lost = 0.0;

@@ -142,13 +142,13 @@ TEST_P(EveryIntegrator, PlateImpactBalancesEnergyWithThePlatesShare) {
   EXPECT_LT(worst, 1e-3 * e0);
   EXPECT_GT(*std::max_element(o.plate.begin(), o.plate.end()), 0.0);
   EXPECT_GT(*std::max_element(o.elastic.begin(), o.elastic.end()), 0.01 * e0);
-  double lowest = 0.0;
-  for (std::size_t i = 0; i < r.mesh.positions.size(); ++i) lowest = std::min(lowest, r.mesh.positions[i][2]);
+  // The deepest any node sank, over the whole run: k_w,min d_max^2 / 2 <= the plate's energy.
+  const ShellModel model(r.mesh, model_parameters(scene, r.damping));
+  const double softest = *std::min_element(model.plate_stiffness.begin(), model.plate_stiffness.end());
+  const double deepest = std::sqrt(2.0 * *std::max_element(o.plate.begin(), o.plate.end()) / softest);
   const double mean_length =
       std::accumulate(r.mesh.rest_length.begin(), r.mesh.rest_length.end(), 0.0) / r.mesh.rest_length.size();
-  for (std::size_t i = 0; i < r.mesh.positions.size(); ++i) {
-    EXPECT_GT(r.final_position[3 * i + 2], lowest - 0.05 * mean_length) << i;
-  }
+  EXPECT_LT(deepest, 0.05 * mean_length);
   // The radial impact has no plate: nothing stored for it.
   EXPECT_TRUE(simulate(small_scene(std::string(GetParam()))).observables.plate.empty());
 }
@@ -327,6 +327,11 @@ TEST(Simulation, PlateBendingAndAngularTermsGiveTheSameBitsWithOneAndTwoThreads)
   EXPECT_EQ(one.observables.plate, two.observables.plate);
   EXPECT_EQ(one.observables.residual, two.observables.residual);
   EXPECT_EQ(one.fragments.mass, two.fragments.mass);
+  // Through the breaks, with hinges and corners lost as their springs go, the balance holds.
+  const double e0 = 0.5 * one.total_mass * scene.velocity * scene.velocity;
+  double worst = 0.0;
+  for (const double res : one.observables.residual) worst = std::max(worst, std::abs(res));
+  EXPECT_LT(worst, 1e-3 * e0);
 }
 
 TEST(Simulation, HardCoreMeshIsAValidShell) {

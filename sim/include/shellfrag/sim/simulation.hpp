@@ -28,7 +28,7 @@ struct Observables {
   std::vector<double> dissipated;     // integral of the damping power, sum over steps P dt
   std::vector<double> broken;    // sum of k (L - L0)^2 / 2 of springs at their break (and of hinges and corners lost)
   std::vector<double> bending;   // sum k_h (phi - phi0)^2 / 2 of the bending hinges (with bending only)
-  std::vector<double> angular;   // sum k_a (theta - theta0)^2 / 2 of the corners (with angular springs only)
+  std::vector<double> angular;   // sum k_a (cos - cos0)^2 / (2 sin^2 theta0) of the corners (angular springs only)
   std::vector<double> plate;     // sum k_w d^2 / 2 held by the plate's contact (plate scenes only)
   std::vector<double> residual;  // E_kin + E_el + bending + angular + plate + dissipated + broken - W - E_kin(0)
   std::vector<double> volume;    // V [m^3]

@@ -2,7 +2,9 @@
 // The stability limit of explicit time stepping on the shell: dt < (omega dt)_max / omega_max
 // with omega_max^2 the largest eigenvalue of M^-1 K (K: stiffness matrix of the springs,
 // linearised at the rest state, K = sum_ij k_ij e_ij e_ij^T blocks, plus k g g^T of each bending
-// hinge and angular corner, g its angle's gradient, where the scene has them).
+// hinge and angular corner, g its angle's gradient, where the scene has them). Those are
+// linearised at rest too: a hinge or corner stiffens as its triangle is crushed (up to 16 times
+// before the quarter-area rule drops it), which the energy monitor, not this bound, guards.
 #include <cstdint>
 
 namespace shellfrag::sim {
@@ -11,7 +13,8 @@ class ShellModel;
 
 struct StabilityEstimate {
   // Upper bound from x^T K x = sum k (e.(x_i - x_j))^2 <= 2 sum k (|x_i|^2 + |x_j|^2):
-  // omega_max^2 <= max_i 2 sum_j k_ij / m_i (a per-node Gershgorin-type bound) [rad/s].
+  // omega_max^2 <= max_i 2 sum_j k_ij / m_i (a per-node Gershgorin-type bound; plus the block row
+  // sums k |g_i| sum_c |g_c| of the hinges and corners on node i) [rad/s].
   double gershgorin_omega = 0.0;
   // Rayleigh quotient of a power iteration on M^-1/2 K M^-1/2 (a lower bound converging to
   // omega_max from below) [rad/s].
