@@ -1,9 +1,12 @@
 // Speed of the shell DEM step (plain main, prints figures): ns per spring update and
-// node-steps per second, N = 21000 and 200000, 1 and 2 threads, intact and breaking shell.
+// node-steps per second, N = 21000 and 200000, 1 and 2 threads, intact and breaking shell, and
+// with the optional angular springs (lambda = 0.3, the "corners" rows).
 // One "spring update" = one spring's share of a full step (spring pass, gather, integrator);
 // ns per spring update = wall time / (steps * springs of the mesh), broken ones included (so
 // that dropping them from the loop shows as a gain); the fastest of five rounds (see run()).
-//   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact]
+//   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact;
+//                                        "corners [N]" = the same with and without angular
+//                                        springs, N = 21000 unless given]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,11 +23,16 @@ using namespace shellfrag::sim;
 
 namespace {
 
-void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrator, int steps, bool pressure) {
+// The scene's terms: radial impact (springs alone), internal pressure, or angular springs.
+enum class Terms { impact, pressure, corners };
+
+void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrator, int steps,
+         Terms terms = Terms::impact) {
   ModelParameters p;  // paper's Table I, dashpot damping on (the paper's scenes)
   p.damping = 0.1;
   p.threads = threads;
-  p.pressure = pressure ? 4000.0 : 0.0;
+  p.pressure = terms == Terms::pressure ? 4000.0 : 0.0;
+  p.angular_stiffness = terms == Terms::corners ? 0.3 : 0.0;
   ShellModel model(mesh, p);
   const std::size_t n = model.node_count();
   // Breaking: every spring at 2.9% strain (eps_c = 3%) moving apart at 30 m/s radially, so that
@@ -68,7 +76,8 @@ void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrat
   std::printf(
       "N=%-7zu %-6s %-8s %-8s threads=%d  %6.2f ns/spring-update (cpu/thread %6.2f, mean %6.2f)  %8.3g node-steps/s  "
       "%6.0f steps/s  broken %zu\n",
-      n, integrator, breaking ? "breaking" : "intact", pressure ? "pressure" : "impact", threads,
+      n, integrator, breaking ? "breaking" : "intact",
+      terms == Terms::pressure ? "pressure" : (terms == Terms::corners ? "corners" : "impact"), threads,
       1e9 * best_wall / updates, 1e9 * best_cpu / threads / updates, 1e9 * total_wall / (kRounds * updates),
       per_round * static_cast<double>(n) / best_wall, per_round / best_wall, model.breaks().size() - broken_before);
 }
@@ -78,17 +87,27 @@ void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrat
 int main(int argc, char** argv) {
   const int steps = argc > 1 ? std::atoi(argv[1]) : 400;
   if (argc > 2 && std::string(argv[2]) == "21000-1") {
-    run(build_shell_mesh(uniform_sphere_points(21000, 1.0, 2005), 1.0), 1, false, "gear", steps, false);
+    run(build_shell_mesh(uniform_sphere_points(21000, 1.0, 2005), 1.0), 1, false, "gear", steps);
+    return 0;
+  }
+  if (argc > 2 && std::string(argv[2]) == "corners") {
+    const std::size_t nodes = argc > 3 ? static_cast<std::size_t>(std::atol(argv[3])) : 21000;
+    const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(nodes, 1.0, 2005), 1.0);
+    for (const int threads : {1, 2}) {
+      run(mesh, threads, false, "gear", steps);
+      run(mesh, threads, false, "gear", steps, Terms::corners);
+    }
     return 0;
   }
   for (const std::size_t n : {std::size_t{21000}, std::size_t{200000}}) {
     const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(n, 1.0, 2005), 1.0);
     const int s = n > 100000 ? steps / 8 : steps;
     for (const bool breaking : {false, true}) {
-      for (const int threads : {1, 2}) run(mesh, threads, breaking, "gear", s, false);
+      for (const int threads : {1, 2}) run(mesh, threads, breaking, "gear", s);
     }
-    run(mesh, 1, false, "verlet", s, false);
-    run(mesh, 1, false, "gear", s, true);
+    run(mesh, 1, false, "verlet", s);
+    run(mesh, 1, false, "gear", s, Terms::pressure);
+    run(mesh, 1, false, "gear", s, Terms::corners);
   }
   return 0;
 }

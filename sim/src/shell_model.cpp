@@ -205,8 +205,8 @@ CornerAngle::Cosine ShellModel::corner_cosine(const Corner& corner) const {
   return CornerAngle::cosine(at(corner.nodes[0]), at(corner.nodes[1]), at(corner.nodes[2]));
 }
 
-bool ShellModel::corner_whole(const Corner& corner, const CornerAngle::Cosine& now) const {
-  return now.cross2 >= kCrushedArea2 * corner.rest_cross2 && intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
+bool ShellModel::corner_whole(const Corner& corner, double cross2) const {
+  return cross2 >= kCrushedArea2 * corner.rest_cross2 && intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
          intact[static_cast<std::size_t>(corner.springs[1])] != 0;
 }
 
@@ -232,11 +232,13 @@ void ShellModel::build_corners() {
     }
   }
   corner_intact.assign(corners.size(), 1);
-  corner_force_.assign(9 * corners.size(), 0.0);
+  // One force row per (triangle, node): the angular pass sums a triangle's three corners there,
+  // so that node n gathers 6 rows (its triangles) rather than 18 (their corners).
+  corner_force_.assign(9 * triangles.size(), 0.0);
   build_csr(
-      nodes_, corners.size(), 3, [&](std::size_t c, int k) { return corners[c].nodes[k]; }, corner_begin_, corner_of_,
+      nodes_, triangles.size(), 3, [&](std::size_t t, int k) { return triangles[t][k]; }, corner_begin_, corner_of_,
       /*slots=*/true);
-  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(corners.size())), 0.0);
+  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
 }
 
 void ShellModel::rebuild_active() {
@@ -414,33 +416,75 @@ void ShellModel::bending_pass(bool break_springs) {
   }
 }
 
-// Each corner's force on its three nodes; a corner with a broken spring or a crushed triangle is
-// lost (booked once, by an evaluation that may break springs) and pushes no more.
+// Each triangle's three corners at once, their forces summed per node: the corners share the
+// triangle's edges, so each edge's vector and inverse length is computed once (3 square roots
+// per triangle, not 3 per corner). A corner with a broken spring or a crushed triangle is lost
+// (booked once, by an evaluation that may break springs) and pushes no more. The arithmetic is
+// CornerAngle::cosine's, regrouped: u and v are the corner's two edges, |u| |v| from the edges'
+// inverse lengths.
 void ShellModel::angular_pass(bool break_springs) {
-  const std::size_t nc = corners.size();
+  using Vec = vec3::Vec;
+  const std::size_t nt = triangles.size();
   double* __restrict f = corner_force_.data();
-  const std::int64_t blocks = block_count(nc);
+  const double* __restrict x = position.data();
+  const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
     double lost = 0.0;
-    const std::size_t end = std::min(nc, static_cast<std::size_t>(b + 1) * kBlock);
-    for (std::size_t c = static_cast<std::size_t>(b) * kBlock; c < end; ++c) {
-      const Corner& corner = corners[c];
-      double* fc = f + 9 * c;
-      if (corner_intact[c] == 0) continue;  // its forces were zeroed when it was lost
-      const CornerAngle::Cosine now = corner_cosine(corner);
-      if (!corner_whole(corner, now)) {
-        std::fill(fc, fc + 9, 0.0);
-        if (break_springs) {
-          corner_intact[c] = 0;
-          lost += CornerAngle::energy(corner.cosine_stiffness, now.cosine, corner.rest_cosine);
+    const std::size_t end = std::min(nt, static_cast<std::size_t>(b + 1) * kBlock);
+    for (std::size_t t = static_cast<std::size_t>(b) * kBlock; t < end; ++t) {
+      std::uint8_t* alive = &corner_intact[3 * t];
+      if ((alive[0] | alive[1] | alive[2]) == 0) continue;  // its rows were zeroed when its last corner went
+      const Corner* corner = &corners[3 * t];
+      // Slot k of the triangle (a, b, c) is corner k's apex: corner 0 at a spans a->b and a->c,
+      // corner 1 at b spans b->c and b->a, corner 2 at c spans c->a and c->b.
+      const double* pa = x + 3 * static_cast<std::size_t>(corner[0].nodes[0]);
+      const double* pb = x + 3 * static_cast<std::size_t>(corner[0].nodes[1]);
+      const double* pc = x + 3 * static_cast<std::size_t>(corner[0].nodes[2]);
+      const Vec ab{pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+      const Vec bc{pc[0] - pb[0], pc[1] - pb[1], pc[2] - pb[2]};
+      const Vec ca{pa[0] - pc[0], pa[1] - pc[1], pa[2] - pc[2]};
+      const double l_ab = vec3::dot(ab, ab), l_bc = vec3::dot(bc, bc), l_ca = vec3::dot(ca, ca);  // [m^2]
+      const double i_ab = l_ab > 0.0 ? 1.0 / std::sqrt(l_ab) : 0.0;  // [1/m], 0 for a zero-length edge
+      const double i_bc = l_bc > 0.0 ? 1.0 / std::sqrt(l_bc) : 0.0;
+      const double i_ca = l_ca > 0.0 ? 1.0 / std::sqrt(l_ca) : 0.0;
+      Vec fa{}, fb{}, fc{};  // the triangle's corner forces on a, b, c [N]
+      // Corner k between u = x_j - x_i and v = -w = x_k - x_i (|u| = 1 / iu, |v| = 1 / iv):
+      // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta, with
+      // grad_j = v / (|u||v|) - cos u / |u|^2 and grad_k = u / (|u||v|) - cos v / |v|^2.
+      const auto add_corner = [&](int k, const Vec& u, const Vec& w, double uu, double vv, double iu, double iv,
+                                  Vec& fi, Vec& fj, Vec& fk) __attribute__((always_inline)) {
+        if (alive[k] == 0) return;
+        const double uv = -vec3::dot(u, w);
+        const double inv = iu * iv;
+        const double cosine = uv * inv;
+        if (!(std::max(0.0, uu * vv - uv * uv) >= kCrushedArea2 * corner[k].rest_cross2 &&
+              intact[static_cast<std::size_t>(corner[k].springs[0])] != 0 &&
+              intact[static_cast<std::size_t>(corner[k].springs[1])] != 0)) {
+          if (break_springs) {
+            alive[k] = 0;
+            lost += CornerAngle::energy(corner[k].cosine_stiffness, cosine, corner[k].rest_cosine);
+          }
+          return;
         }
-        continue;
-      }
-      // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta
-      const double moment = -corner.cosine_stiffness * (now.cosine - corner.rest_cosine);
-      for (std::size_t k = 0; k < 3; ++k) {
-        for (std::size_t d = 0; d < 3; ++d) fc[3 * k + d] = moment * now.gradient[k][d];
+        const double moment = -corner[k].cosine_stiffness * (cosine - corner[k].rest_cosine);
+        const double cu = cosine * iu * iu, cv = cosine * iv * iv;
+        for (int d = 0; d < 3; ++d) {
+          const double gj = moment * (-w[d] * inv - cu * u[d]);
+          const double gk = moment * (u[d] * inv + cv * w[d]);
+          fj[d] += gj;
+          fk[d] += gk;
+          fi[d] -= gj + gk;
+        }
+      };
+      add_corner(0, ab, ca, l_ab, l_ca, i_ab, i_ca, fa, fb, fc);
+      add_corner(1, bc, ab, l_bc, l_ab, i_bc, i_ab, fb, fc, fa);
+      add_corner(2, ca, bc, l_ca, l_bc, i_ca, i_bc, fc, fa, fb);
+      double* ft = f + 9 * t;
+      for (int d = 0; d < 3; ++d) {
+        ft[d] = fa[d];
+        ft[3 + d] = fb[d];
+        ft[6 + d] = fc[d];
       }
     }
     block_corner_lost_energy_[static_cast<std::size_t>(b)] = lost;
@@ -598,8 +642,9 @@ double ShellModel::angular_energy() const {
     const Corner& corner = corners[c];
     if (corner_intact[c] == 0) return 0.0;
     const CornerAngle::Cosine now = corner_cosine(corner);
-    return corner_whole(corner, now) ? CornerAngle::energy(corner.cosine_stiffness, now.cosine, corner.rest_cosine)
-                                     : 0.0;
+    return corner_whole(corner, now.cross2)
+               ? CornerAngle::energy(corner.cosine_stiffness, now.cosine, corner.rest_cosine)
+               : 0.0;
   });
 }
 

@@ -150,7 +150,7 @@ class ShellModel {
   void build_corners();
   [[nodiscard]] CornerAngle::Cosine corner_cosine(const Corner& corner) const;
   // Both springs intact and the triangle not crushed below a quarter of its rest area.
-  [[nodiscard]] bool corner_whole(const Corner& corner, const CornerAngle::Cosine& now) const;
+  [[nodiscard]] bool corner_whole(const Corner& corner, double cross2) const;       // cross2 = (2 A)^2 now [m^4]
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
   [[nodiscard]] HingeBending::Dihedral hinge_dihedral(const Hinge& hinge) const;
   // All five springs intact and neither triangle crushed below a quarter of its rest area.
@@ -184,7 +184,8 @@ class ShellModel {
   // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
   std::vector<double> hinge_force_, block_hinge_lost_energy_;
   std::vector<std::int32_t> hinge_begin_, hinge_of_;
-  // Corner forces, xyz per (corner, node) at 3 c + node, gathered via corner_begin_ / corner_of_.
+  // Corner forces summed per triangle, xyz per (triangle, node) at 3 t + node, gathered via
+  // corner_begin_ / corner_of_ (corners 3 t, 3 t + 1, 3 t + 2 are triangle t's).
   std::vector<double> corner_force_, block_corner_lost_energy_;
   std::vector<std::int32_t> corner_begin_, corner_of_;
   std::vector<double> block_power_, block_pressure_power_;
