@@ -18,7 +18,7 @@ std::string energy_figure(const ModelInput& m) {
   fig.title = "Energies against relative volume change, " + m.label;
   fig.width_px = 640;
   fig.height_px = 420;
-  DataBlock e{"E", {m.dv.value, {}, {}, {}, {}, {}}};
+  DataBlock e{"E", {m.dv.value, {}, {}, {}, {}, {}, {}, {}, {}}};
   const std::size_t n = m.dv.value.size();
   const auto at = [n](const Series& s, std::size_t i) { return s.value.size() == n ? s.value[i] : NAN; };
   for (std::size_t i = 0; i < n; ++i) {
@@ -27,6 +27,9 @@ std::string energy_figure(const ModelInput& m) {
     e.columns[3].push_back(at(m.dissipated, i));
     e.columns[4].push_back(at(m.broken_energy, i));
     e.columns[5].push_back(at(m.pressure_work, i));
+    e.columns[6].push_back(at(m.bending, i));
+    e.columns[7].push_back(at(m.angular, i));
+    e.columns[8].push_back(at(m.plate, i));
   }
   fig.data.push_back(e);
   // The uniform-expansion curve describes the intact shell: drawn up to twice the dv at which
@@ -49,9 +52,15 @@ std::string energy_figure(const ModelInput& m) {
     << "plot $E using 1:2 with lines lw 2 lc rgb '#d62728' title 'kinetic', \\\n"
     << "     $E using 1:3 with lines lw 2 lc rgb '#1f77b4' title 'elastic', \\\n"
     << "     $E using 1:4 with lines lw 1.5 lc rgb '#2ca02c' title 'dissipated (dashpots)', \\\n"
-    << "     $E using 1:5 with lines lw 1.5 lc rgb '#9467bd' title 'lost with broken springs'";
+    << "     $E using 1:5 with lines lw 1.5 lc rgb '#9467bd' title 'lost with broken springs"
+    << (m.bending.empty() && m.angular.empty() ? "'" : " (and hinges, corners)'");
   if (m.load_kind == "pressure")
     s << ", \\\n     $E using 1:6 with lines lw 1.5 lc rgb '#ff7f0e' title 'work of the pressure'";
+  // The optional terms' stored energy, drawn only for a scene that has them, so that the curves
+  // add up to the balance for every scene.
+  if (!m.bending.empty()) s << ", \\\n     $E using 1:7 with lines lw 1.5 lc rgb '#8c564b' title 'bending hinges'";
+  if (!m.angular.empty()) s << ", \\\n     $E using 1:8 with lines lw 1.5 lc rgb '#e377c2' title 'angular springs'";
+  if (!m.plate.empty()) s << ", \\\n     $E using 1:9 with lines lw 1.5 lc rgb '#7f7f7f' title 'plate contact'";
   s << ", \\\n     $C using 1:2 with lines dt 2 lc rgb '#555555' title "
     << "'C[(dv+1)^{1/3} - 1]^2, C = " << num(m.affine_c, 3) << " J'\n";  // enhanced text: superscripts
   fig.script = s.str();

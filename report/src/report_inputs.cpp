@@ -104,6 +104,9 @@ ModelInput read_model(const std::string& path) {
   m.pressure_work = series(file, "pressure_work");
   m.dissipated = series(file, "dissipated_energy");
   m.broken_energy = series(file, "broken_spring_energy");
+  m.bending = series(file, "bending_energy");
+  m.angular = series(file, "angular_energy");
+  m.plate = series(file, "plate_energy");
   m.dv = series(file, "relative_volume_change");
   m.intact_springs = series(file, "intact_springs");
   if (file.has("breaks/time")) m.break_time = file.read_doubles("breaks/time");

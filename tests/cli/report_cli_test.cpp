@@ -1,6 +1,7 @@
 // End-to-end runs of `shellfrag report` on a small experiment and two model runs.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -107,6 +108,29 @@ TEST(ReportCli, OnlyTheSectionsWhoseDataExistAndBadInputLeavesNothing) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_FALSE(std::filesystem::exists(dir / "b"));
   EXPECT_FALSE(std::filesystem::exists(dir / "c"));
+}
+
+// The energy figure draws the optional terms' stored energy for a scene that has them (here a
+// plate impact with bending hinges and angular springs), and only for such a scene.
+TEST(ReportCli, EnergyFigureDrawsTheOptionalTermsOfItsScene) {
+  testing::TempDir dir;
+  const std::string scene = std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/impact-plate-small.toml";
+  const std::string small = " --set mesh.nodes=300 --set time.max_time=0.004 --threads 1 -o ";
+  Result r = shellfrag("simulate " + q(scene) + small + q(dir / "plain.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = shellfrag("simulate " + q(scene) + " --set material.bending_rigidity=0.1 --set material.angular_stiffness=0.3" +
+                small + q(dir / "terms.h5"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::array<std::string, 3> titles{"bending hinges", "angular springs", "plate contact"};
+  for (const std::string run : {"plain", "terms"}) {
+    r = shellfrag("report --model " + q(dir / (run + ".h5")) + " -o " + q(dir / run) + " --bootstrap 10 --gof 0");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string html = testing::read_file(dir / run / "report.html");
+    ASSERT_TRUE(contains(html, "Energies against relative volume change")) << run;
+    EXPECT_TRUE(contains(html, "plate contact")) << run;  // both are plate scenes
+    for (const std::string& title : {titles[0], titles[1]}) EXPECT_EQ(contains(html, title), run == "terms") << title;
+    EXPECT_EQ(contains(html, "lost with broken springs (and hinges, corners)"), run == "terms");
+  }
 }
 
 // The studies' JSON, written by the real commands on tiny inputs, become report sections with

@@ -56,6 +56,9 @@ struct ModelInput {
   double wall_time_s = 0;
   std::string scene;  // resolved scene (TOML)
   Series kinetic, elastic, pressure_work, dissipated, broken_energy, dv, intact_springs;
+  // Stored in the optional terms, empty when the scene has none: bending hinges, angular
+  // springs at the corners, the plate's contact [J].
+  Series bending, angular, plate;
   std::vector<double> break_time;           // time of every break, ascending [s]
   std::vector<double> positions;            // (N, 3) initial positions [m]
   std::vector<double> final_positions;      // (N, 3) [m]; empty when the file has none
