@@ -140,12 +140,8 @@ std::int32_t ShellModel::spring_between(std::int32_t a, std::int32_t b) const {
 }
 
 HingeBending::Dihedral ShellModel::hinge_dihedral(const Hinge& hinge) const {
-  std::array<std::array<double, 3>, 4> x{};
-  for (std::size_t c = 0; c < 4; ++c) {
-    const auto node = static_cast<std::size_t>(hinge.nodes[c]);
-    x[c] = {position[3 * node], position[3 * node + 1], position[3 * node + 2]};
-  }
-  return HingeBending::dihedral(x[0], x[1], x[2], x[3]);
+  const auto& n = hinge.nodes;
+  return HingeBending::dihedral(node_position(n[0]), node_position(n[1]), node_position(n[2]), node_position(n[3]));
 }
 
 bool ShellModel::hinge_whole(const Hinge& hinge, const HingeBending::Dihedral& now) const {
@@ -174,16 +170,13 @@ void ShellModel::build_hinges() {
       hinge.nodes = {c, fa, fb, other};
       hinge.springs = {static_cast<std::int32_t>(s), spring_between(fa, c), spring_between(fb, c),
                        spring_between(fa, other), spring_between(fb, other)};
-      auto area = [&](std::int32_t p, std::int32_t q, std::int32_t r) {
-        const auto u = edge_vector(p, q), v = edge_vector(p, r);
-        return 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2) +
-                               std::pow(u[0] * v[1] - u[1] * v[0], 2));
-      };
-      const double l0 = rest_length[s];
-      hinge.stiffness = 2.0 * parameters_.bending_rigidity * l0 * l0 / (area(fa, fb, c) + area(fb, fa, other));
       const HingeBending::Dihedral rest = hinge_dihedral(hinge);
       hinge.rest_angle = rest.angle;
       hinge.rest_area2 = rest.area2;
+      // k_h = 2 D L0^2 / (A1 + A2), with A = sqrt((2 A)^2) / 2 of each triangle at rest.
+      const double l0 = rest_length[s];
+      const double areas = 0.5 * (std::sqrt(rest.area2[0]) + std::sqrt(rest.area2[1]));
+      hinge.stiffness = 2.0 * parameters_.bending_rigidity * l0 * l0 / areas;
       hinges.push_back(hinge);
     }
   }
@@ -197,12 +190,8 @@ void ShellModel::build_hinges() {
 }
 
 CornerAngle::Cosine ShellModel::corner_cosine(const Corner& corner) const {
-  const double* x = position.data();
-  const auto at = [x](std::int32_t node) {
-    const double* p = x + 3 * static_cast<std::size_t>(node);
-    return std::array<double, 3>{p[0], p[1], p[2]};
-  };
-  return CornerAngle::cosine(at(corner.nodes[0]), at(corner.nodes[1]), at(corner.nodes[2]));
+  const auto& n = corner.nodes;
+  return CornerAngle::cosine(node_position(n[0]), node_position(n[1]), node_position(n[2]));
 }
 
 bool ShellModel::corner_whole(const Corner& corner, double cross2) const {

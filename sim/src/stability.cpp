@@ -50,10 +50,7 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
     }
     rank_one.push_back(term);
   };
-  const auto at = [&](std::int32_t node) {
-    const auto i = static_cast<std::size_t>(node);
-    return std::array<double, 3>{model.position[3 * i], model.position[3 * i + 1], model.position[3 * i + 2]};
-  };
+  const auto at = [&model](std::int32_t node) { return model.node_position(node); };
   for (const auto& hinge : model.hinges) {
     const auto& n = hinge.nodes;
     add(n, HingeBending::dihedral(at(n[0]), at(n[1]), at(n[2]), at(n[3])).gradient, hinge.stiffness);

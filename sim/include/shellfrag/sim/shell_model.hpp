@@ -63,6 +63,10 @@ class ShellModel {
 
   [[nodiscard]] std::size_t node_count() const { return nodes_; }
   [[nodiscard]] std::size_t spring_count() const { return spring_i.size(); }
+  [[nodiscard]] std::array<double, 3> node_position(std::int32_t node) const {  // x of one node [m]
+    const auto i = 3 * static_cast<std::size_t>(node);
+    return {position[i], position[i + 1], position[i + 2]};
+  }
   [[nodiscard]] const ModelParameters& parameters() const { return parameters_; }
   [[nodiscard]] int threads() const { return team_; }  // threads the loops use
 
