@@ -210,9 +210,12 @@ void ShellModel::build_corners() {
       corner.springs = {spring_between(corner.nodes[0], corner.nodes[1]),
                         spring_between(corner.nodes[0], corner.nodes[2])};
       const auto s1 = static_cast<std::size_t>(corner.springs[0]), s2 = static_cast<std::size_t>(corner.springs[1]);
-      corner.stiffness =
-          0.5 * lambda *
-          (stiffness[s1] * rest_length[s1] * rest_length[s1] + stiffness[s2] * rest_length[s2] * rest_length[s2]);
+      // Each arm as a rotational spring K = 2 lambda k L^2, the two in series (the joint turns
+      // between them): k_a = K1 K2 / (K1 + K2), lambda k L^2 for equal arms. A sliver corner,
+      // a short stiff arm beside a long one, is then no stiffer than its softer arm allows.
+      const double arm1 = 2.0 * lambda * stiffness[s1] * rest_length[s1] * rest_length[s1];
+      const double arm2 = 2.0 * lambda * stiffness[s2] * rest_length[s2] * rest_length[s2];
+      corner.stiffness = arm1 * arm2 / (arm1 + arm2);
       const CornerAngle::Cosine rest = corner_cosine(corner);
       corner.rest_cosine = rest.cosine;
       corner.cosine_stiffness = CornerAngle::cosine_stiffness(corner.stiffness, rest.cosine);

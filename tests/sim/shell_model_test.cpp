@@ -386,7 +386,8 @@ TEST(ShellModel, AngularForceIsTheGradientOfItsEnergy) {
   }
 }
 
-// One triangle with angular springs: k_a = lambda (k L^2 + k' L'^2) / 2 at each corner; a
+// One triangle with angular springs: k_a = K K' / (K + K') with K = 2 lambda k L^2 of each arm
+// (the arms in series) at each corner; a
 // broken spring takes the two corners it bounds with it, their energy at that moment joining
 // the broken energy, and the third corner (between two intact springs) stays.
 TEST(ShellModel, CornersAreLostWithTheirSprings) {
@@ -396,7 +397,13 @@ TEST(ShellModel, CornersAreLostWithTheirSprings) {
   ASSERT_EQ(model.corners.size(), 3u);
   // Corner at node 0 between 0-1 (L = 3, k = Y th 1 / 3) and 0-2 (L = 4, k = Y th 1 / 4).
   const double k01 = 1e9 * 1e-3 / 3.0, k02 = 1e9 * 1e-3 / 4.0;
-  EXPECT_NEAR(model.corners[0].stiffness, 0.5 * 0.2 * (k01 * 9.0 + k02 * 16.0), 1e-6);
+  const double arm01 = 2 * 0.2 * k01 * 9.0, arm02 = 2 * 0.2 * k02 * 16.0;
+  EXPECT_NEAR(model.corners[0].stiffness, arm01 * arm02 / (arm01 + arm02), 1e-6);
+  // Corner at node 1 between 1-2 (L = 5, k = Y th 1 / 5) and 1-0: the series rule lets the
+  // softer arm (1-0: k L^2 = Y th 3 against Y th 5) hold it below the arithmetic mean.
+  const double k12 = 1e9 * 1e-3 / 5.0, arm12 = 2 * 0.2 * k12 * 25.0;
+  EXPECT_NEAR(model.corners[1].stiffness, arm12 * arm01 / (arm12 + arm01), 1e-6);
+  EXPECT_LT(model.corners[1].stiffness, 0.5 * (arm12 + arm01) / 2);
   EXPECT_NEAR(model.corners[0].rest_cosine, 0.0, 1e-12);  // a right angle
   EXPECT_DOUBLE_EQ(model.corners[0].cosine_stiffness, model.corners[0].stiffness);
   model.position[6] = 0.5;  // node 2 moves along x and z: every corner's angle changes

@@ -118,7 +118,8 @@ struct HingeBending {
 // corner folds flat). Force -k_a (cos theta - cos theta0) / sin^2 theta0 grad cos theta with
 // grad_j = (v/|v| - cos theta u/|u|) / |u|, grad_k likewise, grad_i = -(grad_j + grad_k). The
 // in-plane bending of a beam net reduced to its corners: it keeps a diluted net rigid, and a
-// uniform expansion keeps every angle. k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J]
+// uniform expansion keeps every angle. k_a = K_ij K_ik / (K_ij + K_ik) with K = 2 lambda k L^2
+// of each arm, the two arms' rotational springs in series (lambda k L^2 for equal arms) [J]
 // (shell_model.cpp).
 struct CornerAngle {
   using Vec = vec3::Vec;

@@ -56,7 +56,7 @@ struct Scene {
   // alone. The paper's shell as a plate would have Y th^3 / (12 (1 - 1/9)) = 1.17e-5 J.
   double bending_rigidity = 0.0;
   // lambda of the angular springs at the triangles' corners (force_terms.hpp, CornerAngle),
-  // k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2; 0: none, the paper's central springs alone.
+  // k_a = K_ij K_ik / (K_ij + K_ik), K = 2 lambda k L^2; 0: none, the paper's central springs alone.
   double angular_stiffness = 0.0;
   // [load]
   Loading loading = Loading::pressure;

@@ -32,8 +32,8 @@ struct ModelParameters {
   // Plate bending rigidity D [J] of the hinges (force_terms.hpp, HingeBending); 0: no bending
   // term at all (the paper's net of springs).
   double bending_rigidity = 0.0;
-  // Angular rigidity lambda of the triangles' corners, k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2)
-  // / 2 (force_terms.hpp, CornerAngle) [1]; 0: no angular term at all.
+  // Angular rigidity lambda of the triangles' corners, k_a = K_ij K_ik / (K_ij + K_ik) with
+  // K = 2 lambda k L^2 of each arm (force_terms.hpp, CornerAngle) [1]; 0: no angular term at all.
   double angular_stiffness = 0.0;
   // Impact on a plate: k_w,i = plate_stiffness * sum_j k_ij [1]; 0: no plate term at all.
   double plate_stiffness = 0.0;
@@ -104,7 +104,7 @@ class ShellModel {
   struct Corner {
     std::array<std::int32_t, 3> nodes{};
     std::array<std::int32_t, 2> springs{};
-    double stiffness = 0.0;         // k_a = lambda (k_ij L_ij^2 + k_ik L_ik^2) / 2 [J]
+    double stiffness = 0.0;         // k_a = K_ij K_ik / (K_ij + K_ik), K = 2 lambda k L^2 [J]
     double cosine_stiffness = 0.0;  // k_a / sin^2 theta0 [J]
     double rest_cosine = 0.0;
     double rest_cross2 = 0.0;  // [m^4]
