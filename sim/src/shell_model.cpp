@@ -450,9 +450,7 @@ void ShellModel::angular_pass(bool break_springs) {
         const double uv = -vec3::dot(u, w);
         const double inv = iu * iv;
         const double cosine = uv * inv;
-        if (!(std::max(0.0, uu * vv - uv * uv) >= kCrushedArea2 * corner[k].rest_cross2 &&
-              intact[static_cast<std::size_t>(corner[k].springs[0])] != 0 &&
-              intact[static_cast<std::size_t>(corner[k].springs[1])] != 0)) {
+        if (!corner_whole(corner[k], std::max(0.0, uu * vv - uv * uv))) {  // (2 A)^2 by Lagrange's identity
           if (break_springs) {
             alive[k] = 0;
             lost += CornerAngle::energy(corner[k].cosine_stiffness, cosine, corner[k].rest_cosine);
