@@ -37,3 +37,7 @@ target_link_libraries(shellfrag_sim PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 # keeps the spring loop scalar. We never read errno after math calls; results stay IEEE
 # (no -ffast-math: no reassociation, so runs are reproducible bit for bit).
 target_compile_options(shellfrag_sim PRIVATE -fno-math-errno)
+# The angular pass's lanes (src/lanes.hpp) hold 32-byte vectors that the baseline build of a
+# cloned function keeps in two SSE2 registers; g++ notes that passing such values by value
+# would change the psABI, but they only pass between always-inlined helpers.
+target_compile_options(shellfrag_sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)

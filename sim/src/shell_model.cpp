@@ -1,9 +1,12 @@
 #include "shellfrag/sim/shell_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "lanes.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -195,7 +198,11 @@ CornerAngle::Cosine ShellModel::corner_cosine(const Corner& corner) const {
 }
 
 bool ShellModel::corner_whole(const Corner& corner, double cross2) const {
-  return cross2 >= kCrushedArea2 * corner.rest_cross2 && intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
+  return cross2 >= crushed_cross2(corner) && corner_springs_intact(corner);
+}
+
+bool ShellModel::corner_springs_intact(const Corner& corner) const {
+  return intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
          intact[static_cast<std::size_t>(corner.springs[1])] != 0;
 }
 
@@ -413,72 +420,101 @@ void ShellModel::bending_pass(bool break_springs) {
 // per triangle, not 3 per corner). A corner with a broken spring or a crushed triangle is lost
 // (booked once, by an evaluation that may break springs) and pushes no more. The arithmetic is
 // CornerAngle::cosine's, regrouped: u and v are the corner's two edges, |u| |v| from the edges'
-// inverse lengths.
+// inverse lengths. kLanes triangles go through it side by side, one per lane of a vector
+// register (the pass is bound by arithmetic, not memory): each lane does the scalar
+// operations in the scalar order, so the bits do not depend on the lane a triangle takes, and
+// a lost corner's lane adds an exact zero.
 void ShellModel::angular_pass(bool break_springs) {
-  using Vec = vec3::Vec;
   const std::size_t nt = triangles.size();
-  double* __restrict f = corner_force_.data();
-  const double* __restrict x = position.data();
   const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
-    double lost = 0.0;
-    const std::size_t end = std::min(nt, static_cast<std::size_t>(b + 1) * kBlock);
-    for (std::size_t t = static_cast<std::size_t>(b) * kBlock; t < end; ++t) {
-      std::uint8_t* alive = &corner_intact[3 * t];
-      if ((alive[0] | alive[1] | alive[2]) == 0) continue;  // its rows were zeroed when its last corner went
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
+    block_corner_lost_energy_[static_cast<std::size_t>(b)] =
+        angular_block(begin, std::min(nt, begin + kBlock), break_springs);
+  }
+}
+
+// Triangles [begin, end) of the pass above; returns the energy of the corners it lost. Built
+// twice where the compiler can (lanes.hpp): for AVX2 and for the x86-64 baseline, the same bits.
+SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::size_t end, bool break_springs) {
+  using lanes::kLanes;
+  using lanes::Lane;
+  using lanes::LaneVec;
+  using lanes::Mask;
+  double* __restrict f = corner_force_.data();
+  const double* __restrict x = position.data();
+  double lost = 0.0;
+  for (std::size_t t0 = begin; t0 < end; t0 += kLanes) {
+    // Gather the lanes. A lane past the block's end, or of a triangle whose corners are all
+    // lost (its rows were zeroed when the last one went), is computed on a copy and not kept.
+    LaneVec pa, pb, pc;
+    std::array<Lane, 3> k_a{}, cos0{}, floor2{};
+    std::array<Mask, 3> alive{}, springs{};
+    std::array<bool, kLanes> kept{};
+    for (int l = 0; l < kLanes; ++l) {
+      const std::size_t t = std::min(t0 + static_cast<std::size_t>(l), end - 1);
+      const std::uint8_t* on = &corner_intact[3 * t];
+      kept[static_cast<std::size_t>(l)] = t0 + static_cast<std::size_t>(l) < end && (on[0] | on[1] | on[2]) != 0;
       const Corner* corner = &corners[3 * t];
       // Slot k of the triangle (a, b, c) is corner k's apex: corner 0 at a spans a->b and a->c,
       // corner 1 at b spans b->c and b->a, corner 2 at c spans c->a and c->b.
-      const double* pa = x + 3 * static_cast<std::size_t>(corner[0].nodes[0]);
-      const double* pb = x + 3 * static_cast<std::size_t>(corner[0].nodes[1]);
-      const double* pc = x + 3 * static_cast<std::size_t>(corner[0].nodes[2]);
-      const Vec ab{pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
-      const Vec bc{pc[0] - pb[0], pc[1] - pb[1], pc[2] - pb[2]};
-      const Vec ca{pa[0] - pc[0], pa[1] - pc[1], pa[2] - pc[2]};
-      const double l_ab = vec3::dot(ab, ab), l_bc = vec3::dot(bc, bc), l_ca = vec3::dot(ca, ca);  // [m^2]
-      const double i_ab = l_ab > 0.0 ? 1.0 / std::sqrt(l_ab) : 0.0;  // [1/m], 0 for a zero-length edge
-      const double i_bc = l_bc > 0.0 ? 1.0 / std::sqrt(l_bc) : 0.0;
-      const double i_ca = l_ca > 0.0 ? 1.0 / std::sqrt(l_ca) : 0.0;
-      Vec fa{}, fb{}, fc{};  // the triangle's corner forces on a, b, c [N]
-      // Corner k between u = x_j - x_i and v = -w = x_k - x_i (|u| = 1 / iu, |v| = 1 / iv):
-      // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta, with
-      // grad_j = v / (|u||v|) - cos u / |u|^2 and grad_k = u / (|u||v|) - cos v / |v|^2.
-      const auto add_corner = [&](int k, const Vec& u, const Vec& w, double uu, double vv, double iu, double iv,
-                                  Vec& fi, Vec& fj, Vec& fk) __attribute__((always_inline)) {
-        if (alive[k] == 0) return;
-        const double uv = -vec3::dot(u, w);
-        const double inv = iu * iv;
-        const double cosine = uv * inv;
-        if (!corner_whole(corner[k], std::max(0.0, uu * vv - uv * uv))) {  // (2 A)^2 by Lagrange's identity
-          if (break_springs) {
-            alive[k] = 0;
-            lost += CornerAngle::energy(corner[k].cosine_stiffness, cosine, corner[k].rest_cosine);
-          }
-          return;
-        }
-        const double moment = -corner[k].cosine_stiffness * (cosine - corner[k].rest_cosine);
-        const double cu = cosine * iu * iu, cv = cosine * iv * iv;
-        for (int d = 0; d < 3; ++d) {
-          const double gj = moment * (-w[d] * inv - cu * u[d]);
-          const double gk = moment * (u[d] * inv + cv * w[d]);
-          fj[d] += gj;
-          fk[d] += gk;
-          fi[d] -= gj + gk;
-        }
-      };
-      add_corner(0, ab, ca, l_ab, l_ca, i_ab, i_ca, fa, fb, fc);
-      add_corner(1, bc, ab, l_bc, l_ab, i_bc, i_ab, fb, fc, fa);
-      add_corner(2, ca, bc, l_ca, l_bc, i_ca, i_bc, fc, fa, fb);
-      double* ft = f + 9 * t;
-      for (int d = 0; d < 3; ++d) {
-        ft[d] = fa[d];
-        ft[3 + d] = fb[d];
-        ft[6 + d] = fc[d];
+      lanes::set(pa, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[0]));
+      lanes::set(pb, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[1]));
+      lanes::set(pc, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[2]));
+      for (std::size_t k = 0; k < 3; ++k) {
+        k_a[k][l] = corner[k].cosine_stiffness;
+        cos0[k][l] = corner[k].rest_cosine;
+        floor2[k][l] = crushed_cross2(corner[k]);
+        const bool acts = kept[static_cast<std::size_t>(l)] && on[k] != 0;
+        alive[k][l] = acts ? -1 : 0;
+        springs[k][l] = acts && corner_springs_intact(corner[k]) ? -1 : 0;
       }
     }
-    block_corner_lost_energy_[static_cast<std::size_t>(b)] = lost;
+    const LaneVec ab = pb - pa, bc = pc - pb, ca = pa - pc;
+    const Lane l_ab = lanes::dot(ab, ab), l_bc = lanes::dot(bc, bc), l_ca = lanes::dot(ca, ca);  // [m^2]
+    const Lane i_ab = lanes::inverse_sqrt(l_ab), i_bc = lanes::inverse_sqrt(l_bc);  // [1/m], 0 for zero length
+    const Lane i_ca = lanes::inverse_sqrt(l_ca);
+    LaneVec fa{}, fb{}, fc{};  // the triangles' corner forces on a, b, c [N]
+    std::array<Lane, 3> cosine{};
+    std::array<Mask, 3> whole{};
+    // Corner k between u = x_j - x_i and v = -w = x_k - x_i (|u| = 1 / iu, |v| = 1 / iv):
+    // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta, with
+    // grad_j = v / (|u||v|) - cos u / |u|^2 and grad_k = u / (|u||v|) - cos v / |v|^2.
+    const auto add_corner = [&](std::size_t k, const LaneVec& u, const LaneVec& w, Lane uu, Lane vv, Lane iu, Lane iv,
+                                LaneVec& fi, LaneVec& fj, LaneVec& fk) __attribute__((always_inline)) {
+      const Lane uv = -lanes::dot(u, w);
+      const Lane inv = iu * iv;
+      cosine[k] = uv * inv;
+      // (2 A)^2 by Lagrange's identity, not below 0 (as std::max(0.0, .)); corner_whole's test
+      whole[k] = springs[k] & (lanes::at_least_zero(uu * vv - uv * uv) >= floor2[k]);
+      const Lane moment = -k_a[k] * (cosine[k] - cos0[k]);
+      const Lane cu = cosine[k] * iu * iu, cv = cosine[k] * iv * iv;
+      const Lane zero{};
+      const LaneVec gj = lanes::select(whole[k], moment * (-w * inv - cu * u), zero);
+      const LaneVec gk = lanes::select(whole[k], moment * (u * inv + cv * w), zero);
+      fj += gj;
+      fk += gk;
+      fi -= gj + gk;
+    };
+    add_corner(0, ab, ca, l_ab, l_ca, i_ab, i_ca, fa, fb, fc);
+    add_corner(1, bc, ab, l_bc, l_ab, i_bc, i_ab, fb, fc, fa);
+    add_corner(2, ca, bc, l_ca, l_bc, i_ca, i_bc, fc, fa, fb);
+    for (int l = 0; l < kLanes; ++l) {
+      if (!kept[static_cast<std::size_t>(l)]) continue;
+      const std::size_t t = t0 + static_cast<std::size_t>(l);
+      for (std::size_t k = 0; k < 3 && break_springs; ++k) {
+        if (alive[k][l] != 0 && whole[k][l] == 0) {  // lost now: book its energy, in triangle and corner order
+          corner_intact[3 * t + k] = 0;
+          lost += CornerAngle::energy(k_a[k][l], cosine[k][l], cos0[k][l]);
+        }
+      }
+      lanes::get(fa, l, f + 9 * t);
+      lanes::get(fb, l, f + 9 * t + 3);
+      lanes::get(fc, l, f + 9 * t + 6);
+    }
   }
+  return lost;
 }
 
 void ShellModel::gather_pass() {

@@ -386,6 +386,53 @@ TEST(ShellModel, AngularForceIsTheGradientOfItsEnergy) {
   }
 }
 
+// The angular pass takes its triangles four lanes at a time (sim/src/lanes.hpp). With 398
+// triangles (N = 201) the last group is half empty, and a cap torn off along its rim mixes lost
+// corners, live ones and triangles with no corner left in the same groups: the force must
+// still be the gradient of the energy of the corners that remain, and the energy of the lost
+// ones must be booked as broken.
+TEST(ShellModel, AngularForceStaysTheGradientWithLostCornersAndAPartLastLane) {
+  const ShellMesh mesh = build_shell_mesh(uniform_sphere_points(201, 1.0, 4), 1.0);
+  auto p = parameters();
+  p.angular_stiffness = 0.5;
+  p.breaking_strain = 0.05;
+  ShellModel model(mesh, p);
+  ASSERT_NE(model.triangles.size() % 4, 0u);
+  for (std::size_t i = 0; i < model.mass.size(); ++i) {
+    if (model.position[3 * i + 2] > 0.5) model.position[3 * i + 2] += 0.1;  // the cap moves off rigidly
+  }
+  model.evaluate();  // breaks the rim's springs and loses their corners
+  std::size_t lost = 0;
+  for (const auto alive : model.corner_intact) lost += alive == 0 ? 1 : 0;
+  ASSERT_GT(lost, 0u);
+  ASSERT_LT(lost, model.corners.size());
+  EXPECT_GT(model.broken_energy(), 0.0);
+  std::size_t emptied = 0;  // triangles with no corner left
+  for (std::size_t t = 0; t < model.triangles.size(); ++t) {
+    const auto* alive = &model.corner_intact[3 * t];
+    emptied += (alive[0] | alive[1] | alive[2]) == 0 ? 1 : 0;
+  }
+  EXPECT_GT(emptied, 0u);
+  std::mt19937_64 engine(8);
+  for (auto& x : model.position) x += 2e-3 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
+  model.evaluate(/*break_springs=*/false);
+  ASSERT_GT(model.angular_energy(), 0.0);
+  const auto energy = [&] { return model.elastic_energy() + model.angular_energy(); };
+  double worst = 0.0, largest = 0.0;
+  for (std::size_t k = 0; k < model.position.size(); ++k) {
+    const double force = model.mass[k / 3] * model.acceleration[k];
+    const double h = 1e-7, x = model.position[k];
+    model.position[k] = x + h;
+    const double up = energy();
+    model.position[k] = x - h;
+    const double down = energy();
+    model.position[k] = x;
+    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force));
+    largest = std::max(largest, std::abs(force));
+  }
+  EXPECT_LT(worst, 1e-6 * largest);
+}
+
 // One triangle with angular springs: k_a = K K' / (K + K') with K = 2 lambda k L^2 of each arm
 // (the arms in series) at each corner; a
 // broken spring takes the two corners it bounds with it, their energy at that moment joining

@@ -151,10 +151,14 @@ class ShellModel {
   void bending_pass(bool break_springs);
   void build_hinges();
   void angular_pass(bool break_springs);
+  double angular_block(std::size_t begin, std::size_t end, bool break_springs);  // one block's triangles
   void build_corners();
   [[nodiscard]] CornerAngle::Cosine corner_cosine(const Corner& corner) const;
   // Both springs intact and the triangle not crushed below a quarter of its rest area.
-  [[nodiscard]] bool corner_whole(const Corner& corner, double cross2) const;       // cross2 = (2 A)^2 now [m^4]
+  [[nodiscard]] bool corner_whole(const Corner& corner, double cross2) const;  // cross2 = (2 A)^2 now [m^4]
+  [[nodiscard]] bool corner_springs_intact(const Corner& corner) const;
+  // (2 A)^2 below which the corner's triangle is crushed [m^4]
+  [[nodiscard]] static double crushed_cross2(const Corner& corner) { return kCrushedArea2 * corner.rest_cross2; }
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
   [[nodiscard]] HingeBending::Dihedral hinge_dihedral(const Hinge& hinge) const;
   // All five springs intact and neither triangle crushed below a quarter of its rest area.
