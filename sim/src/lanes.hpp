@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstdint>
 
+// -DSHELLFRAG_LANE_CLONES= (empty) builds the baseline alone, e.g. to compare its bits.
+#ifndef SHELLFRAG_LANE_CLONES
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SHELLFRAG_LANE_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define SHELLFRAG_LANE_CLONES
+#endif
 #endif
 
 // The helpers are always inlined, into whichever build calls them: their 32-byte values never
@@ -25,7 +28,7 @@ using Mask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
 
 // A 3-vector per lane: x, y and z of kLanes points.
 struct LaneVec {
-  Lane x{}, y{}, z{};
+  Lane x, y, z;  // not zero-filled: the passes set every lane (a fill cost as much as their arithmetic)
   [[gnu::always_inline]] LaneVec& operator+=(const LaneVec& b) {
     x += b.x;
     y += b.y;

@@ -201,11 +201,6 @@ bool ShellModel::corner_whole(const Corner& corner, double cross2) const {
   return cross2 >= crushed_cross2(corner) && corner_springs_intact(corner);
 }
 
-bool ShellModel::corner_springs_intact(const Corner& corner) const {
-  return intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
-         intact[static_cast<std::size_t>(corner.springs[1])] != 0;
-}
-
 // Three corners per triangle (a, b, c): at a between b and c, at b between c and a, at c
 // between a and b.
 void ShellModel::build_corners() {
@@ -448,10 +443,11 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
   for (std::size_t t0 = begin; t0 < end; t0 += kLanes) {
     // Gather the lanes. A lane past the block's end, or of a triangle whose corners are all
     // lost (its rows were zeroed when the last one went), is computed on a copy and not kept.
+    // Every lane of these is set below: no zero-fill (it cost as much as the arithmetic).
     LaneVec pa, pb, pc;
-    std::array<Lane, 3> k_a{}, cos0{}, floor2{};
-    std::array<Mask, 3> alive{}, springs{};
-    std::array<bool, kLanes> kept{};
+    std::array<Lane, 3> k_a, cos0, floor2;
+    std::array<Mask, 3> alive, springs;
+    std::array<bool, kLanes> kept;
     for (int l = 0; l < kLanes; ++l) {
       const std::size_t t = std::min(t0 + static_cast<std::size_t>(l), end - 1);
       const std::uint8_t* on = &corner_intact[3 * t];
@@ -475,9 +471,10 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     const Lane l_ab = lanes::dot(ab, ab), l_bc = lanes::dot(bc, bc), l_ca = lanes::dot(ca, ca);  // [m^2]
     const Lane i_ab = lanes::inverse_sqrt(l_ab), i_bc = lanes::inverse_sqrt(l_bc);  // [1/m], 0 for zero length
     const Lane i_ca = lanes::inverse_sqrt(l_ca);
-    LaneVec fa{}, fb{}, fc{};  // the triangles' corner forces on a, b, c [N]
-    std::array<Lane, 3> cosine{};
-    std::array<Mask, 3> whole{};
+    const Lane zero{};
+    LaneVec fa{zero, zero, zero}, fb = fa, fc = fa;  // the triangles' corner forces on a, b, c [N]
+    std::array<Lane, 3> cosine;
+    std::array<Mask, 3> whole;
     // Corner k between u = x_j - x_i and v = -w = x_k - x_i (|u| = 1 / iu, |v| = 1 / iv):
     // force = -dE/dx = -(k_a / sin^2 theta0) (cos theta - cos theta0) grad cos theta, with
     // grad_j = v / (|u||v|) - cos u / |u|^2 and grad_k = u / (|u||v|) - cos v / |v|^2.
@@ -490,7 +487,6 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
       whole[k] = springs[k] & (lanes::at_least_zero(uu * vv - uv * uv) >= floor2[k]);
       const Lane moment = -k_a[k] * (cosine[k] - cos0[k]);
       const Lane cu = cosine[k] * iu * iu, cv = cosine[k] * iv * iv;
-      const Lane zero{};
       const LaneVec gj = lanes::select(whole[k], moment * (-w * inv - cu * u), zero);
       const LaneVec gk = lanes::select(whole[k], moment * (u * inv + cv * w), zero);
       fj += gj;

@@ -156,7 +156,10 @@ class ShellModel {
   [[nodiscard]] CornerAngle::Cosine corner_cosine(const Corner& corner) const;
   // Both springs intact and the triangle not crushed below a quarter of its rest area.
   [[nodiscard]] bool corner_whole(const Corner& corner, double cross2) const;  // cross2 = (2 A)^2 now [m^4]
-  [[nodiscard]] bool corner_springs_intact(const Corner& corner) const;
+  [[nodiscard]] bool corner_springs_intact(const Corner& corner) const {
+    return intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
+           intact[static_cast<std::size_t>(corner.springs[1])] != 0;
+  }
   // (2 A)^2 below which the corner's triangle is crushed [m^4]
   [[nodiscard]] static double crushed_cross2(const Corner& corner) { return kCrushedArea2 * corner.rest_cross2; }
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
