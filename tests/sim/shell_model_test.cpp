@@ -48,6 +48,34 @@ ModelParameters parameters() {
   return p;
 }
 
+// The force that the model's last evaluate() gave, m a per coordinate [N].
+std::vector<double> model_force(const ShellModel& model) {
+  std::vector<double> force(model.position.size());
+  for (std::size_t k = 0; k < force.size(); ++k) force[k] = model.mass[k / 3] * model.acceleration[k];
+  return force;
+}
+
+// Against -dE/dx by central differences of step h [m] at every stride-th coordinate: the largest
+// gap and the largest force compared.
+struct GradientGap {
+  double worst = 0.0, largest = 0.0;
+};
+GradientGap gap_to_energy_gradient(ShellModel& model, const std::vector<double>& force, auto energy, double h,
+                                   std::size_t stride) {
+  GradientGap gap;
+  for (std::size_t k = 0; k < model.position.size(); k += stride) {
+    const double x = model.position[k];
+    model.position[k] = x + h;
+    const double up = energy();
+    model.position[k] = x - h;
+    const double down = energy();
+    model.position[k] = x;
+    gap.worst = std::max(gap.worst, std::abs(-(up - down) / (2.0 * h) - force[k]));
+    gap.largest = std::max(gap.largest, std::abs(force[k]));
+  }
+  return gap;
+}
+
 TEST(ShellModel, TwoNodesSpringForceAndEnergy) {
   ShellModel model(two_nodes(), parameters());
   EXPECT_DOUBLE_EQ(model.mass[0], 1000.0 * 1e-3 * 2.0);
@@ -227,21 +255,12 @@ TEST(ShellModel, BendingForceIsTheGradientOfItsEnergy) {
   std::mt19937_64 engine(5);
   for (auto& x : model.position) x += 2e-2 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
   model.evaluate();
-  std::vector<double> force(model.position.size());
-  for (std::size_t k = 0; k < force.size(); ++k) force[k] = model.mass[k / 3] * model.acceleration[k];
+  const std::vector<double> force = model_force(model);
   ASSERT_GT(model.bending_energy(), 0.0);
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t k = 0; k < model.position.size(); k += 7) {
-    const double h = 1e-6, x = model.position[k];
-    model.position[k] = x + h;
-    const double up = model.bending_energy();
-    model.position[k] = x - h;
-    const double down = model.bending_energy();
-    model.position[k] = x;
-    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force[k]));
-    largest = std::max(largest, std::abs(force[k]));
-  }
-  EXPECT_LT(worst, 1e-6 * largest);
+  const GradientGap gap = gap_to_energy_gradient(
+      model, force, [&] { return model.bending_energy(); }, 1e-6, 7);
+  const double largest = gap.largest;
+  EXPECT_LT(gap.worst, 1e-6 * largest);
   std::array<double, 3> total{}, torque{};
   for (std::size_t i = 0; i < model.node_count(); ++i) {
     const double* x = &model.position[3 * i];
@@ -361,19 +380,9 @@ TEST(ShellModel, AngularForceIsTheGradientOfItsEnergy) {
   model.evaluate();
   ASSERT_GT(model.angular_energy(), 0.0);
   const auto energy = [&] { return model.elastic_energy() + model.angular_energy(); };
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t k = 0; k < model.position.size(); k += 7) {
-    const double force = model.mass[k / 3] * model.acceleration[k];
-    const double h = 1e-7, x = model.position[k];
-    model.position[k] = x + h;
-    const double up = energy();
-    model.position[k] = x - h;
-    const double down = energy();
-    model.position[k] = x;
-    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force));
-    largest = std::max(largest, std::abs(force));
-  }
-  EXPECT_LT(worst, 1e-6 * largest);
+  const GradientGap gap = gap_to_energy_gradient(model, model_force(model), energy, 1e-7, 7);
+  const double largest = gap.largest;
+  EXPECT_LT(gap.worst, 1e-6 * largest);
   for (const double scale : {1.0, 1.2}) {
     for (std::size_t k = 0; k < rest.size(); ++k) model.position[k] = central.position[k] = scale * rest[k];
     model.evaluate();
@@ -418,19 +427,8 @@ TEST(ShellModel, AngularForceStaysTheGradientWithLostCornersAndAPartLastLane) {
   model.evaluate(/*break_springs=*/false);
   ASSERT_GT(model.angular_energy(), 0.0);
   const auto energy = [&] { return model.elastic_energy() + model.angular_energy(); };
-  double worst = 0.0, largest = 0.0;
-  for (std::size_t k = 0; k < model.position.size(); ++k) {
-    const double force = model.mass[k / 3] * model.acceleration[k];
-    const double h = 1e-7, x = model.position[k];
-    model.position[k] = x + h;
-    const double up = energy();
-    model.position[k] = x - h;
-    const double down = energy();
-    model.position[k] = x;
-    worst = std::max(worst, std::abs(-(up - down) / (2.0 * h) - force));
-    largest = std::max(largest, std::abs(force));
-  }
-  EXPECT_LT(worst, 1e-6 * largest);
+  const GradientGap gap = gap_to_energy_gradient(model, model_force(model), energy, 1e-7, 1);
+  EXPECT_LT(gap.worst, 1e-6 * gap.largest);
 }
 
 // One triangle with angular springs: k_a = K K' / (K + K') with K = 2 lambda k L^2 of each arm
