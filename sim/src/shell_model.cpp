@@ -467,6 +467,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
         springs[k][l] = acts && corner_springs_intact(corner[k]) ? -1 : 0;
       }
     }
+    if (std::none_of(kept.begin(), kept.end(), [](bool k) { return k; })) continue;  // a broken-up region
     const LaneVec ab = pb - pa, bc = pc - pb, ca = pa - pc;
     const Lane l_ab = lanes::dot(ab, ab), l_bc = lanes::dot(bc, bc), l_ca = lanes::dot(ca, ca);  // [m^2]
     const Lane i_ab = lanes::inverse_sqrt(l_ab), i_bc = lanes::inverse_sqrt(l_bc);  // [1/m], 0 for zero length
