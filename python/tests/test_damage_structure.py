@@ -21,7 +21,7 @@ def study(source_dir):
 
 @pytest.fixture(scope="module")
 def runs(cli, source_dir, tmp_path_factory):
-    """impact-paper at N = 2000 (E_c = 1590 J): whole at 100 J, broken at 1500 and 3000 J."""
+    """impact-paper at N = 2000 (E_c = 1343 J): whole at 100 J, broken at 1500 and 3000 J."""
     folder = tmp_path_factory.mktemp("runs")
     scene = source_dir / "data" / "scenes" / "impact-paper.toml"
     files = {}

@@ -168,8 +168,9 @@ TEST(SimulateCli, BadInputIsRefusedAndNothingIsWritten) {
 // The paper's phase diagram on the paper scenes' model (README, "Reproducing the paper"), at
 // N = 600 with one seed so that it stays cheap: impact continuous (a damage branch, Mmax/Mtot
 // between 0.3 and 0.9, and no drop of more than 0.5 between energies 100 J apart), where the
-// former default, a 0.1 kg/s dashpot per spring, jumps from whole to shattered between two
-// energies 30 J apart; pressure abrupt (whole at 1400 Pa, under half at 1450 Pa).
+// former default, a 0.1 kg/s dashpot per spring and no angular springs, jumps from whole to
+// shattered between two energies 30 J apart; pressure abrupt (whole at 1600 Pa, under half at
+// 1700 Pa; with lambda = 0.1 here 1.0 and 0.25).
 double largest_fraction(const std::string& scene_file, const std::string& sets, const std::filesystem::path& out) {
   const Result r = shellfrag("simulate " + q(scene(scene_file)) + " -o " + q(out) +
                              " --set mesh.nodes=600 --set time.dt=auto " + sets);
@@ -198,12 +199,14 @@ TEST(SimulateCli, PaperScenesShowContinuousImpactAndAbruptPressure) {
   std::vector<double> former;
   for (int e = 500; e <= 680; e += 30) {
     former.push_back(largest_fraction(
-        "impact-paper.toml", "--set damping.kind=spring --set damping.gamma=0.1 --set load.energy=" + std::to_string(e),
+        "impact-paper.toml",
+        "--set material.angular_stiffness=0 --set damping.kind=spring --set damping.gamma=0.1 --set load.energy=" +
+            std::to_string(e),
         dir / "s.h5"));
   }
   EXPECT_GT(largest_drop(former), 0.5);
-  EXPECT_DOUBLE_EQ(largest_fraction("pressure-paper.toml", "--set load.pressure=1400", dir / "p.h5"), 1.0);
-  EXPECT_LT(largest_fraction("pressure-paper.toml", "--set load.pressure=1450", dir / "p.h5"), 0.5);
+  EXPECT_DOUBLE_EQ(largest_fraction("pressure-paper.toml", "--set load.pressure=1600", dir / "p.h5"), 1.0);
+  EXPECT_LT(largest_fraction("pressure-paper.toml", "--set load.pressure=1700", dir / "p.h5"), 0.5);
 }
 
 }  // namespace
