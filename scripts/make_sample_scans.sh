@@ -2,8 +2,9 @@
 # Regenerates data/scans/: synthetic sample scans of three simulated eggs, made with
 # `shellfrag render-scan` (SYNTHETIC: no real egg was broken; each PNG says so in its tEXt
 # Comment chunk, which scan records and the report shows). Each egg is one run of the paper's
-# impact scene (data/scenes/impact-paper.toml: N = 21000 nodes, node damping zeta = 0.3) at
-# E0 = 1800 J, just above its critical energy (E_c = 1763 J at N = 21000), with its own seed,
+# impact scene (data/scenes/impact-paper.toml: N = 21000 nodes, node damping zeta = 0.3,
+# angular springs lambda = 0.1) at E0 = 1350 J, just above its critical energy (E_c = 1251 J
+# at N = 21000, where <Mmax/Mtot> = 0.26 at 1350 J), with its own seed,
 # laid flat at a 45 mm shell and scanned at 400 dpi (one node's cell, 0.30 mm^2, is then about
 # 75 px: single-node pieces stay above the 20 px dust cut-off; at 200 dpi they would not) with
 # light scanner noise. The runs are kept in out/sample-scan-runs/ (ignored by git); the
@@ -19,7 +20,7 @@ runs=out/sample-scan-runs
 mkdir -p "$out" "$runs"
 for egg in 1 2 3; do
   "$exe" simulate data/scenes/impact-paper.toml -o "$runs/egg-$egg.h5" --seed $((10 + egg)) \
-    --set load.energy=1800 --threads 2 >/dev/null
+    --set load.energy=1350 --threads 2 >/dev/null
   "$exe" render-scan "$runs/egg-$egg.h5" -o "$out/egg-$egg.png" --dpi 400 --shell-diameter-mm 45 \
     --page fit --margin-mm 5 --gap-mm 1 --dust 20 \
     --noise 1 --blur 0.6 --illumination 0.03 --dust-specks 30 --seed "$egg" --compression 9
