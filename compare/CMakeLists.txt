@@ -27,6 +27,9 @@ add_library(shellfrag_compare
   src/power_law_fit.cpp
   src/random_masses.cpp
   src/realization_jumps.cpp
+  src/sample_set_fit.cpp
+  src/sample_set_fit_json.cpp
+  src/sample_set_fit_text.cpp
   src/two_sample_json.cpp
   src/two_sample_test.cpp
   src/vuong_test.cpp)

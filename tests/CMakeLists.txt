@@ -27,7 +27,7 @@ shellfrag_test(compare_stats_tests
   SOURCES compare/log_binning_test.cpp compare/power_law_fit_test.cpp compare/power_law_bootstrap_test.cpp
           compare/bounded_cutoff_test.cpp compare/vuong_test.cpp compare/fragment_moments_test.cpp
           compare/two_sample_test.cpp compare/criticality_test.cpp compare/data_collapse_test.cpp
-          compare/estimator_table_test.cpp
+          compare/estimator_table_test.cpp compare/sample_set_fit_test.cpp
   LIBS shellfrag_compare)
 target_compile_definitions(compare_stats_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The HDF5 tests read the fuzzer's inputs in tests/data/hostile/.
