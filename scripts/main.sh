@@ -28,8 +28,9 @@ t_scan=$(elapsed "$t")
 stages=(--stage "setup and build=$t_setup" --stage "scan=$t_scan")
 echo "== match the scans: the load E0 of data/scenes/impact-paper.toml whose shells are most like them"
 t=$(now)
-# 5 loads from 1 to 4 kJ, 2 seeds each, one refinement about the best: 14 runs of N = 21000.
-"$exe" match "$out/experiment.h5" data/scenes/impact-paper.toml -o "$out/match" --range 1000:4000 --points 5 \
+# 5 loads from 0.9 to 2.4 kJ (E_c = 1251 J), 2 seeds each, one refinement about the best: 14
+# runs of N = 21000.
+"$exe" match "$out/experiment.h5" data/scenes/impact-paper.toml -o "$out/match" --range 900:2400 --points 5 \
   --refine 1 --seeds 2
 stages+=(--stage "match (command, 14 runs)=$(elapsed "$t")")
 # The matched simulations: the scene at the matched E0 (the scene's own seed, not one of the
