@@ -58,6 +58,7 @@ endif()
 include(ShellfragVersion)
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(compare)
 add_subdirectory(sim)
 add_subdirectory(imaging)

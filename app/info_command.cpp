@@ -6,12 +6,12 @@
 #include <string>
 
 #include "commands.hpp"
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::app {
 namespace {

@@ -1,7 +1,6 @@
-# shellfrag_compare: the fragment-mass sample and its formats (HDF5 via the C API, text, CSV);
+# shellfrag_compare: the fragment-mass sample and its formats (HDF5 through io/, text, CSV);
 # the statistics (GSL): log binning, power-law fits, bootstrap, likelihood-ratio and two-sample
-# tests, moments. The only module that sees hdf5.h and GSL.
-find_package(HDF5 REQUIRED COMPONENTS C)
+# tests, moments. The only module that sees GSL.
 find_package(GSL REQUIRED)
 
 add_library(shellfrag_compare
@@ -14,9 +13,6 @@ add_library(shellfrag_compare
   src/estimator_table.cpp
   src/fragment_moments.cpp
   src/gsl_support.cpp
-  src/h5.cpp
-  src/h5_global_heap.cpp
-  src/isolated_call.cpp
   src/mass_sample.cpp
   src/mass_sample_hdf5.cpp
   src/mass_sample_io.cpp
@@ -34,7 +30,6 @@ add_library(shellfrag_compare
   src/two_sample_test.cpp
   src/vuong_test.cpp)
 target_include_directories(shellfrag_compare PUBLIC include)
-target_include_directories(shellfrag_compare SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS} ${GSL_INCLUDE_DIRS})
-target_compile_definitions(shellfrag_compare PRIVATE ${HDF5_DEFINITIONS})
+target_include_directories(shellfrag_compare SYSTEM PRIVATE ${GSL_INCLUDE_DIRS})
 find_package(Threads REQUIRED)
-target_link_libraries(shellfrag_compare PUBLIC shellfrag_core Threads::Threads PRIVATE ${HDF5_C_LIBRARIES} GSL::gsl shellfrag_warnings)
+target_link_libraries(shellfrag_compare PUBLIC shellfrag_io shellfrag_core Threads::Threads PRIVATE GSL::gsl shellfrag_warnings)

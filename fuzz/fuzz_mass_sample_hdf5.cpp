@@ -1,4 +1,4 @@
-// libFuzzer harness: the HDF5 mass-sample reader (compare/mass_sample_hdf5 over compare/h5),
+// libFuzzer harness: the HDF5 mass-sample reader (compare/mass_sample_hdf5 over io/h5),
 // which `fit`, `info`, `convert` and `report` use on files from any tool. The input is the
 // bytes of an HDF5 file; the seeds are files that shellfrag and h5py write.
 //
@@ -7,14 +7,14 @@
 // on corrupt files therefore end the input here; scripts/fuzz.sh runs this harness with
 // -fork=1 -ignore_crashes=1 and replays every such input through the public reader with
 // contained_read, which must turn each into a one-line error. After each input, accepted or
-// refused, no HDF5 object may be left open: every handle of compare/h5 closes on every path.
+// refused, no HDF5 object may be left open: every handle of io/h5 closes on every path.
 #include <hdf5.h>
 
 #include <string>
 
 #include "fuzz_support.hpp"
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
+#include "shellfrag/io/h5.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = shellfrag::fuzz::scratch_file("sample.h5", data, size);

@@ -27,6 +27,6 @@ add_library(shellfrag_imaging
   src/scan_truth.cpp
   src/thumbnail.cpp)
 target_include_directories(shellfrag_imaging PUBLIC include)
-target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare shellfrag_core
+target_link_libraries(shellfrag_imaging PUBLIC shellfrag_compare shellfrag_io shellfrag_core
                       PRIVATE OpenCVImaging::OpenCVImaging shellfrag_warnings)
 target_include_directories(shellfrag_imaging SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_DIR})

@@ -8,7 +8,7 @@ add_library(shellfrag_report
   src/html.cpp
   src/numerics_section.cpp)
 target_include_directories(shellfrag_report PUBLIC include)
-target_link_libraries(shellfrag_report PUBLIC shellfrag_compare shellfrag_core PRIVATE shellfrag_warnings)
+target_link_libraries(shellfrag_report PUBLIC shellfrag_compare shellfrag_io shellfrag_core PRIVATE shellfrag_warnings)
 # Issue 6: the experiment-versus-model report (`shellfrag report`).
 target_sources(shellfrag_report PRIVATE
   src/base64.cpp

@@ -29,7 +29,7 @@ add_library(shellfrag_sim
   src/numerics_record.cpp
   src/work_precision.cpp)
 target_include_directories(shellfrag_sim PUBLIC include)
-target_link_libraries(shellfrag_sim PUBLIC shellfrag_compare shellfrag_core
+target_link_libraries(shellfrag_sim PUBLIC shellfrag_compare shellfrag_io shellfrag_core
                       PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX shellfrag_warnings)
 # CGAL's libraries (gmp, mpfr) without its compile options.
 target_link_libraries(shellfrag_sim PRIVATE $<LINK_ONLY:CGAL::CGAL>)

@@ -16,7 +16,7 @@ add_library(shellfrag_sweep
   src/sweep_task.cpp
   $<IF:$<BOOL:${SHELLFRAG_WITH_MPI}>,src/mpi_farm.cpp,src/mpi_unavailable.cpp>)
 target_include_directories(shellfrag_sweep PUBLIC include)
-target_link_libraries(shellfrag_sweep PUBLIC shellfrag_sim shellfrag_compare shellfrag_core
+target_link_libraries(shellfrag_sweep PUBLIC shellfrag_sim shellfrag_compare shellfrag_io shellfrag_core
                       PRIVATE shellfrag_warnings Threads::Threads)
 if(SHELLFRAG_WITH_MPI)
   target_link_libraries(shellfrag_sweep PRIVATE MPI::MPI_C)

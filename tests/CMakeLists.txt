@@ -18,7 +18,7 @@ shellfrag_test(core_tests
           core/utf8_test.cpp core/memory_budget_test.cpp core/file_guards_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
-  SOURCES compare/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
+  SOURCES io/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
           compare/interrupted_write_test.cpp
   LIBS shellfrag_compare)
 # The statistics of compare/ (GSL behind the library): a separate program so that ctest -R

@@ -7,14 +7,14 @@
 #include <stdexcept>
 #include <utility>
 
-#include "isolated_call.hpp"
 #include "mass_sample_text.hpp"
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/io/h5.hpp"
+#include "shellfrag/io/isolated_call.hpp"
 
 namespace shellfrag {
 namespace {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <functional>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/csv_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::imaging {
 namespace {

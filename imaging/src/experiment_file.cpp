@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <utility>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::imaging {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::imaging {
 

@@ -4,13 +4,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/sha256.hpp"
 #include "shellfrag/imaging/experiment_file.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::report {
 namespace {

@@ -4,13 +4,13 @@
 #include <fstream>
 #include <span>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::sim {
 namespace {

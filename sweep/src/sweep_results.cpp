@@ -7,11 +7,11 @@
 #include <map>
 #include <utility>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "shellfrag/sim/run_file.hpp"
 
 namespace shellfrag::sweep {

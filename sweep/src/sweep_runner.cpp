@@ -14,12 +14,12 @@
 #include <sched.h>
 #endif
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/core/version.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "shellfrag/sim/run_file.hpp"
 #include "shellfrag/sim/simulation.hpp"
 

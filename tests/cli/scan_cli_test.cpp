@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <string>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/run_shellfrag.hpp"
 #include "support/temp_dir.hpp"
 

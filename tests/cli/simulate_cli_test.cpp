@@ -6,8 +6,8 @@
 #include <numeric>
 #include <string>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/run_shellfrag.hpp"
 #include "support/temp_dir.hpp"
 

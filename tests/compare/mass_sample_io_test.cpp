@@ -8,8 +8,8 @@
 #include <string>
 #include <tuple>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {

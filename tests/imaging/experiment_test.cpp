@@ -7,12 +7,12 @@
 #include <sstream>
 
 #include "scan_test_images.hpp"
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/image_inputs.hpp"
 #include "shellfrag/imaging/overlay.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {

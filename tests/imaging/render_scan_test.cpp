@@ -13,13 +13,13 @@
 #include <set>
 
 #include "imaging/shell_run_fixture.hpp"
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/imaging/flat_pieces.hpp"
 #include "shellfrag/imaging/page_layout.hpp"
 #include "shellfrag/imaging/scan_image.hpp"
 #include "shellfrag/imaging/scan_truth.hpp"
 #include "shellfrag/imaging/shell_geometry.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::testing {
 

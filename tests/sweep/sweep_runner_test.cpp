@@ -9,9 +9,9 @@
 #include <fstream>
 #include <vector>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "shellfrag/sweep/sweep_results.hpp"
 #include "support/temp_dir.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/io/h5.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::testing {

@@ -1,8 +1,8 @@
 #pragma once
 // The HDF5 layout of a mass sample (see mass_sample_io.hpp), on an open group, so that run
 // files and experiment files embed their `/fragments` sample with the same code.
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/compare/mass_sample.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag {
 

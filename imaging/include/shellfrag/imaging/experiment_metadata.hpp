@@ -21,8 +21,8 @@
 #include <string>
 #include <string_view>
 
-#include "shellfrag/compare/h5.hpp"
 #include "shellfrag/core/config.hpp"
+#include "shellfrag/io/h5.hpp"
 
 namespace shellfrag::imaging {
 

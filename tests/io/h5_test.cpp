@@ -1,4 +1,4 @@
-#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/io/h5.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>

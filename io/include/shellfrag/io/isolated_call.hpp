@@ -1,5 +1,5 @@
 #pragma once
-// Private to compare/src: work on untrusted files run in a forked child process.
+// Work on untrusted files run in a forked child process (io/h5 and compare's HDF5 sample reader).
 //
 // libhdf5 1.10 (Debian bookworm's) trusts what a file says: fuzz_mass_sample_hdf5 found a
 // corrupt heap index that crashes it (SIGSEGV in H5HG_read), a corrupt string length that makes

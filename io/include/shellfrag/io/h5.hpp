@@ -1,6 +1,6 @@
 #pragma once
 // A small RAII layer over the HDF5 C API: files, groups, 1-D and 2-D datasets, attributes.
-// hdf5.h stays inside compare/src; other modules write their HDF5 files (run files,
+// hdf5.h stays inside io/src; the other modules read and write their HDF5 files (run files,
 // experiment files) through this header. Every failure throws InputError naming the file and
 // the object path, never prints HDF5's error stack.
 //

@@ -1,4 +1,4 @@
-#include "shellfrag/compare/h5.hpp"
+#include "shellfrag/io/h5.hpp"
 
 #include <hdf5.h>
 
@@ -8,10 +8,10 @@
 #include <fstream>
 
 #include "h5_global_heap.hpp"
-#include "isolated_call.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/memory_budget.hpp"
+#include "shellfrag/io/isolated_call.hpp"
 
 namespace shellfrag::h5 {
 namespace {

@@ -1,4 +1,4 @@
-#include "isolated_call.hpp"
+#include "shellfrag/io/isolated_call.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
