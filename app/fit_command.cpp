@@ -32,15 +32,16 @@ struct FitOptions {
   bool json = false;
   bool discrete = false;
   bool continuous = false;
-  std::string ls_range;             // "LO:HI"
-  EstimatorOptions fit;             // the options bind to it; kind and the ls range are set from the two above
-  std::string normalise = "total";  // a key of `normalisations`
+  std::string ls_range;  // "LO:HI"
+  EstimatorOptions fit;  // the options bind to it; kind and the ls range are set from the two above
+  std::string normalise{normalisation_name(Normalisation::total_mass)};  // a key of `normalisations`
   std::size_t permutations = 999;
 };
 
-// --normalise names -> normalisation (one table).
-const std::map<std::string, Normalisation> normalisations{{"total", Normalisation::total_mass},
-                                                          {"mean", Normalisation::mean}};
+// --normalise names -> normalisation, named as the JSON names them (normalisation_name).
+const std::map<std::string, Normalisation> normalisations{
+    {std::string(normalisation_name(Normalisation::total_mass)), Normalisation::total_mass},
+    {std::string(normalisation_name(Normalisation::mean)), Normalisation::mean}};
 
 std::pair<double, double> parse_range(const std::string& text) {
   const auto colon = text.find(':');
