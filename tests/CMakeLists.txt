@@ -100,7 +100,7 @@ if(SHELLFRAG_BUILD_PYTHON)
   endforeach()
 endif()
 
-# ParaView opens a run's XDMF (Debian's pvpython under xvfb-run) and renders its crack map to
+# ParaView opens a run's XDMF (Debian's pvpython under its own Xvfb) and renders its crack map to
 # build/test-output/paraview/crack-map.png; skipped (exit 77) when pvpython is missing. Not in
 # the sanitizer build: ParaView is not ours, and simulate is covered there by the CLI tests.
 if(NOT SHELLFRAG_SANITIZE)
