@@ -210,7 +210,7 @@ void add_report_command(CLI::App& app) {
   sub->add_option("--overlays", o->overlays, "Folder of scan --overlay images to show as thumbnails (repeatable)");
   sub->add_option("--title", o->title, "Title of the report");
   sub->add_option("--bootstrap", o->fit.bootstrap, "Bootstrap replicates of the tau interval (default 200; 0: none)");
-  sub->add_option("--gof", o->fit.gof, "Goodness-of-fit replicates (default 100; 0: none)");
+  sub->add_option("--gof", o->fit.gof, "Goodness-of-fit replicates (default 200, as fit; 0: none)");
   sub->add_option("--permutations", o->fit.permutations, "Permutations of the two-sample tests (default 999)")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--bins-per-decade", o->fit.bins_per_decade, "Log bins per decade (default 5)")

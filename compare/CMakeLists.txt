@@ -10,6 +10,7 @@ add_library(shellfrag_compare
   src/critical_point_bootstrap.cpp
   src/cutoff_power_law.cpp
   src/data_collapse.cpp
+  src/estimator_json.cpp
   src/estimator_table.cpp
   src/fragment_moments.cpp
   src/gsl_support.cpp
@@ -18,6 +19,7 @@ add_library(shellfrag_compare
   src/mass_sample_io.cpp
   src/log_binned_line.cpp
   src/log_binning.cpp
+  src/normal_quantile.cpp
   src/mass_sample_text.cpp
   src/power_law_bootstrap.cpp
   src/power_law_fit.cpp

@@ -46,6 +46,13 @@ std::string estimator_option_problem(const EstimatorOptions& o, const EstimatorO
   return {};
 }
 
+const EstimatorRow* EstimatorTable::row(std::string_view method) const {
+  for (const EstimatorRow& r : rows) {
+    if (r.method == method) return &r;
+  }
+  return nullptr;
+}
+
 EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass, const EstimatorOptions& o,
                                    std::string_view where) {
   if (const std::string problem = estimator_option_problem(o); !problem.empty()) throw InputError(problem);
@@ -114,7 +121,7 @@ EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass,
   attempt("ls_logbin", [&](EstimatorRow& row) {
     const double lo = std::isnan(o.ls_lower) ? r.mle.xmin : o.ls_lower;
     const double hi = std::isnan(o.ls_upper) ? std::numeric_limits<double>::infinity() : o.ls_upper;
-    const LogBinnedLineFit ls = fit_log_binned_line(r.bins, lo, hi);
+    const LogBinnedLineFit& ls = r.ls.emplace(fit_log_binned_line(r.bins, lo, hi));
     row.n_tail = ls.count;
     row.tau = ls.tau;
     row.tau_err = ls.tau_err;

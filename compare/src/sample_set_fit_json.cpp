@@ -2,6 +2,7 @@
 // event, pair and sample's log bins.
 #include <cstdint>
 
+#include "shellfrag/compare/estimator_json.hpp"
 #include "shellfrag/compare/sample_set_fit.hpp"
 #include "shellfrag/compare/two_sample_json.hpp"
 #include "shellfrag/core/version.hpp"
@@ -19,24 +20,7 @@ void write_fits(JsonWriter& j, const std::vector<FittedSample>& results) {
       j.key("method").value(row.method);
       j.key("kind").value(kind_name(r.table.kind));
       j.key("unit").value(r.sample.unit);
-      j.key("n").value(row.n);
-      j.key("n_tail").value(row.n_tail);
-      j.key("tau").value(row.tau);
-      j.key("tau_err").value(row.tau_err);
-      j.key("tau_low").value(row.tau_low);
-      j.key("tau_high").value(row.tau_high);
-      j.key("xmin").value(row.xmin);
-      j.key("xmax").value(row.xmax);
-      j.key("ks").value(row.ks);
-      j.key("p_value").value(row.p_value);
-      j.key("m0").value(row.m0);
-      j.key("m0_err").value(row.m0_err);
-      j.key("log_likelihood").value(row.log_likelihood);
-      if (row.error.empty()) {
-        j.key("error").null();
-      } else {
-        j.key("error").value(row.error);
-      }
+      write_estimator_row_fields(j, row);
       if (row.method == "mle") {
         j.key("xmin_scan").value(r.table.mle.scan.exhaustive ? "exhaustive" : "hierarchical");
         j.key("bootstrap_failed").value(r.table.interval.failed);
@@ -58,14 +42,7 @@ void write_vuong(JsonWriter& j, const std::vector<FittedSample>& results) {
     for (const auto& v : r.table.vuong) {
       j.begin_object();
       j.key("sample").value(r.name);
-      j.key("alternative").value(v.alternative);
-      j.key("nested").value(v.nested);
-      j.key("xmin").value(r.table.mle.xmin);
-      j.key("log_likelihood_ratio").value(v.log_likelihood_ratio);
-      j.key("normalised_ratio").value(v.normalised_ratio);
-      j.key("p_value").value(v.p_value);
-      j.key("p_value_chi2").value(v.p_value_chi2);
-      j.key("favoured").value(v.favoured);
+      write_vuong_fields(j, v, r.table.mle.xmin);
       j.end_object();
     }
   }

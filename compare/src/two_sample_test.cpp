@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <numeric>
 #include <string>
 
+#include "shellfrag/compare/normal_quantile.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -167,14 +167,7 @@ TwoSampleComparison compare_samples(const MassSample& a, const MassSample& b, co
   c.fit_b = fit_power_law(xb, fit, "sample b above the common cut");
   c.tau_difference = c.fit_a.tau - c.fit_b.tau;
   c.tau_difference_err = std::hypot(c.fit_a.tau_err, c.fit_b.tau_err);
-  // Two-sided normal quantile by bisection on erfc (no extra dependency for one number).
-  double lo = 0.0;
-  double hi = 10.0;
-  for (int k = 0; k < 100; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (std::erfc(mid / std::numbers::sqrt2) > 1.0 - options.confidence ? lo : hi) = mid;
-  }
-  const double z = 0.5 * (lo + hi);
+  const double z = two_sided_normal_quantile(options.confidence);
   c.tau_difference_low = c.tau_difference - z * c.tau_difference_err;
   c.tau_difference_high = c.tau_difference + z * c.tau_difference_err;
 

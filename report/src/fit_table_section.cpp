@@ -1,6 +1,9 @@
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "report_text.hpp"
+#include "shellfrag/compare/estimator_json.hpp"
 #include "shellfrag/compare/two_sample_json.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
 #include "shellfrag/report/html.hpp"
@@ -13,39 +16,54 @@ void write_fit(JsonWriter& w, const SampleFit& f) {
   w.key("label").value(f.label);
   w.key("role").value(f.role);
   w.key("unit").value(f.unit);
-  w.key("kind").value(kind_name(f.kind));
+  w.key("kind").value(kind_name(f.table.kind));
   w.key("n").value(f.n);
   w.key("total_mass").value(f.total_mass);
   w.key("events").value(f.events);
   w.key("resolution_limit").value(f.resolution_limit);
   w.key("mle").begin_object();
-  w.key("tau").value(f.mle.tau);
-  w.key("tau_err").value(f.mle.tau_err);
-  w.key("tau_low").value(f.interval.replicates > 0 ? f.interval.tau_low : NAN);
-  w.key("tau_high").value(f.interval.replicates > 0 ? f.interval.tau_high : NAN);
-  w.key("bootstrap_replicates").value(f.interval.replicates);
-  w.key("xmin").value(f.mle.xmin);
-  w.key("n_tail").value(f.mle.n_tail);
-  w.key("ks").value(f.mle.ks);
-  w.key("p_value").value(f.gof.replicates > 0 ? f.gof.p_value : NAN);
-  w.key("gof_replicates").value(f.gof.replicates);
+  w.key("tau").value(f.table.mle.tau);
+  w.key("tau_err").value(f.table.mle.tau_err);
+  w.key("tau_low").value(f.table.interval.replicates > 0 ? f.table.interval.tau_low : NAN);
+  w.key("tau_high").value(f.table.interval.replicates > 0 ? f.table.interval.tau_high : NAN);
+  w.key("bootstrap_replicates").value(f.table.interval.replicates);
+  w.key("xmin").value(f.table.mle.xmin);
+  w.key("n_tail").value(f.table.mle.n_tail);
+  w.key("ks").value(f.table.mle.ks);
+  w.key("p_value").value(f.table.gof.replicates > 0 ? f.table.gof.p_value : NAN);
+  w.key("gof_replicates").value(f.table.gof.replicates);
   w.end_object();
   w.key("ls_logbin");
-  if (f.ls) {
+  if (f.table.ls) {
     w.begin_object();
-    w.key("tau").value(f.ls->tau);
-    w.key("tau_err").value(f.ls->tau_err);
-    w.key("xmin").value(f.ls->lower_edge);
-    w.key("xmax").value(f.ls->upper_edge);
-    w.key("n_tail").value(f.ls->count);
-    w.key("bins").value(f.ls->bins);
-    w.key("intercept").value(f.ls->intercept);
+    w.key("tau").value(f.table.ls->tau);
+    w.key("tau_err").value(f.table.ls->tau_err);
+    w.key("xmin").value(f.table.ls->lower_edge);
+    w.key("xmax").value(f.table.ls->upper_edge);
+    w.key("n_tail").value(f.table.ls->count);
+    w.key("bins").value(f.table.ls->bins);
+    w.key("intercept").value(f.table.ls->intercept);
     w.end_object();
   } else {
     w.begin_object();
-    w.key("error").value(f.ls_error);
+    w.key("error").value(f.table.row("ls_logbin")->error);
     w.end_object();
   }
+  // Every estimator's row and the likelihood-ratio tests, as `shellfrag fit --json` writes them.
+  w.key("estimators").begin_array();
+  for (const EstimatorRow& row : f.table.rows) {
+    w.begin_object().key("method").value(row.method);
+    write_estimator_row_fields(w, row);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("vuong").begin_array();
+  for (const VuongResult& v : f.table.vuong) {
+    w.begin_object();
+    write_vuong_fields(w, v, f.table.mle.xmin);
+    w.end_object();
+  }
+  w.end_array();
   w.key("moments");
   if (f.moments) {
     const auto mean = [&](const char* key, const MeanWithError& v) {
@@ -108,47 +126,73 @@ std::string p_text(const GoodnessOfFit& g) {
   return num(g.p_value, 2);
 }
 
-// The estimators' table: ML and the LS line per sample, the failed fits first.
-void write_estimator_table(std::ostringstream& h, const FitResults& fits, int pct) {
-  h << "<table>\n<tr><th class=\"text\">sample</th><th class=\"text\">method</th><th>n</th><th>n<sub>tail</sub></th>"
-       "<th>&tau;</th><th>error</th><th>"
-    << pct << "% interval</th><th>x<sub>min</sub></th><th>x<sub>max</sub></th><th>KS</th><th>p</th>"
-    << "<th class=\"text\">unit</th></tr>\n";
-  for (const FailedFit& f : fits.failed) {
-    h << "<tr><td class=\"text\">" << html_escape(f.label) << " <span class=\"note\">(" << f.role
-      << ")</span></td><td colspan=\"11\" class=\"text\">no fit: " << html_escape(f.error) << "</td></tr>\n";
-  }
-  for (const SampleFit& f : fits.samples) {
-    const std::string name = html_escape(f.label) + " <span class=\"note\">(" + f.role + ")</span>";
-    h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">mle (" << kind_name(f.kind) << ")</td><td>"
-      << f.n << "</td><td>" << f.mle.n_tail << "</td><td>" << num(f.mle.tau, 5) << "</td><td>" << num(f.mle.tau_err, 2)
-      << "</td><td>";
-    if (f.interval.replicates > 0) {
-      h << "[" << num(f.interval.tau_low) << ", " << num(f.interval.tau_high) << "]";
+// One estimator's row of the table: its numbers, or why the method gave none.
+void write_estimator_row(std::ostringstream& h, const std::string& name, const SampleFit& f, const EstimatorRow& row) {
+  const std::string method = row.method == "mle" ? "mle (" + std::string(kind_name(f.table.kind)) + ")" : row.method;
+  h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">" << method << "</td><td>" << row.n << "</td>";
+  if (!row.error.empty()) {
+    h << "<td colspan=\"9\" class=\"text\">no fit: " << html_escape(row.error) << "</td>";
+  } else {
+    h << "<td>" << row.n_tail << "</td><td>" << num(row.tau, 5) << "</td><td>" << num(row.tau_err, 2) << "</td><td>";
+    if (std::isfinite(row.tau_low)) {
+      h << "[" << num(row.tau_low) << ", " << num(row.tau_high) << "]";
     } else {
       h << "–";
     }
-    h << "</td><td>" << num(f.mle.xmin) << "</td><td>–</td><td>" << num(f.mle.ks, 3) << "</td><td>" << p_text(f.gof)
-      << "</td><td class=\"text\">" << html_escape(f.unit) << "</td></tr>\n";
-    h << "<tr><td class=\"text\">" << name << "</td><td class=\"text\">ls_logbin</td><td>" << f.n << "</td>";
-    if (f.ls) {
-      h << "<td>" << f.ls->count << "</td><td>" << num(f.ls->tau, 5) << "</td><td>" << num(f.ls->tau_err, 2)
-        << "</td><td>–</td><td>" << num(f.ls->lower_edge) << "</td><td>" << num(f.ls->upper_edge)
-        << "</td><td>–</td><td>–</td>";
-    } else {
-      h << "<td colspan=\"8\" class=\"text\">no fit: " << html_escape(f.ls_error) << "</td>";
-    }
-    h << "<td class=\"text\">" << html_escape(f.unit) << "</td></tr>\n";
+    h << "</td><td>" << num(row.xmin) << "</td><td>" << num(row.xmax) << "</td><td>" << num(row.m0) << "</td><td>"
+      << num(row.ks, 3) << "</td><td>" << (row.method == "mle" ? p_text(f.table.gof) : "–") << "</td>";
+  }
+  h << "<td class=\"text\">" << html_escape(f.unit) << "</td></tr>\n";
+}
+
+// The likelihood-ratio tests of one sample's power law, as one line.
+void write_vuong_line(std::ostringstream& h, const SampleFit& f) {
+  if (f.table.vuong.empty() && f.table.vuong_error.empty()) return;
+  h << "<li>" << html_escape(f.label) << ", above x<sub>min</sub> = " << num(f.table.mle.xmin) << ": ";
+  if (!f.table.vuong_error.empty()) h << "not tested: " << html_escape(f.table.vuong_error);
+  for (std::size_t k = 0; k < f.table.vuong.size(); ++k) {
+    const VuongResult& v = f.table.vuong[k];
+    h << (k ? "; " : "") << "against " << v.alternative << " R = " << num(v.log_likelihood_ratio, 3)
+      << ", p = " << num(v.p_value, 2) << " (" << (v.favoured == "neither" ? "undecided" : v.favoured + " favoured")
+      << ")";
+  }
+  h << "</li>\n";
+}
+
+// The estimators' table (compare's, as `shellfrag fit` prints it) per sample, the failed fits
+// first, then the likelihood-ratio tests.
+void write_estimator_table(std::ostringstream& h, const FitResults& fits, int pct) {
+  h << "<table>\n<tr><th class=\"text\">sample</th><th class=\"text\">method</th><th>n</th><th>n<sub>tail</sub></th>"
+       "<th>&tau;</th><th>error</th><th>"
+    << pct << "% interval</th><th>x<sub>min</sub></th><th>x<sub>max</sub></th><th>m<sub>0</sub></th><th>KS</th>"
+    << "<th>p</th><th class=\"text\">unit</th></tr>\n";
+  for (const FailedFit& f : fits.failed) {
+    h << "<tr><td class=\"text\">" << html_escape(f.label) << " <span class=\"note\">(" << f.role
+      << ")</span></td><td colspan=\"12\" class=\"text\">no fit: " << html_escape(f.error) << "</td></tr>\n";
+  }
+  for (const SampleFit& f : fits.samples) {
+    const std::string name = html_escape(f.label) + " <span class=\"note\">(" + f.role + ")</span>";
+    for (const EstimatorRow& row : f.table.rows) write_estimator_row(h, name, f, row);
   }
   h << "</table>\n<p class=\"note\">mle: maximum likelihood above x<sub>min</sub> chosen by the smallest "
        "Kolmogorov-Smirnov distance (Clauset, Shalizi, Newman 2009), exact discrete likelihood for integer masses; "
        "error: analytic; interval: bootstrap percentile over "
-    << (fits.samples.empty() ? 0 : fits.samples.front().interval.replicates)
+    << (fits.samples.empty() ? 0 : fits.samples.front().table.interval.replicates)
     << " replicates (x<sub>min</sub> re-estimated); p: "
-    << "goodness of fit by " << (fits.samples.empty() ? 0 : fits.samples.front().gof.replicates)
-    << " semi-parametric bootstrap replicates (p &lt; 0.1 rules the power law out). ls_logbin: least-squares line "
-       "through the log-binned F(m) from x<sub>min</sub> up; its error is the regression error, not a standard "
-       "error of &tau;. x<sub>min</sub>, x<sub>max</sub> in the sample's unit.</p>\n";
+    << "goodness of fit by " << (fits.samples.empty() ? 0 : fits.samples.front().table.gof.replicates)
+    << " semi-parametric bootstrap replicates (p &lt; 0.1 rules the power law out). mle_bounded: the power law "
+       "truncated at the largest mass; mle_cutoff: m<sup>&minus;&tau;</sup> exp(&minus;m/m<sub>0</sub>), both "
+       "above the same x<sub>min</sub>. ls_logbin: least-squares line through the log-binned F(m) from "
+       "x<sub>min</sub> up; its error is the regression error, not a standard error of &tau;. x<sub>min</sub>, "
+       "x<sub>max</sub>, m<sub>0</sub> in the sample's unit.</p>\n";
+  if (std::any_of(fits.samples.begin(), fits.samples.end(),
+                  [](const SampleFit& f) { return !f.table.vuong.empty(); })) {
+    h << "<p>Likelihood-ratio tests of the power law against other tails (Vuong; R &gt; 0 favours the power "
+         "law, decided at p &lt; "
+      << num(fits.options.significance, 2) << "):</p>\n<ul>\n";
+    for (const SampleFit& f : fits.samples) write_vuong_line(h, f);
+    h << "</ul>\n";
+  }
 }
 
 // The paper's moments per sample, averaged over its events.

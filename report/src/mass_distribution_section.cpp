@@ -31,8 +31,8 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
         << ", graph 1 behind fc rgb '" << c << "' fs transparent solid 0.10 noborder\n";
     }
     // Fit range of the ML line: from xmin up.
-    s << "set arrow " << i + 1 << " from first " << shortest_decimal(f.mle.xmin / M) << ", graph 0 to first "
-      << shortest_decimal(f.mle.xmin / M) << ", graph 1 nohead lc rgb '" << c << "' dt 2 lw 1\n";
+    s << "set arrow " << i + 1 << " from first " << shortest_decimal(f.table.mle.xmin / M) << ", graph 0 to first "
+      << shortest_decimal(f.table.mle.xmin / M) << ", graph 1 nohead lc rgb '" << c << "' dt 2 lw 1\n";
     DataBlock bins{"B" + id, {{}, {}, {}, {}}};
     for (const LogBin& b : f.bins) {
       bins.columns[0].push_back(b.centre);
@@ -42,13 +42,13 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     }
     fig.data.push_back(bins);
     // ML: F(x) = (n_tail / n) (tau - 1) / x_min (x / x_min)^-tau, x from xmin to the largest mass.
-    const double largest = f.bins.empty() ? f.mle.xmin / M : f.bins.back().upper;
-    const double x0 = f.mle.xmin / M;
+    const double largest = f.bins.empty() ? f.table.mle.xmin / M : f.bins.back().upper;
+    const double x0 = f.table.mle.xmin / M;
     DataBlock ml{"M" + id, {{}, {}}};
     for (const double x : {x0, std::max(largest, x0 * 1.01)}) {
       ml.columns[0].push_back(x);
-      ml.columns[1].push_back(static_cast<double>(f.mle.n_tail) / static_cast<double>(f.n) * (f.mle.tau - 1) / x0 *
-                              std::pow(x / x0, -f.mle.tau));
+      ml.columns[1].push_back(static_cast<double>(f.table.mle.n_tail) / static_cast<double>(f.n) *
+                              (f.table.mle.tau - 1) / x0 * std::pow(x / x0, -f.table.mle.tau));
     }
     fig.data.push_back(ml);
     const std::string label = f.label + " (" + f.role + ")";
@@ -57,17 +57,17 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     plot << (i ? ", \\\n     " : "") << "$B" << id << " using 1:2:3:4 with yerrorbars pt " << (experiment ? 7 : 4)
          << " ps " << (experiment ? "0.6" : "0.9") << " lc rgb '" << c << "' title " << gp_text(label)
          << ", \\\n     $M" << id << " using 1:2 with lines lw 2 lc rgb '" << c << "' title "
-         << gp_text("  ML τ = " + num(f.mle.tau, 3) + " ± " + num(f.mle.tau_err, 2));
-    if (f.ls) {
+         << gp_text("  ML τ = " + num(f.table.mle.tau, 3) + " ± " + num(f.table.mle.tau_err, 2));
+    if (f.table.ls) {
       // LS: log10 F_m = intercept - tau log10 m in the sample's unit; F_x(x) = M F_m(x M).
       DataBlock ls{"S" + id, {{}, {}}};
-      for (const double edge : {f.ls->lower_edge, f.ls->upper_edge}) {
+      for (const double edge : {f.table.ls->lower_edge, f.table.ls->upper_edge}) {
         ls.columns[0].push_back(edge / M);
-        ls.columns[1].push_back(M * std::pow(10.0, f.ls->intercept) * std::pow(edge, -f.ls->tau));
+        ls.columns[1].push_back(M * std::pow(10.0, f.table.ls->intercept) * std::pow(edge, -f.table.ls->tau));
       }
       fig.data.push_back(ls);
       plot << ", \\\n     $S" << id << " using 1:2 with lines lw 1.5 dt 3 lc rgb '" << c << "' title "
-           << gp_text("  LS τ = " + num(f.ls->tau, 3) + " ± " + num(f.ls->tau_err, 2));
+           << gp_text("  LS τ = " + num(f.table.ls->tau, 3) + " ± " + num(f.table.ls->tau_err, 2));
     }
   }
   // The experiments' points once more on top (models drawn later would hide coinciding points).
@@ -106,7 +106,7 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
       w.key("event_mass").value(f.event_mass);
       w.key("unit").value(f.unit);
       w.key("resolution_limit_fraction").value(f.resolution_limit / f.event_mass);
-      w.key("xmin_fraction").value(f.mle.xmin / f.event_mass);
+      w.key("xmin_fraction").value(f.table.mle.xmin / f.event_mass);
       w.key("bins").begin_array();
       for (const LogBin& b : f.bins) {
         w.begin_object();

@@ -40,7 +40,7 @@ std::optional<ReportSection> rescaled_section(const std::vector<ModelInput>& mod
     const ModelInput& m = models.at(fits.samples[i].input - experiments);
     const EventMoments em = event_moments(m.sample.masses, m.sample.total_mass);
     if (!std::isfinite(em.average_mass) || em.average_mass <= 0) continue;
-    Curve c{m.label, m.load_text, em.average_mass, fits.samples[i].own_bins};
+    Curve c{m.label, m.load_text, em.average_mass, fits.samples[i].table.bins};
     DataBlock b{"R" + std::to_string(i), {{}, {}}};
     for (const LogBin& bin : c.bins) {
       b.columns[0].push_back(bin.centre / c.average_mass);

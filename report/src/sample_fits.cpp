@@ -5,28 +5,18 @@
 #include <cmath>
 #include <limits>
 
+#include "shellfrag/compare/normal_quantile.hpp"
 #include "shellfrag/core/errors.hpp"
 
 namespace shellfrag::report {
 namespace {
 
-// The standard normal quantile by bisection on erfc (only a handful of calls).
-double normal_quantile(double p) {
-  double lo = -10, hi = 10;
-  for (int k = 0; k < 200; ++k) {
-    const double mid = (lo + hi) / 2;
-    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
-  }
-  return (lo + hi) / 2;
-}
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// One sample's fits (ML with its bootstrap interval and goodness of fit, the LS line of its
-// own log bins), its F(m) on the common bins and its moments; a failed ML fit goes to
-// out.failed instead.
+// One sample's estimator table, its F(m) on the common bins and its per-event moments; a
+// failed ML fit goes to out.failed instead.
 void fit_one_sample(const LabelledSample& s, std::size_t index, double lower, const FitOptions& o, FitResults& out) {
   const auto t0 = std::chrono::steady_clock::now();
   SampleFit f;
@@ -41,28 +31,11 @@ void fit_one_sample(const LabelledSample& s, std::size_t index, double lower, co
   f.event_mass = f.total_mass / static_cast<double>(f.events);
   f.resolution_limit = s.sample.resolution_limit;
   const auto& m = s.sample.masses;
-  f.kind = is_integer_valued(m) ? MassKind::discrete : MassKind::continuous;
-  PowerLawOptions plo;
-  plo.kind = f.kind;
-  const std::string name = s.source.empty() ? s.label : s.source;
   try {
-    f.mle = fit_power_law(m, plo, name);
+    f.table = fit_every_estimator(m, f.total_mass, o, s.source.empty() ? s.label : s.source);
   } catch (const Error& e) {
     out.failed.push_back({s.label, s.role, e.what(), index});
     return;
-  }
-  BootstrapOptions bo{o.bootstrap, o.confidence, o.seed, o.threads};
-  if (o.bootstrap > 0) f.interval = bootstrap_tau(m, plo, bo);
-  bo.replicates = o.gof;
-  if (o.gof > 0) f.gof = goodness_of_fit(m, f.mle, plo, bo);
-  LogBinOptions own;
-  own.bins_per_decade = o.bins_per_decade;
-  own.integer_edges = f.kind == MassKind::discrete;
-  f.own_bins = log_binned_density(m, own);
-  try {
-    f.ls = fit_log_binned_line(f.own_bins, f.mle.xmin);
-  } catch (const Error& e) {
-    f.ls_error = e.what();
   }
   std::vector<double> x(m.size());
   std::transform(m.begin(), m.end(), x.begin(), [&](double v) { return v / f.event_mass; });
@@ -115,7 +88,7 @@ PairComparison compare_pair(const LabelledSample& first, const LabelledSample& s
       t.b = fit_power_law(scaled(b), fixed, second.label);
       t.difference = t.a.tau - t.b.tau;
       t.error = std::hypot(t.a.tau_err, t.b.tau_err);
-      const double z = normal_quantile(0.5 + o.confidence / 2);
+      const double z = two_sided_normal_quantile(o.confidence);
       t.low = t.difference - z * t.error;
       t.high = t.difference + z * t.error;
     } catch (const Error& e) {
@@ -128,6 +101,8 @@ PairComparison compare_pair(const LabelledSample& first, const LabelledSample& s
 }  // namespace
 
 FitResults fit_samples(const std::vector<LabelledSample>& samples, const FitOptions& o) {
+  // An option out of range is the caller's mistake, not a sample that cannot be fitted.
+  if (const std::string problem = estimator_option_problem(o); !problem.empty()) throw UsageError(problem);
   FitResults out;
   out.options = o;
   const auto t_fit = std::chrono::steady_clock::now();

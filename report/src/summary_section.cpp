@@ -13,12 +13,12 @@ std::optional<ReportSection> summary_section(const FitResults& fits, std::vector
   h << "<ul>\n";
   for (const SampleFit& f : fits.samples) {
     std::string line = f.role + " " + f.label + (f.synthetic ? " (synthetic scans)" : "") +
-                       ": tau = " + num(f.mle.tau, 4) + " +- " + num(f.mle.tau_err, 2);
-    if (f.interval.replicates > 0) {
-      line += " (bootstrap " + num(f.interval.tau_low) + " .. " + num(f.interval.tau_high) + ")";
+                       ": tau = " + num(f.table.mle.tau, 4) + " +- " + num(f.table.mle.tau_err, 2);
+    if (f.table.interval.replicates > 0) {
+      line += " (bootstrap " + num(f.table.interval.tau_low) + " .. " + num(f.table.interval.tau_high) + ")";
     }
-    line += ", " + std::to_string(f.mle.n_tail) + " of " + std::to_string(f.n) +
-            " fragments above xmin = " + num(f.mle.xmin) + " " + f.unit;
+    line += ", " + std::to_string(f.table.mle.n_tail) + " of " + std::to_string(f.n) +
+            " fragments above xmin = " + num(f.table.mle.xmin) + " " + f.unit;
     text.push_back(line);
     h << "<li>" << html_escape(line) << "</li>\n";
   }

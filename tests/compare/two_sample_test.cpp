@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compare/coverage_support.hpp"
+#include "shellfrag/compare/normal_quantile.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
 
@@ -135,6 +136,20 @@ TEST(TwoSample, BadInput) {
   EXPECT_THROW(compare_samples(one, sample_of({1, 2, 3}, 0, 0), {}), InputError);
   // Nothing of the first sample above the second's resolution limit.
   EXPECT_THROW(compare_samples(one, sample_of({100, 200, 300}, 6, 100), {}), InputError);
+}
+
+}  // namespace
+}  // namespace shellfrag
+
+namespace shellfrag {
+namespace {
+
+// The quantile of every two-sided interval against tabulated values (Abramowitz & Stegun 26.2).
+TEST(TwoSidedNormalQuantile, MatchesTheTable) {
+  EXPECT_NEAR(two_sided_normal_quantile(0.90), 1.6448536269514722, 1e-15);
+  EXPECT_NEAR(two_sided_normal_quantile(0.95), 1.9599639845400540, 1e-15);
+  EXPECT_NEAR(two_sided_normal_quantile(0.99), 2.5758293035489004, 1e-15);
+  EXPECT_NEAR(two_sided_normal_quantile(0.6826894921370859), 1.0, 1e-14);  // one sigma
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "shellfrag/compare/random_masses.hpp"
+#include "shellfrag/core/errors.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
 
@@ -42,9 +43,9 @@ TEST(FitSamples, RecoversTauAndComparesExperimentWithModelOnOneEventsMass) {
   const FitResults r = fit_samples({exp, mod}, quick());
   ASSERT_EQ(r.samples.size(), 2U);
   for (const SampleFit& f : r.samples) {
-    EXPECT_NEAR(f.mle.tau, 1.8, 4 * f.mle.tau_err) << f.label;
-    ASSERT_TRUE(f.ls.has_value()) << f.ls_error;
-    EXPECT_GT(f.interval.replicates, 0U);
+    EXPECT_NEAR(f.table.mle.tau, 1.8, 4 * f.table.mle.tau_err) << f.label;
+    ASSERT_TRUE(f.table.ls.has_value()) << f.table.row("ls_logbin")->error;
+    EXPECT_GT(f.table.interval.replicates, 0U);
   }
   EXPECT_EQ(r.samples[0].events, 3U);
   EXPECT_DOUBLE_EQ(r.samples[0].event_mass, exp.sample.total_mass / 3);
@@ -145,6 +146,50 @@ TEST(Sections, AppearOnlyWithTheirData) {
   EXPECT_EQ(fm->id, "mass-distribution");
   EXPECT_NE(fm->html.find("<svg"), std::string::npos);
   EXPECT_NE(fm->html.find("ML τ = "), std::string::npos);
+}
+
+// The report fits each sample with compare's estimator table, the one `shellfrag fit` prints:
+// same rows, same numbers for the same options and seed, and one set of defaults.
+TEST(FitSamples, EachSampleGetsFitsEstimatorTableWithItsDefaults) {
+  EXPECT_EQ(FitOptions().gof, EstimatorOptions().gof);
+  EXPECT_EQ(FitOptions().bootstrap, EstimatorOptions().bootstrap);
+  const auto s = power_law("egg", "experiment", 1.8, 3, 1.0);
+  FitOptions o = quick();
+  o.gof = 20;
+  const FitResults r = fit_samples({s}, o);
+  ASSERT_EQ(r.samples.size(), 1U);
+  const EstimatorTable direct = fit_every_estimator(s.sample.masses, s.sample.total_mass, o);
+  const EstimatorTable& table = r.samples[0].table;
+  ASSERT_EQ(table.rows.size(), direct.rows.size());
+  for (std::size_t k = 0; k < direct.rows.size(); ++k) {
+    EXPECT_EQ(table.rows[k].method, direct.rows[k].method);
+    EXPECT_EQ(table.rows[k].error, direct.rows[k].error);
+    if (direct.rows[k].error.empty()) {
+      EXPECT_EQ(table.rows[k].tau, direct.rows[k].tau) << direct.rows[k].method;
+    }
+  }
+  EXPECT_EQ(table.gof.replicates, 20U);
+  EXPECT_EQ(table.gof.p_value, direct.gof.p_value);
+  ASSERT_EQ(table.vuong.size(), direct.vuong.size());
+  ASSERT_TRUE(table.ls.has_value());
+  EXPECT_EQ(table.ls->tau, table.row("ls_logbin")->tau);
+  // The section shows every row and the likelihood-ratio tests.
+  const auto section = fit_table_section(r);
+  ASSERT_TRUE(section.has_value());
+  for (const char* text : {"mle_bounded", "mle_cutoff", "ls_logbin", "Likelihood-ratio tests", "against lognormal"}) {
+    EXPECT_NE(section->html.find(text), std::string::npos) << text;
+  }
+}
+
+TEST(FitSamples, AnOptionOutOfRangeIsTheCallersMistakeNotANoFitRow) {
+  FitOptions o = quick();
+  o.confidence = 1.5;
+  try {
+    (void)fit_samples({power_law("egg", "experiment", 1.8, 3, 1.0)}, o);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("confidence 1.5"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "shellfrag/compare/fragment_moments.hpp"
+#include "shellfrag/compare/log_binned_line.hpp"
 #include "shellfrag/compare/log_binning.hpp"
 #include "shellfrag/compare/power_law_bootstrap.hpp"
 #include "shellfrag/compare/power_law_fit.hpp"
@@ -69,9 +70,13 @@ struct EstimatorTable {
   GoodnessOfFit gof;               // replicates = 0 when not run
   std::vector<EstimatorRow> rows;  // mle first, then mle_bounded, mle_cutoff, ls_logbin
   std::vector<VuongResult> vuong;
-  std::string vuong_error;   // empty unless the tests could not be run
-  std::vector<LogBin> bins;  // F(m) in the sample's unit
-  EventMoments moments;      // of the masses as one event of mass total_mass
+  std::string vuong_error;             // empty unless the tests could not be run
+  std::vector<LogBin> bins;            // F(m) in the sample's unit
+  std::optional<LogBinnedLineFit> ls;  // the ls_logbin row's line (with its intercept, to draw it)
+  EventMoments moments;                // of the masses as one event of mass total_mass
+
+  // The row of `method` ("mle", "mle_bounded", "mle_cutoff", "ls_logbin"); nullptr if none.
+  [[nodiscard]] const EstimatorRow* row(std::string_view method) const;
 };
 
 // Fits the masses (each finite and > 0; total_mass: the body's mass, >= their sum, for the

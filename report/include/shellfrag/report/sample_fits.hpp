@@ -1,33 +1,29 @@
 #pragma once
-// The numbers the report shows for its samples, computed once by compare/'s estimators and
-// shared by the sections: per sample the maximum-likelihood tau (xmin by KS, bootstrap
-// interval, goodness-of-fit p), the least-squares line through the log-binned F(m) (the
-// papers' estimator, from xmin up, as `shellfrag fit`'s ls_logbin), F(m/M_tot) on log bins
-// common to all samples, and the paper's moments; per experiment-model pair the two-sample
-// tests and the difference of tau (two_sample_test.hpp).
+// The numbers the report shows for its samples, computed once and shared by the sections: per
+// sample compare/'s estimator table, the one `shellfrag fit` prints, with the same options and
+// defaults (maximum-likelihood tau with xmin by KS, bootstrap interval and goodness-of-fit p;
+// the bounded and cut-off power laws; the least-squares line through the log-binned F(m); the
+// likelihood-ratio tests), then F(m/M_tot) on log bins common to all samples and the paper's
+// per-event moments; per experiment-model pair the two-sample tests and the difference of tau
+// (two_sample_test.hpp).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "shellfrag/compare/estimator_table.hpp"
 #include "shellfrag/compare/fragment_moments.hpp"
-#include "shellfrag/compare/log_binned_line.hpp"
 #include "shellfrag/compare/log_binning.hpp"
 #include "shellfrag/compare/mass_sample.hpp"
-#include "shellfrag/compare/power_law_bootstrap.hpp"
 #include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/compare/two_sample_test.hpp"
 
 namespace shellfrag::report {
 
-struct FitOptions {
-  std::size_t bootstrap = 200;  // replicates of the tau interval (0: none)
-  std::size_t gof = 100;        // replicates of the goodness-of-fit p (0: none)
-  std::size_t permutations = 999;
-  double confidence = 0.95;
-  double bins_per_decade = 5;
-  std::uint64_t seed = 1;
-  unsigned threads = 0;  // 0: all cores (results do not depend on it)
+// The estimators' options and defaults are compare's (EstimatorOptions), so a report and
+// `shellfrag fit` give one sample the same numbers; the pairs add their permutations.
+struct FitOptions : EstimatorOptions {
+  std::size_t permutations = 999;  // of the two-sample p-values
 };
 
 struct LabelledSample {
@@ -55,13 +51,8 @@ struct SampleFit {
   std::size_t events = 1;
   double event_mass = 0;        // total_mass / events: what masses are divided by in F(m / M_tot)
   double resolution_limit = 0;  // in the sample's unit (dust cut-off, one node's mass)
-  PowerLawFit mle;
-  BootstrapInterval interval;  // replicates = 0 when not run
-  GoodnessOfFit gof;           // replicates = 0 when not run
-  std::optional<LogBinnedLineFit> ls;
-  std::string ls_error;          // why there is no least-squares line
-  std::vector<LogBin> own_bins;  // F(m) in the sample's unit
-  std::vector<LogBin> bins;      // F(x) of x = m / total_mass on the common edges
+  EstimatorTable table;         // every estimator, F(m) in the sample's unit (table.bins)
+  std::vector<LogBin> bins;     // F(x) of x = m / total_mass on the common edges
   // Per-event moments (M2/M1, Mmax/Mtot, M2nd/Mtot of each event) averaged over the events
   // with standard errors (compare's average_moments); nullopt without per-event tables.
   std::optional<MomentAverages> moments;
