@@ -17,11 +17,12 @@ std::string_view loading_name(Loading loading) { return loading == Loading::pres
 std::string_view load_symbol(Loading loading) { return loading == Loading::pressure ? "P0" : "E0"; }
 std::string_view load_unit(Loading loading) { return loading == Loading::pressure ? "Pa" : "J"; }
 
-Scene read_scene(Config& config) {
-  Scene s;
-  const auto positive = NumberRange::positive();
-  s.seed = static_cast<std::uint64_t>(config.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+namespace {
 
+// The sections of a scene file, read in this order (the resolved scene lists them so).
+
+void read_mesh_and_material(Config& config, Scene& s) {
+  const auto positive = NumberRange::positive();
   s.nodes = config.integer("mesh.nodes", s.nodes, 8, 50'000'000);
   // A micrometre to a kilometre: beyond, products such as k = E h and the node masses leave
   // the range of doubles ("mesh.radius = 1e300" failed as a degenerate triangle).
@@ -47,7 +48,9 @@ Scene read_scene(Config& config) {
     // Stiffer than 100 times the springs' own scale the corners set dt alone.
     s.angular_stiffness = config.required_number("material.angular_stiffness", NumberRange::closed(0.0, 100.0));
   }
+}
 
+void read_load(Config& config, Scene& s) {
   const std::array<std::string, 2> loadings{"pressure", "impact"};
   s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;
   if (s.loading == Loading::pressure) {
@@ -79,7 +82,9 @@ Scene read_scene(Config& config) {
       s.plate_stiffness = config.number("load.plate_stiffness", s.plate_stiffness, NumberRange::closed(0.01, 100.0));
     }
   }
+}
 
+void read_damping(Config& config, Scene& s) {
   // One of damping.gamma, damping.ratio, damping.rate (damping_law.hpp); none: gamma = 0.1.
   const std::array<std::pair<const char*, DampingMeasure>, 3> measures{{{"damping.gamma", DampingMeasure::gamma},
                                                                         {"damping.ratio", DampingMeasure::ratio},
@@ -107,7 +112,10 @@ Scene read_scene(Config& config) {
     s.damping_kind =
         config.choice("damping.kind", "spring", kinds) == "spring" ? DampingKind::spring : DampingKind::node;
   }
+}
 
+void read_time_and_output(Config& config, Scene& s) {
+  const auto positive = NumberRange::positive();
   std::vector<std::string> names;
   for (const auto& entry : integrator_table) names.emplace_back(entry.name);
   s.integrator = config.choice("time.integrator", s.integrator, names);
@@ -136,6 +144,17 @@ Scene read_scene(Config& config) {
       config.number("monitor.energy_tolerance", s.energy_tolerance, NumberRange::positive_or_infinite());
   s.observe_every = config.integer("output.observe_every", s.observe_every, 1, 1'000'000'000);
   s.snapshot_every = config.integer("output.snapshot_every", s.snapshot_every, 0, 1'000'000'000);
+}
+
+}  // namespace
+
+Scene read_scene(Config& config) {
+  Scene s;
+  s.seed = static_cast<std::uint64_t>(config.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  read_mesh_and_material(config, s);
+  read_load(config, s);
+  read_damping(config, s);
+  read_time_and_output(config, s);
   config.finish();
   return s;
 }
