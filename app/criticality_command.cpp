@@ -34,6 +34,7 @@
 #include "shellfrag/report/gnuplot_figure.hpp"
 #include "shellfrag/sweep/criticality_analysis.hpp"
 #include "shellfrag/sweep/criticality_json.hpp"
+#include "shellfrag/sweep/criticality_text.hpp"
 #include "shellfrag/sweep/sweep_results.hpp"
 
 namespace shellfrag::app {
@@ -51,110 +52,6 @@ struct CriticalityOptions {
   double tau_max_u = 3.0;
   bool plots = true;
 };
-
-std::string with_error(double v, double e) {
-  if (!std::isfinite(v)) return "-";
-  return significant(v, 4) + (std::isfinite(e) ? " +- " + significant(e, 2) : "");
-}
-
-// The command's text: the averages per control value, the critical point, the transition and
-// the exponents beside the paper's.
-void print_summary(const CriticalityOptions& o, const sweep::CriticalityOptions& options,
-                   const sweep::SweepResults& results, const sweep::CriticalityAnalysis& a) {
-  const bool pressure = results.loading == sim::Loading::pressure;
-  const std::string unit(sim::load_unit(results.loading)), symbol(sim::load_symbol(results.loading));
-  const auto& averages = a.averages;
-  const CriticalPoint& fit = a.fit;
-  const CriticalBootstrap& boot = a.bootstrap;
-  const double critical_err = a.critical_error;
-  const RealizationJumps& jumps = a.jumps;
-  const DataCollapse& collapse = a.collapse;
-  const CollapseBootstrap& collapse_boot = a.collapse_bootstrap;
-  const auto& mle = a.mle.fit;
-  const double max_step = options.critical.max_step;
-  const auto paper = [&](const char* name) { return sweep::paper_exponent(name, results.loading); };
-  std::cout << "criticality of " << o.dir << ": " << sim::loading_name(results.loading)
-            << " sweep, N = " << results.nodes << ", " << results.events.size() << " run files, " << averages.size()
-            << " control values";
-  if (results.skipped_files > 0) {
-    std::cout << " (" << results.skipped_files << " other .h5 file(s) "
-              << (results.from_index ? "not listed in sweep.json" : "not run files") << " left out)";
-  }
-  std::cout << "\n";
-  if (results.missing_tasks > 0 || results.mismatched_files > 0) {
-    std::cerr << "warning: " << results.missing_tasks << " task(s) listed in sweep.json have no complete run file yet"
-              << " (still running, failed or lost)";
-    if (results.mismatched_files > 0)
-      std::cerr << "; " << results.mismatched_files << " listed file(s) hold another task's scene";
-    std::cerr << ": analysed the " << results.events.size() << " complete ones\n";
-  }
-  std::printf("  %10s %6s %18s %18s %18s %14s\n", symbol.c_str(), "events", "Mmax/Mtot", "M2nd/Mtot", "(M2/M1)/Mtot",
-              "fragments");
-  for (const auto& a : averages) {
-    std::printf("  %10s %6zu %18s %18s %18s %14s\n", significant(a.control, 5).c_str(), a.events,
-                with_error(a.largest_fraction.mean, a.largest_fraction.error).c_str(),
-                with_error(a.second_fraction.mean, a.second_fraction.error).c_str(),
-                with_error(a.average_mass.mean, a.average_mass.error).c_str(),
-                with_error(a.fragments.mean, a.fragments.error).c_str());
-  }
-  // At the bracket's edge every replicate lands on the edge too: no error to show.
-  std::cout << "  critical point: " << (pressure ? "Pc" : "Ec") << " = "
-            << (fit.at_bracket_edge ? significant(fit.critical, 4) : with_error(fit.critical, critical_err)) << " "
-            << unit << " (bracket " << significant(fit.bracket_low, 5) << ".." << significant(fit.bracket_high, 5)
-            << (fit.grid_resolution > 0 && !fit.at_bracket_edge
-                    ? "; the jump is located only to this step: its " + significant(fit.grid_resolution, 3) +
-                          " (uniform in it) with the bootstrap's " + significant(boot.critical.sd, 3)
-                    : "")
-            << (fit.at_bracket_edge ? ", AT ITS EDGE: not bracketed, no error; try --bracket" : "")
-            << "); peaks: M2nd at " << significant(fit.peak_second, 5) << ", M2/M1 at "
-            << significant(fit.peak_average_mass, 5) << "\n";
-  std::cout << "  transition: " << transition_name(fit.transition) << " (";
-  if (std::isfinite(fit.window_drop)) {
-    std::cout << "<Mmax/Mtot> drops by " << significant(fit.window_drop, 3) << " from "
-              << significant(fit.window_drop_low, 5) << " to " << significant(fit.window_drop_high, 5);
-  } else {
-    std::cout << "no two control values within " << significant(max_step, 3) << " of each other";
-  }
-  std::cout << "; largest step " << significant(fit.largest_drop, 3) << " from " << significant(fit.largest_drop_low, 5)
-            << " to " << significant(fit.largest_drop_high, 5) << ")\n";
-  if (jumps.drop.count > 0) {
-    std::cout << "  each realization: its Mmax/Mtot drops by " << with_error(jumps.drop.mean, jumps.drop.error)
-              << " within " << significant(max_step, 3) << " of the load (mean over " << jumps.drop.count
-              << " seeds; largest " << significant(jumps.largest, 3) << ")\n";
-  }
-  const auto row = [&](const char* name, double v, const BootstrapSpread& s, const LineFit& line) {
-    std::cout << "  " << name << " = " << with_error(v, s.sd) << "  (paper " << with_error(paper(name), NAN) << "; "
-              << line.points << " points, R^2 = " << significant(line.r2, 4) << ")\n";
-  };
-  row("alpha", fit.alpha, boot.alpha, fit.largest_above);
-  if (fit.both_branches) row("beta", fit.beta, boot.beta, fit.largest_below);
-  row("gamma", fit.gamma, boot.gamma, fit.mass_above);
-  if (fit.both_branches) {
-    std::cout << "  gamma below = " << with_error(fit.gamma_below, boot.gamma_below.sd) << " (" << fit.mass_below.points
-              << " points)\n";
-  }
-  std::cout << "  collapse: delta = " << with_error(collapse.delta, collapse_boot.delta_sd)
-            << " (paper 1.6), tau = " << with_error(collapse.tau, collapse_boot.tau_sd) << " (paper "
-            << significant(paper("tau"), 3) << "), weighted rms " << with_error(collapse.quality, NAN)
-            << " decades over " << collapse.curves_used << " of " << collapse.curves.size()
-            << " curves (M >= 10 x resolution)\n";
-  if (!collapse.delta_reason.empty()) std::cout << "    no delta: " << collapse.delta_reason << "\n";
-  if (!collapse.tau_reason.empty()) std::cout << "    no tau from the collapse: " << collapse.tau_reason << "\n";
-  if (mle) {
-    std::cout << "  tau (MLE, bounded power law, " << symbol << " = " << significant(a.mle.control, 5) << ", "
-              << significant(mle->xmin, 3) << " <= m/Mtot <= M = " << significant(mle->xmax, 3) << ", " << mle->n_tail
-              << " masses) = " << with_error(mle->tau, mle->tau_err) << "\n";
-  } else {
-    std::cout << "  tau (MLE): not fitted: " << a.mle.error << "\n";
-  }
-  if (!a.mle.warning.empty()) std::cerr << "warning: " << a.mle.warning << "\n";
-  std::cout << "  bootstrap over seeds (whole realizations): " << o.bootstrap << " replicates (" << boot.failed
-            << " failed)";
-  if (!boot.no_error_reason.empty() || !collapse_boot.no_error_reason.empty()) {
-    std::cout << "; " << (boot.no_error_reason.empty() ? collapse_boot.no_error_reason : boot.no_error_reason);
-  }
-  std::cout << "\n";
-}
 
 void run_criticality(const CriticalityOptions& o) {
   require_output_folder(o.output.empty() ? o.dir : o.output);
@@ -212,7 +109,7 @@ void run_criticality(const CriticalityOptions& o) {
     figure_note = "note: gnuplot not found (Debian: gnuplot-nox): no figures drawn\n";
   }
   outputs.commit();
-  print_summary(o, options, results, analysis);
+  sweep::write_criticality_text(std::cout, std::cerr, results, analysis, options, o.dir);
   std::cout << figure_note << "wrote " << (dir / "criticality.json").string()
             << ", criticality-controls.csv, criticality-collapse.csv";
   if (figures > 0) std::cout << " and " << figures << " figures criticality-*.svg";

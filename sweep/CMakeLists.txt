@@ -10,6 +10,7 @@ endif()
 add_library(shellfrag_sweep
   src/criticality_analysis.cpp
   src/criticality_json.cpp
+  src/criticality_text.cpp
   src/sweep_results.cpp
   src/sweep_runner.cpp
   src/sweep_spec.cpp
