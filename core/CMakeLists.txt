@@ -13,6 +13,7 @@ add_library(shellfrag_core
   src/memory_budget.cpp
   src/nearest_name.cpp
   src/number_text.cpp
+  src/printf_text.cpp
   src/utf8.cpp
   src/version.cpp
   src/sha256.cpp

@@ -1,10 +1,10 @@
 #include "shellfrag/sweep/criticality_text.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/printf_text.hpp"
 
 namespace shellfrag::sweep {
 namespace {
@@ -12,10 +12,8 @@ namespace {
 // One row of the table of averages: the control value, the events and four columns.
 std::string columns(const std::string& control, const std::string& events, const std::string& largest,
                     const std::string& second, const std::string& average, const std::string& fragments) {
-  char line[256];
-  std::snprintf(line, sizeof line, "  %10s %6s %18s %18s %18s %14s\n", control.c_str(), events.c_str(), largest.c_str(),
-                second.c_str(), average.c_str(), fragments.c_str());
-  return line;
+  return printf_text("  %10s %6s %18s %18s %18s %14s\n", control.c_str(), events.c_str(), largest.c_str(),
+                     second.c_str(), average.c_str(), fragments.c_str());
 }
 
 std::string with_error(double v, double e) {
