@@ -11,10 +11,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::q;
-using testing::Result;
-using testing::shellfrag;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 TEST(Cli, HelpListsTheSubcommands) {
   const Result r = shellfrag("--help");

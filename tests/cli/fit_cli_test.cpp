@@ -13,12 +13,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::Json;
-using testing::JsonParser;
-using testing::q;
-using testing::Result;
-using testing::shellfrag;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 std::string example(const std::string& name) {
   return q(std::string(SHELLFRAG_SOURCE_DIR) + "/tests/data/clauset-examples/" + name);

@@ -22,11 +22,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::q;
-using testing::Result;
-using testing::shellfrag;
-using testing::TempDir;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 namespace fs = std::filesystem;
 

@@ -13,12 +13,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::JsonParser;
-using testing::q;
-using testing::Result;
-using testing::shellfrag;
-using testing::TempDir;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 const std::string kSource = SHELLFRAG_SOURCE_DIR;
 constexpr int kNodes = 600;  // small enough for the suite; one node's cell is 650 px at 200 dpi

@@ -13,10 +13,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::q;
-using testing::Result;
-using testing::shellfrag;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 std::string scene(const std::string& name) { return std::string(SHELLFRAG_SOURCE_DIR) + "/data/scenes/" + name; }
 

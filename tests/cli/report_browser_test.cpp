@@ -19,9 +19,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::q;
-using testing::Result;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 std::string chromium_path() {
   for (const char* p : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {

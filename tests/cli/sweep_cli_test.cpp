@@ -21,14 +21,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::contains;
-using testing::JsonParser;
-using testing::q;
-using testing::Result;
-using testing::run_contents;
-using testing::shellfrag;
-using testing::TempDir;
-using testing::write_file;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 // The names of the tasks reported as finished ("[k/n] NAME: ..."), each once.
 std::multiset<std::string> finished_names(const std::string& out) {

@@ -14,9 +14,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::expect_coverage;
-using testing::read_numbers;
-using testing::reference_file;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 PowerLawOptions exhaustive(MassKind kind) {
   PowerLawOptions o;

@@ -14,9 +14,7 @@
 namespace shellfrag {
 namespace {
 
-using testing::read_file;
-using testing::TempDir;
-using testing::write_file;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 TEST(AtomicFile, FinalNameAppearsOnlyAtCommit) {
   TempDir dir;

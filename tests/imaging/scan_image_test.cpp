@@ -13,11 +13,7 @@
 namespace shellfrag::imaging {
 namespace {
 
-using testing::page;
-using testing::paper;
-using testing::shell;
-using testing::square;
-using testing::to_grey;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 std::vector<std::int64_t> areas(const ImageScan& scan, ObjectKind kind = ObjectKind::fragment) {
   std::vector<std::int64_t> a;

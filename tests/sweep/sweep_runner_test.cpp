@@ -20,9 +20,7 @@
 namespace shellfrag::sweep {
 namespace {
 
-using testing::run_contents;
-using testing::TempDir;
-using testing::write_file;
+using namespace testing;  // the helpers of tests/support and tests/compare
 
 struct Planned {
   SweepSpec spec;
