@@ -4,8 +4,8 @@
 //   1. the xmin scan on 10^6 masses, one thread (target <= 5 s), continuous and discrete;
 //   2. 1000 bootstrap replicates of 10^4 masses on 2 threads (target <= 10 s);
 //   3. hierarchical against exhaustive scan: time and the difference in xmin and tau;
-//   4. with DIR (e.g. shared/reference-data/clauset-2009): the fits of its *.txt data sets, to
-//      set beside Clauset et al.'s Table 6.1.
+//   4. with DIR (a folder of Clauset et al.'s data sets as *.txt, one value per line): the fits
+//      of each, to set beside their Table 6.1.
 // Plain main, not Google Benchmark: each figure is one long run, not a micro-benchmark.
 #include <algorithm>
 #include <chrono>
