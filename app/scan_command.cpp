@@ -25,6 +25,7 @@
 #include "shellfrag/imaging/overlay.hpp"
 #include "shellfrag/imaging/scan_image.hpp"
 #include "shellfrag/imaging/scan_settings.hpp"
+#include "shellfrag/imaging/scan_summary.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -126,33 +127,6 @@ Config build_config(const ScanOptions& o) {
   return config;
 }
 
-std::string describe(const std::string& name, const ImageScan& s) {
-  std::ostringstream line;
-  line << name << ": " << s.width << " x " << s.height << " px, " << s.bit_depth << "-bit, ";
-  if (s.resolution) {
-    line << shortest_decimal(s.resolution->dpi_x);
-    if (s.resolution->dpi_y != s.resolution->dpi_x) line << " x " << shortest_decimal(s.resolution->dpi_y);
-    line << " dpi (" << s.resolution->source << ")";
-  } else {
-    line << "no resolution (areas in px only)";
-  }
-  line << "; threshold " << name_of(s.threshold_method);
-  if (s.threshold) {
-    line << ' ' << shortest_decimal(*s.threshold);
-  } else if (s.threshold_method == ThresholdMethod::otsu) {
-    line << " (one grey level: no foreground)";
-  }
-  line << "; " << s.count(ObjectKind::fragment) << " fragments, " << s.count(ObjectKind::dust) << " dust ("
-       << s.pixels(ObjectKind::dust) << " px)";
-  if (s.count(ObjectKind::border) > 0) {
-    line << ", " << s.count(ObjectKind::border) << " excluded at the border (" << s.pixels(ObjectKind::border)
-         << " px)";
-  }
-  if (s.objects_split > 0) line << ", " << s.objects_split << " objects split";
-  line << "; total " << s.total_px() << " px";
-  return line.str();
-}
-
 // "egg1.png" -> "egg1.png.overlay.png" (the image's unique name, so overlays never collide).
 std::string overlay_name(const std::string& image_name) { return image_name + ".overlay.png"; }
 
@@ -204,7 +178,7 @@ void run_scan(const ScanOptions& o) {
         write_overlay(image, added.scan, overlays.back()->temp_path());
       }
       added.scan.labels = {};  // the label image is no longer needed
-      std::cout << describe(file.string(), added.scan) << '\n';
+      std::cout << describe_scan(file.string(), added.scan) << '\n';
     }
     if (h5_file) write_experiment_hdf5(experiment, h5_file->temp_path(), o.output);
     if (csv_file) {
@@ -227,15 +201,7 @@ void run_scan(const ScanOptions& o) {
   }
   for (const auto& note : inputs.notes) std::cout << "note: " << note << '\n';
 
-  const MassSample px = pooled_sample(experiment, false);
-  std::cout << "experiment: " << experiment.images.size() << " image(s), " << px.masses.size() << " fragments, total "
-            << shortest_decimal(px.total_mass) << " px (dust and excluded objects included)";
-  if (experiment.every_image_has_resolution()) {
-    std::cout << ", " << shortest_decimal(pooled_sample(experiment, true).total_mass) << " mm2";
-  } else {
-    std::cout << "; no mm2 sample: not every image has a resolution (give --dpi)";
-  }
-  std::cout << '\n';
+  std::cout << describe_totals(experiment) << '\n';
   const std::string stated = describe(settings.experiment);
   if (!stated.empty()) std::cout << "stated: " << stated << '\n';
   if (!o.output.empty()) std::cout << "wrote " << o.output << '\n';

@@ -15,6 +15,7 @@ add_library(shellfrag_imaging
   src/object_measure.cpp
   src/split_touching.cpp
   src/scan_image.cpp
+  src/scan_summary.cpp
   src/overlay.cpp
   src/experiment.cpp
   src/experiment_metadata.cpp
