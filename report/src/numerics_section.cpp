@@ -135,57 +135,12 @@ ReportSection numerics_section(const sim::NumericsRecord& numerics) {
     html << "</table>\n";
   }
   section.html = html.str();
-  // The numbers shown: per scene, its omegas, orders, stability rows and noise floors.
+  // The numbers shown: per scene its study as numerics.json holds it (the record's writer).
   section.write_numbers = [numerics](JsonWriter& j) {
     j.begin_object();
     j.key("command").value(numerics.command);
     j.key("scenes").begin_array();
-    for (const sim::NumericsScene& scene : numerics.scenes) {
-      const sim::WorkPrecisionStudy& s = scene.study;
-      j.begin_object();
-      j.key("scene").value(s.scene_name);
-      j.key("nodes").value(s.nodes);
-      j.key("omega_max_power_iteration").value(s.omega_power);
-      j.key("omega_max_gershgorin_bound").value(s.omega_gershgorin);
-      j.key("dt0").value(s.dt0);
-      j.key("position_time").value(s.position_time);
-      j.key("orders").begin_array();
-      for (const sim::ConvergenceOrder& o : s.orders) {
-        j.begin_object();
-        j.key("integrator").value(o.integrator);
-        j.key("observable").value(o.observable);
-        j.key("order").value(o.order);
-        j.key("points").value(o.points);
-        j.end_object();
-      }
-      j.end_array();
-      j.key("noise_floors").begin_array();
-      for (const auto& r : s.reference_spread) {
-        j.begin_object();
-        j.key("observable").value(r.observable);
-        j.key("mean").value(r.mean);
-        j.key("sd").value(r.sd);
-        j.end_object();
-      }
-      j.end_array();
-      j.key("stability").begin_array();
-      for (const sim::StabilityRow& r : s.stability) {
-        j.begin_object();
-        j.key("theory_omega_dt").value(r.theory_omega_dt);
-        j.key("accepted_dt").value(r.accepted_dt);
-        j.key("auto_dt").value(r.auto_dt);
-        j.key("blowup_dt").value(r.blowup_dt);
-        j.key("blowup_omega_dt").value(r.blowup_omega_dt);
-        j.key("blowup_gershgorin_omega_dt").value(s.omega_gershgorin * r.blowup_dt);
-        j.key("auto_energy_error").value(r.auto_energy_error);
-        j.key("auto_broken_fraction").value(r.auto_broken_fraction);
-        j.key("integrator").value(r.integrator);
-        j.key("auto_status").value(r.auto_status);
-        j.end_object();
-      }
-      j.end_array();
-      j.end_object();
-    }
+    for (const sim::NumericsScene& scene : numerics.scenes) sim::write_study_json(j, scene.study);
     j.end_array();
     j.end_object();
   };

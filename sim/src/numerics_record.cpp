@@ -10,9 +10,8 @@
 #include "shellfrag/core/version.hpp"
 
 namespace shellfrag::sim {
-namespace {
 
-void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
+void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
   j.begin_object();
   j.key("scene").value(s.scene_name);
   j.key("nodes").value(s.nodes);
@@ -89,6 +88,8 @@ void write_study_json(JsonWriter& j, const sim::WorkPrecisionStudy& s) {
   j.end_array();
   j.end_object();
 }
+
+namespace {
 
 // --- reading back
 

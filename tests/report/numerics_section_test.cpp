@@ -68,7 +68,7 @@ TEST(NumericsSection, BuildsPlotOrdersAndStabilityTableFromTheJson) {
   const JsonValue& s = written["scenes"].array().at(0);
   EXPECT_EQ(s["orders"].array().at(0)["order"].number(), 2.0065);
   EXPECT_EQ(s["stability"].array().at(0)["blowup_omega_dt"].number(), 1.9787);
-  EXPECT_EQ(s["noise_floors"].array().at(0)["sd"].number(), 17.25);
+  EXPECT_EQ(s["reference_spread"].array().at(0)["sd"].number(), 17.25);
   EXPECT_EQ(s["omega_max_power_iteration"].number(), 43500.5);
 }
 

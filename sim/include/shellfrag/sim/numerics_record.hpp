@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shellfrag/core/json_value.hpp"
+#include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/sim/work_precision.hpp"
 
 namespace shellfrag::sim {
@@ -23,6 +24,10 @@ struct NumericsRecord {
   WorkPrecisionOptions options;
   std::vector<NumericsScene> scenes;
 };
+
+// One scene's study as a JSON object, as numerics.json holds it under "scenes" (the report's
+// numerics section writes its numbers with it too).
+void write_study_json(JsonWriter& json, const WorkPrecisionStudy& study);
 
 // The text of numerics.json (ends with a newline); written_by is the version's.
 std::string numerics_json(const NumericsRecord& record);
