@@ -123,6 +123,12 @@ JsonWriter& JsonWriter::null() {
   return *this;
 }
 
+JsonWriter& JsonWriter::values(std::span<const double> numbers) {
+  begin_array();
+  for (const double x : numbers) value(x);
+  return end_array();
+}
+
 void JsonWriter::write_string(std::string_view text) { out_ << json_quoted(text); }
 
 std::string json_quoted(std::string_view text) {

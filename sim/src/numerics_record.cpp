@@ -50,9 +50,7 @@ void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
     j.key("points").value(o.points);
     j.key("at_floor").value(o.at_floor);
     j.key("curved").value(o.curved);
-    j.key("local_slopes").begin_array();
-    for (const double slope : o.local_slopes) j.value(slope);
-    j.end_array();
+    j.key("local_slopes").values(o.local_slopes);
     j.end_object();
   }
   j.end_array();

@@ -111,12 +111,8 @@ void write_critical_point(JsonWriter& j, const CriticalityAnalysis& a, sim::Load
   j.key("at_bracket_edge").value(fit.at_bracket_edge);
   j.key("peak_second_fraction").value(fit.peak_second);
   j.key("peak_average_mass").value(fit.peak_average_mass);
-  j.key("scan_c").begin_array();
-  for (double c : fit.scan_c) j.value(c);
-  j.end_array();
-  j.key("scan_ssr").begin_array();
-  for (double s : fit.scan_ssr) j.value(s);
-  j.end_array();
+  j.key("scan_c").values(fit.scan_c);
+  j.key("scan_ssr").values(fit.scan_ssr);
   j.end_object();
   j.key("exponents").begin_object();
   write_exponent(j, "alpha", fit.alpha, boot.alpha, paper("alpha"));
@@ -189,12 +185,8 @@ void write_collapse(JsonWriter& j, const CriticalityAnalysis& a, sim::Loading lo
     j.key("average_mass").value(c.average_mass);
     j.key("events").value(c.events);
     j.key("used").value(c.used);
-    j.key("u").begin_array();
-    for (double u : c.u) j.value(u);
-    j.end_array();
-    j.key("density").begin_array();
-    for (double f : c.density) j.value(f);
-    j.end_array();
+    j.key("u").values(c.u);
+    j.key("density").values(c.density);
     j.end_object();
   }
   j.end_array();

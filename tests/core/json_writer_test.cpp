@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "support/json_parse.hpp"
 
@@ -25,6 +26,9 @@ TEST(JsonWriter, WritesNestedValuesThatParseBack) {
   j.key("ok").value(true);
   j.key("list").begin_array().value(0.1).value(-2.5e-300).value(1e300).end_array();
   j.key("empty").begin_array().end_array();
+  const std::vector<double> numbers{3.0, std::numeric_limits<double>::quiet_NaN(), 0.25};
+  j.key("values").values(numbers);
+  j.key("no_values").values({});
   j.key("none").begin_object().end_object();
   j.key("text").value("a\"b\\c\nd\te\x01");
   j.end_object();
@@ -41,6 +45,11 @@ TEST(JsonWriter, WritesNestedValuesThatParseBack) {
   EXPECT_EQ(doc["list"].array()[1].number(), -2.5e-300);
   EXPECT_EQ(doc["list"].array()[2].number(), 1e300);
   EXPECT_TRUE(doc["empty"].array().empty());
+  ASSERT_EQ(doc["values"].array().size(), 3u);
+  EXPECT_EQ(doc["values"].array()[0].number(), 3.0);
+  EXPECT_TRUE(doc["values"].array()[1].is_null());
+  EXPECT_EQ(doc["values"].array()[2].number(), 0.25);
+  EXPECT_TRUE(doc["no_values"].array().empty());
   EXPECT_TRUE(doc["none"].object().empty());
   EXPECT_EQ(doc["text"].string(), "a\"b\\c\nd\te\x01");
 }

@@ -14,6 +14,7 @@
 // caller, not a user error).
 #include <cstdint>
 #include <ostream>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,7 @@ class JsonWriter {
   JsonWriter& value(std::string_view text);
   JsonWriter& value(const char* text) { return value(std::string_view(text)); }
   JsonWriter& null();
+  JsonWriter& values(std::span<const double> numbers);  // one array of them
 
   // True once the outermost value is complete.
   [[nodiscard]] bool complete() const { return stack_.empty() && wrote_root_; }
