@@ -64,6 +64,13 @@ void write_fit(JsonWriter& w, const SampleFit& f) {
     w.end_object();
   }
   w.end_array();
+  // Why there are no likelihood-ratio tests (the HTML says it too); null when they ran.
+  w.key("vuong_error");
+  if (f.table.vuong_error.empty()) {
+    w.null();
+  } else {
+    w.value(f.table.vuong_error);
+  }
   w.key("moments");
   if (f.moments) {
     const auto mean = [&](const char* key, const MeanWithError& v) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
@@ -179,6 +180,14 @@ TEST(FitSamples, EachSampleGetsFitsEstimatorTableWithItsDefaults) {
   for (const char* text : {"mle_bounded", "mle_cutoff", "ls_logbin", "Likelihood-ratio tests", "against lognormal"}) {
     EXPECT_NE(section->html.find(text), std::string::npos) << text;
   }
+  std::ostringstream numbers;
+  JsonWriter writer(numbers);
+  section->write_numbers(writer);
+  ASSERT_TRUE(writer.complete());
+  const std::string json = numbers.str();
+  EXPECT_NE(json.find("\"estimators\""), std::string::npos);
+  EXPECT_NE(json.find("\"alternative\": \"lognormal\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"vuong_error\": null"), std::string::npos);
 }
 
 TEST(FitSamples, AnOptionOutOfRangeIsTheCallersMistakeNotANoFitRow) {
