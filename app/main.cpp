@@ -5,11 +5,11 @@
 #include <new>
 #include <sstream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "shellfrag/core/display_text.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/nearest_name.hpp"
 #include "shellfrag/core/version.hpp"
@@ -53,29 +53,6 @@ std::string explain_extras(const CLI::App& app, const CLI::ExtrasError& error) {
   return what + " '" + first + "'" + shellfrag::did_you_mean(name, valid_names(app, is_option)) + "; see --help";
 }
 
-// A message as one line of readable length: a run of more than 200 non-blank characters (a
-// 5 MB number or string echoed from the input) is cut to its first 60 and its length, and
-// line breaks become spaces, so that an error is never a 5 MB line.
-std::string for_display(std::string_view message) {
-  constexpr std::size_t kLongRun = 200, kKept = 60;
-  std::string out;
-  std::size_t k = 0;
-  while (k < message.size()) {
-    std::size_t end = k;
-    while (end < message.size() && message[end] != ' ' && message[end] != '\n') ++end;
-    const std::size_t run = end - k;
-    if (run > kLongRun) {
-      out.append(message.substr(k, kKept));
-      out += "...(" + std::to_string(run) + " characters)";
-    } else {
-      out.append(message.substr(k, run));
-    }
-    if (end < message.size()) out += ' ';
-    k = end + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,8 +76,8 @@ int main(int argc, char** argv) {
   if (argc > 1 && argv[1][0] != '-' &&
       std::find(subcommands.begin(), subcommands.end(), argv[1]) == subcommands.end()) {
     std::cerr << "shellfrag: usage error: "
-              << for_display("unknown subcommand '" + std::string(argv[1]) + "'" +
-                             shellfrag::did_you_mean(argv[1], subcommands) + "; see --help")
+              << shellfrag::for_display("unknown subcommand '" + std::string(argv[1]) + "'" +
+                                        shellfrag::did_you_mean(argv[1], subcommands) + "; see --help")
               << '\n';
     return 2;
   }
@@ -115,23 +92,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ExtrasError& e) {
-    std::cerr << "shellfrag: usage error: " << for_display(explain_extras(app, e)) << '\n';
+    std::cerr << "shellfrag: usage error: " << shellfrag::for_display(explain_extras(app, e)) << '\n';
     return 2;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "shellfrag: usage error: " << for_display(e.what()) << "; see --help\n";
+    std::cerr << "shellfrag: usage error: " << shellfrag::for_display(e.what()) << "; see --help\n";
     return 2;
   } catch (const shellfrag::UsageError& e) {
-    std::cerr << "shellfrag: usage error: " << for_display(e.what()) << '\n';
+    std::cerr << "shellfrag: usage error: " << shellfrag::for_display(e.what()) << '\n';
     return e.exit_code();
   } catch (const shellfrag::Error& e) {
-    std::cerr << "shellfrag: error: " << for_display(e.what()) << '\n';
+    std::cerr << "shellfrag: error: " << shellfrag::for_display(e.what()) << '\n';
     return e.exit_code();
   } catch (const std::bad_alloc&) {
     // Out of memory where no memory check came first (the mesh of a huge scene, a ulimit).
     std::cerr << "shellfrag: error: out of memory (a smaller problem, e.g. fewer mesh.nodes, or more memory)\n";
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "shellfrag: internal error: " << for_display(e.what()) << '\n';
+    std::cerr << "shellfrag: internal error: " << shellfrag::for_display(e.what()) << '\n';
     return 1;
   }
 }

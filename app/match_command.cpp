@@ -16,6 +16,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/match/load_match.hpp"
+#include "shellfrag/sweep/job_count.hpp"
 #include "shellfrag/match/match_json.hpp"
 #include "task_progress.hpp"
 
@@ -47,7 +48,7 @@ void run_match(MatchCommandOptions& c) {
   match::MatchOptions& o = c.search;
   o.objective = match::parse_objective(c.objective, "--objective");
   if (!c.range.empty()) std::tie(o.low, o.high) = parse_load_range(c.range);
-  o.jobs = parse_jobs(c.jobs);
+  o.jobs = sweep::parse_jobs(c.jobs);
   o.experiment = c.experiment;
   o.scene = c.scene;
   o.scene_set = c.set;

@@ -8,24 +8,10 @@
 #include <optional>
 #include <string>
 
-#include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/core/whole_number.hpp"
 
 namespace shellfrag::app {
-
-// The whole text as a number (std::stod, leading blanks allowed, nothing after it); nullopt
-// otherwise. Not finite values (inf, nan) are returned: the callers decide on them.
-inline std::optional<double> parse_whole_number(const std::string& text) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size()) return std::nullopt;
-  return x;
-}
 
 // A finite number in [lo, hi] ((lo, hi] when lo_open; hi = the largest double: no upper bound).
 inline CLI::Validator finite_in(double lo, double hi, bool lo_open = false) {
@@ -62,22 +48,6 @@ inline CLI::Validator seed_value() {
         return "";
       },
       "SEED in [0, 2^53]");
-}
-
-// --jobs: "auto" (0) or a count in [1, 1024].
-inline int parse_jobs(const std::string& text) {
-  if (text == "auto") return 0;
-  std::size_t used = 0;
-  int jobs = 0;
-  try {
-    jobs = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || jobs < 1 || jobs > 1024) {
-    throw UsageError("--jobs " + text + ": must be auto or an integer in [1, 1024]");
-  }
-  return jobs;
 }
 
 }  // namespace shellfrag::app

@@ -13,9 +13,9 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "number_checks.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "shellfrag/sweep/job_count.hpp"
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "shellfrag/sweep/sweep_runner.hpp"
 #include "shellfrag/sweep/sweep_spec.hpp"
@@ -35,7 +35,7 @@ struct SweepOptions {
 };
 
 void run_sweep_command(const SweepOptions& options) {
-  const int jobs = parse_jobs(options.jobs);
+  const int jobs = sweep::parse_jobs(options.jobs);
   if (options.mpi && jobs > 1) {
     throw UsageError("--jobs with --mpi: each MPI rank runs one task at a time; start more ranks instead");
   }

@@ -6,6 +6,7 @@ add_library(shellfrag_core
   src/atomic_file.cpp
   src/config.cpp
   src/csv_text.cpp
+  src/display_text.cpp
   src/errors.cpp
   src/file_guards.cpp
   src/json_value.cpp
@@ -16,6 +17,7 @@ add_library(shellfrag_core
   src/printf_text.cpp
   src/utf8.cpp
   src/version.cpp
+  src/whole_number.cpp
   src/sha256.cpp
   ${SHELLFRAG_VERSION_CPP})
 add_dependencies(shellfrag_core shellfrag_version_info)

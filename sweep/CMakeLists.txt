@@ -11,6 +11,7 @@ add_library(shellfrag_sweep
   src/criticality_analysis.cpp
   src/criticality_json.cpp
   src/criticality_text.cpp
+  src/job_count.cpp
   src/sweep_results.cpp
   src/sweep_runner.cpp
   src/sweep_spec.cpp

@@ -16,6 +16,7 @@ shellfrag_test(core_tests
   SOURCES core/atomic_file_test.cpp core/config_test.cpp core/csv_text_test.cpp core/nearest_name_test.cpp core/number_text_test.cpp
           core/json_writer_test.cpp core/sha256_test.cpp core/json_value_test.cpp
           core/utf8_test.cpp core/memory_budget_test.cpp core/file_guards_test.cpp core/printf_text_test.cpp
+          core/whole_number_test.cpp core/display_text_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES io/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
@@ -84,6 +85,7 @@ add_dependencies(cli_tests shellfrag)
 # Load sweeps (sweep/): spec, task list, runner (serial, threads, shards, resume, failures).
 shellfrag_test(sweep_tests
   SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp sweep/criticality_analysis_test.cpp
+          sweep/job_count_test.cpp
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
