@@ -7,6 +7,8 @@ add_library(shellfrag_imaging
   src/image_layout.cpp
   src/image_inputs.cpp
   src/scan_settings.cpp
+  src/scan_overrides.cpp
+  src/scan_to_files.cpp
   src/threshold.cpp
   src/illumination.cpp
   src/square_filter.cpp

@@ -48,6 +48,7 @@ shellfrag_test(imaging_tests
   SOURCES imaging/grey_image_test.cpp imaging/image_resolution_test.cpp imaging/image_layout_test.cpp imaging/scan_image_test.cpp
           imaging/experiment_test.cpp imaging/square_filter_test.cpp
           imaging/render_scan_test.cpp
+          imaging/scan_overrides_test.cpp imaging/scan_to_files_test.cpp
   LIBS shellfrag_imaging)
 # The imaging tests draw their synthetic scans with OpenCV (imaging/ is the one module that may).
 find_package(OpenCVImaging REQUIRED)
