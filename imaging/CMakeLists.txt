@@ -27,6 +27,7 @@ add_library(shellfrag_imaging
   src/page_layout.cpp
   src/scanner_noise.cpp
   src/render_scan.cpp
+  src/render_scan_files.cpp
   src/scan_truth.cpp
   src/thumbnail.cpp)
 target_include_directories(shellfrag_imaging PUBLIC include)

@@ -49,6 +49,7 @@ shellfrag_test(imaging_tests
           imaging/experiment_test.cpp imaging/square_filter_test.cpp
           imaging/render_scan_test.cpp
           imaging/scan_overrides_test.cpp imaging/scan_to_files_test.cpp
+          imaging/render_scan_files_test.cpp
   LIBS shellfrag_imaging)
 # The imaging tests draw their synthetic scans with OpenCV (imaging/ is the one module that may).
 find_package(OpenCVImaging REQUIRED)
