@@ -3,10 +3,12 @@
 # report.json are assembled from sections that the modules with the data build.
 add_library(shellfrag_report
   src/criticality_section.cpp
+  src/criticality_files.cpp
   src/paper_section.cpp
   src/gnuplot_figure.cpp
   src/html.cpp
-  src/numerics_section.cpp)
+  src/numerics_section.cpp
+  src/numerics_files.cpp)
 target_include_directories(shellfrag_report PUBLIC include)
 target_link_libraries(shellfrag_report PUBLIC shellfrag_compare shellfrag_io shellfrag_core PRIVATE shellfrag_warnings)
 # Issue 6: the experiment-versus-model report (`shellfrag report`).

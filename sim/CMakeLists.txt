@@ -27,6 +27,7 @@ add_library(shellfrag_sim
   src/stop_rule.cpp
   src/velocity_verlet.cpp
   src/numerics_record.cpp
+  src/numerics_scenes.cpp
   src/numerics_text.cpp
   src/work_precision.cpp)
 target_include_directories(shellfrag_sim PUBLIC include)

@@ -10,6 +10,7 @@ endif()
 add_library(shellfrag_sweep
   src/criticality_analysis.cpp
   src/criticality_json.cpp
+  src/criticality_options_check.cpp
   src/criticality_text.cpp
   src/job_count.cpp
   src/sweep_results.cpp

@@ -41,6 +41,7 @@ shellfrag_test(sim_tests
           sim/scene_test.cpp sim/stability_test.cpp sim/run_monitor_test.cpp sim/stop_rule_test.cpp
           sim/damping_law_test.cpp
           sim/work_precision_test.cpp sim/extreme_scene_test.cpp
+          sim/numerics_scenes_test.cpp
   LIBS shellfrag_sim)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test
@@ -88,6 +89,7 @@ add_dependencies(cli_tests shellfrag)
 shellfrag_test(sweep_tests
   SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp sweep/criticality_analysis_test.cpp
           sweep/job_count_test.cpp
+          sweep/criticality_options_check_test.cpp
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
