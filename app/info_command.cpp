@@ -1,11 +1,11 @@
 // shellfrag info FILE: what a file holds (kind, format, count, unit, total mass, provenance).
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "shellfrag/compare/mass_range.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
@@ -41,14 +41,10 @@ void print_sample(const InfoOptions& options, const SampleFile& file) {
   std::cout << "resolution limit: "
             << (s.resolution_limit > 0 ? with_unit(s.resolution_limit, s.unit) : std::string("(not stated)")) << '\n';
   if (!s.masses.empty()) {
-    std::vector<double> sorted = s.masses;
-    std::sort(sorted.begin(), sorted.end());
-    const std::size_t n = sorted.size();
-    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-    const double sum = sum_of_masses(s.masses);
-    std::cout << "masses: min " << number(sorted.front()) << ", median " << number(median) << ", max "
-              << number(sorted.back()) << ", sum " << number(sum);
-    if (s.total_mass > 0) std::cout << " (" << percent(sum / s.total_mass) << " of total)";
+    const MassRange m = mass_range(s.masses);
+    std::cout << "masses: min " << number(m.min) << ", median " << number(m.median) << ", max " << number(m.max)
+              << ", sum " << number(m.sum);
+    if (s.total_mass > 0) std::cout << " (" << percent(m.sum / s.total_mass) << " of total)";
     std::cout << '\n';
     std::cout << "values: " << (is_integer_valued(s.masses) ? "integers (discrete data)" : "real (continuous data)")
               << '\n';

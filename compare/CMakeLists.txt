@@ -14,6 +14,7 @@ add_library(shellfrag_compare
   src/estimator_table.cpp
   src/fragment_moments.cpp
   src/gsl_support.cpp
+  src/mass_range.cpp
   src/mass_sample.cpp
   src/mass_sample_hdf5.cpp
   src/mass_sample_io.cpp
@@ -25,6 +26,7 @@ add_library(shellfrag_compare
   src/power_law_fit.cpp
   src/random_masses.cpp
   src/realization_jumps.cpp
+  src/sample_conversion.cpp
   src/sample_set_fit.cpp
   src/sample_set_fit_json.cpp
   src/sample_set_fit_text.cpp

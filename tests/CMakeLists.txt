@@ -21,6 +21,7 @@ shellfrag_test(core_tests
 shellfrag_test(compare_tests
   SOURCES io/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
           compare/interrupted_write_test.cpp
+          compare/sample_conversion_test.cpp compare/mass_range_test.cpp
   LIBS shellfrag_compare)
 # The statistics of compare/ (GSL behind the library): a separate program so that ctest -R
 # compare_stats runs them alone; they read tests/data/clauset-examples/.
