@@ -3,7 +3,6 @@
 // gnuplot, images as data: URIs, nothing fetched when it is opened) and DIR/report.json with
 // every number shown. Sections appear only when their data exists
 // (report/experiment_model_sections.hpp); report_document() assembles them.
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,10 +12,9 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
-#include "shellfrag/core/errors.hpp"
-#include "shellfrag/core/file_guards.hpp"
-#include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/report_assembly.hpp"
+#include "shellfrag/report/report_document.hpp"
+#include "shellfrag/report/report_request_check.hpp"
 
 namespace shellfrag::app {
 namespace {
@@ -29,39 +27,9 @@ struct ReportOptions {
   std::string output;
 };
 
-// "scan=1.25" -> {"scan", 1.25}
-Stage parse_stage(const std::string& text) {
-  const auto eq = text.find('=');
-  std::size_t used = 0;
-  double seconds = -1;
-  if (eq != std::string::npos && eq > 0) {
-    try {
-      seconds = std::stod(text.substr(eq + 1), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-  }
-  if (eq == std::string::npos || eq == 0 || used == 0 || used != text.size() - eq - 1 || !(seconds >= 0)) {
-    throw UsageError("--stage '" + text + "': expected NAME=SECONDS with SECONDS >= 0");
-  }
-  return {text.substr(0, eq), seconds, "given on the command line (--stage)"};
-}
-
 void run_report(const ReportOptions& o) {
   ReportRequest request = o.request;
-  if (request.experiments.empty() && request.models.empty() && request.numerics.empty() &&
-      request.criticality.empty() && request.matches.empty()) {
-    throw UsageError("report: give at least one --experiment, --model, --numerics, --criticality or --match file");
-  }
-  require_output_folder(o.output);
-  // The rescaled plot's exponent: finite and in (0, 5] (the paper's delta is about 1.6).
-  if (!(std::isfinite(request.delta) && request.delta > 0 && request.delta <= 5)) {
-    throw UsageError("--delta " + shortest_decimal(request.delta) + ": out of range, allowed (0, 5]");
-  }
-  for (const auto& dir : request.overlays) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw InputError("--overlays " + dir + ": no such folder");
-  }
+  check_report_request(request, o.output);
   for (const auto& s : o.stages) request.stages.push_back(parse_stage(s));
   request.command = command_line();
   const AssembledReport assembled = assemble_report(request);

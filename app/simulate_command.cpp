@@ -3,49 +3,27 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "shellfrag/core/config.hpp"
-#include "shellfrag/core/errors.hpp"
-#include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/run_file.hpp"
+#include "shellfrag/sim/simulate_request.hpp"
 #include "shellfrag/sim/simulation.hpp"
 #include "terminal_progress.hpp"
 
 namespace shellfrag::app {
 namespace {
 
-struct SimulateOptions {
-  std::string scene;
-  std::string output;
-  std::vector<std::string> set;
-  std::optional<std::int64_t> seed;  // signed: "--seed -1" is refused by the scene, not wrapped
-  int threads = 1;
-};
-
-void run_simulate(const SimulateOptions& options) {
-  if (options.threads < 1 || options.threads > 1024) {
-    throw UsageError("--threads " + std::to_string(options.threads) + ": must be in [1, 1024]");
-  }
-  Config config = Config::from_file(options.scene);
-  for (const auto& assignment : options.set) config.set(assignment);
-  if (options.seed) config.set("seed=" + std::to_string(*options.seed), "--seed " + std::to_string(*options.seed));
-  sim::Scene scene = sim::read_scene(config);
-  scene.threads = options.threads;
-  std::string output = options.output;
-  if (output.empty()) output = std::filesystem::path(options.scene).stem().string() + ".h5";
-  sim::require_run_file_name(output, "-o");
-  refuse_overwriting_inputs({{"scene", options.scene}},
-                            {{"-o", output}, {"-o (its XDMF sidecar)", sim::xdmf_path(output)}});
+void run_simulate(sim::SimulateRequest request) {
+  request.command = command_line();
+  const sim::PreparedRun run = sim::prepare_run(request);
+  const sim::Scene& scene = run.scene;
+  const std::string& output = run.output;
 
   // On a terminal: how far towards max_time (a run that reaches its final state stops sooner,
   // so the time left is an upper bound), the simulated time and the springs broken so far.
@@ -60,8 +38,7 @@ void run_simulate(const SimulateOptions& options) {
       sim::simulate(scene, terminal ? std::function<void(const sim::Progress&)>(show) : nullptr);
   line.finish();
 
-  sim::RunInfo info{config.resolved(), options.scene, command_line(), scene.seed, options.threads};
-  sim::write_run_file(output, result, info);
+  sim::write_run_file(output, result, run.info);
   const auto& obs = result.observables;
   const auto g = [](double x) { return significant(x, 4); };
   const double largest = result.fragments.mass.front();
@@ -90,9 +67,9 @@ void run_simulate(const SimulateOptions& options) {
 }  // namespace
 
 void add_simulate_command(CLI::App& app) {
-  auto options = std::make_shared<SimulateOptions>();
+  auto options = std::make_shared<sim::SimulateRequest>();
   CLI::App* sub = app.add_subcommand("simulate", "Run the shell DEM of a scene (TOML) into a run file (H5MD + XDMF)");
-  sub->add_option("scene", options->scene, "Scene file (TOML; see data/scenes/)")->required();
+  sub->add_option("scene", options->scene_file, "Scene file (TOML; see data/scenes/)")->required();
   sub->add_option("-o,--output", options->output, "Run file to write (default: SCENE-NAME.h5)");
   sub->add_option("--set", options->set, "Override a scene key: KEY=VALUE (repeatable), e.g. load.pressure=2000");
   sub->add_option("--seed", options->seed, "Seed of the mesh (overrides the scene's seed)");

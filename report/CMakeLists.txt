@@ -25,7 +25,8 @@ target_sources(shellfrag_report PRIVATE
   src/scan_overlays_section.cpp
   src/provenance_section.cpp
   src/match_section.cpp
-  src/report_assembly.cpp)
+  src/report_assembly.cpp
+  src/report_request_check.cpp)
 # The match section reads match.json and the runs it names through match/.
 target_link_libraries(shellfrag_report PUBLIC shellfrag_match)
 # The overlay thumbnails are shrunk by imaging/ (report never sees OpenCV).

@@ -22,6 +22,7 @@ add_library(shellfrag_sim
   src/scene.cpp
   src/shell_model.cpp
   src/simulation.cpp
+  src/simulate_request.cpp
   src/sphere_points.cpp
   src/stability.cpp
   src/stop_rule.cpp

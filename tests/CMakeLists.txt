@@ -43,6 +43,7 @@ shellfrag_test(sim_tests
           sim/damping_law_test.cpp
           sim/work_precision_test.cpp sim/extreme_scene_test.cpp
           sim/numerics_scenes_test.cpp
+          sim/simulate_request_test.cpp
   LIBS shellfrag_sim)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test
@@ -60,6 +61,7 @@ target_include_directories(imaging_tests SYSTEM PRIVATE ${OpenCVImaging_INCLUDE_
 # report/: gnuplot figures, HTML, report sections.
 shellfrag_test(report_tests
   SOURCES report/gnuplot_figure_test.cpp report/html_test.cpp report/report_document_test.cpp report/sample_fits_test.cpp report/numerics_section_test.cpp report/criticality_section_test.cpp report/paper_section_test.cpp
+          report/report_request_check_test.cpp
   LIBS shellfrag_report)
 # match/: the objectives, the interval and the per-shell footing of `shellfrag match`.
 shellfrag_test(match_tests
