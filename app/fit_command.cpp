@@ -3,10 +3,8 @@
 // line through the log-binned F(m)), bootstrap interval and goodness-of-fit p-value,
 // likelihood-ratio tests, the paper's moments, and pairwise sample comparisons.
 // A human-readable table by default; --json prints one JSON object.
-#include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -16,6 +14,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "number_checks.hpp"
+#include "shellfrag/compare/ls_range.hpp"
 #include "shellfrag/compare/sample_set_fit.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_writer.hpp"
@@ -23,8 +22,6 @@
 
 namespace shellfrag::app {
 namespace {
-
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 struct FitOptions {
   std::vector<std::string> samples;
@@ -43,27 +40,11 @@ const std::map<std::string, Normalisation> normalisations{
     {std::string(normalisation_name(Normalisation::total_mass)), Normalisation::total_mass},
     {std::string(normalisation_name(Normalisation::mean)), Normalisation::mean}};
 
-std::pair<double, double> parse_range(const std::string& text) {
-  const auto colon = text.find(':');
-  auto number = [&](const std::string& part) {
-    if (part.empty()) return nan;
-    const double v = parse_whole_number(part).value_or(nan);
-    if (!std::isfinite(v) || v < 0) {
-      throw UsageError("--ls-range '" + text + "': expected LO:HI with numbers >= 0 (either may be empty)");
-    }
-    return v;
-  };
-  if (colon == std::string::npos) throw UsageError("--ls-range '" + text + "': expected LO:HI");
-  const double lo = number(text.substr(0, colon)), hi = number(text.substr(colon + 1));
-  if (lo >= hi) throw UsageError("--ls-range '" + text + "': LO must be below HI");  // false when either is NaN
-  return {lo, hi};
-}
-
 EstimatorOptions estimator_options(const FitOptions& o) {
   EstimatorOptions e = o.fit;
   if (o.discrete) e.kind = MassKind::discrete;
   if (o.continuous) e.kind = MassKind::continuous;
-  if (!o.ls_range.empty()) std::tie(e.ls_lower, e.ls_upper) = parse_range(o.ls_range);
+  if (!o.ls_range.empty()) std::tie(e.ls_lower, e.ls_upper) = parse_ls_range(o.ls_range);
   return e;
 }
 

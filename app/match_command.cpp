@@ -3,7 +3,6 @@
 // scene's broken shells match the experiment's, with its interval; the runs go to DIR/runs
 // (a sweep folder, resumed), the record to DIR/match.json.
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,8 +15,9 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/match/load_match.hpp"
-#include "shellfrag/sweep/job_count.hpp"
+#include "shellfrag/match/load_range.hpp"
 #include "shellfrag/match/match_json.hpp"
+#include "shellfrag/sweep/job_count.hpp"
 #include "task_progress.hpp"
 
 namespace shellfrag::app {
@@ -29,25 +29,10 @@ struct MatchCommandOptions {
   match::MatchOptions search;
 };
 
-// "LO:HI" -> both > 0.
-std::pair<double, double> parse_load_range(const std::string& text) {
-  const auto colon = text.find(':');
-  const auto bad = [&] { return UsageError("--range '" + text + "': expected LO:HI with 0 < LO < HI"); };
-  if (colon == std::string::npos) throw bad();
-  double v[2] = {0, 0};
-  const std::string parts[2] = {text.substr(0, colon), text.substr(colon + 1)};
-  for (int i = 0; i < 2; ++i) {
-    v[i] = parse_whole_number(parts[i]).value_or(NAN);  // an empty part does not parse
-    if (!std::isfinite(v[i])) throw bad();
-  }
-  if (!(v[0] > 0 && v[1] > v[0])) throw bad();
-  return {v[0], v[1]};
-}
-
 void run_match(MatchCommandOptions& c) {
   match::MatchOptions& o = c.search;
   o.objective = match::parse_objective(c.objective, "--objective");
-  if (!c.range.empty()) std::tie(o.low, o.high) = parse_load_range(c.range);
+  if (!c.range.empty()) std::tie(o.low, o.high) = match::parse_load_range(c.range);
   o.jobs = sweep::parse_jobs(c.jobs);
   o.experiment = c.experiment;
   o.scene = c.scene;

@@ -20,6 +20,7 @@ add_library(shellfrag_compare
   src/mass_sample_io.cpp
   src/log_binned_line.cpp
   src/log_binning.cpp
+  src/ls_range.cpp
   src/normal_quantile.cpp
   src/mass_sample_text.cpp
   src/power_law_bootstrap.cpp

@@ -4,6 +4,7 @@ add_library(shellfrag_match
   src/shell_fractions.cpp
   src/match_objective.cpp
   src/match_interval.cpp
+  src/load_range.cpp
   src/load_match.cpp
   src/match_json.cpp)
 target_include_directories(shellfrag_match PUBLIC include)

@@ -17,6 +17,7 @@ add_library(shellfrag_sweep
   src/sweep_runner.cpp
   src/sweep_spec.cpp
   src/sweep_task.cpp
+  src/task_line.cpp
   $<IF:$<BOOL:${SHELLFRAG_WITH_MPI}>,src/mpi_farm.cpp,src/mpi_unavailable.cpp>)
 target_include_directories(shellfrag_sweep PUBLIC include)
 target_link_libraries(shellfrag_sweep PUBLIC shellfrag_sim shellfrag_compare shellfrag_io shellfrag_core

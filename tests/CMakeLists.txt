@@ -22,6 +22,7 @@ shellfrag_test(compare_tests
   SOURCES io/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
           compare/interrupted_write_test.cpp
           compare/sample_conversion_test.cpp compare/mass_range_test.cpp
+          compare/ls_range_test.cpp
   LIBS shellfrag_compare)
 # The statistics of compare/ (GSL behind the library): a separate program so that ctest -R
 # compare_stats runs them alone; they read tests/data/clauset-examples/.
@@ -66,6 +67,7 @@ shellfrag_test(report_tests
 # match/: the objectives, the interval and the per-shell footing of `shellfrag match`.
 shellfrag_test(match_tests
   SOURCES match/match_interval_test.cpp match/match_objective_test.cpp
+          match/load_range_test.cpp
   LIBS shellfrag_match)
 # End-to-end runs of the real command line, one file per subcommand family.
 shellfrag_test(cli_tests
@@ -93,6 +95,7 @@ shellfrag_test(sweep_tests
   SOURCES sweep/sweep_spec_test.cpp sweep/sweep_runner_test.cpp sweep/criticality_analysis_test.cpp
           sweep/job_count_test.cpp
           sweep/criticality_options_check_test.cpp
+          sweep/task_line_test.cpp
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
