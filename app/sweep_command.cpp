@@ -19,6 +19,7 @@
 #include "shellfrag/sweep/mpi_farm.hpp"
 #include "shellfrag/sweep/sweep_runner.hpp"
 #include "shellfrag/sweep/sweep_spec.hpp"
+#include "shellfrag/sweep/sweep_summary_text.hpp"
 #include "shellfrag/sweep/sweep_task.hpp"
 #include "task_progress.hpp"
 
@@ -65,31 +66,8 @@ void run_sweep_command(const SweepOptions& options) {
   } else {
     summary = sweep::run_sweep(spec, tasks, run);
   }
-  std::cout << "sweep " << options.spec << ": " << summary.tasks << " tasks ("
-            << sweep::control_values(spec.grid).size() << " " << sweep::parameter_name(spec.grid.parameter)
-            << " values x " << spec.seed_count << " seeds)";
-  if (run.shard.count > 1) std::cout << ", shard " << options.shard << ": " << summary.selected;
-  std::cout << "; ran " << summary.ran << " (" << summary.failed << " failed), skipped " << summary.skipped
-            << " already finished; wall " << significant(summary.wall_seconds, 3) << " s\n";
-  if (!options.mpi && summary.ran > 0) {
-    std::cout << "ran " << summary.jobs << " task(s) at once on " << summary.cores << " core(s), up to "
-              << summary.most_threads << " thread(s) per task"
-              << (spec.threads > 0 ? " (run.threads)" : " (run.threads = auto)") << "\n";
-  }
-  if (summary.removed_temporaries > 0) {
-    std::cout << "removed " << summary.removed_temporaries << " temporary file(s) .tmp-* in " << options.output
-              << " left by killed writers of this machine\n";
-  }
-  if (summary.stale_temporaries > 0) {
-    std::cout << "note: " << summary.stale_temporaries << " temporary file(s) .tmp-* in " << options.output
-              << " of other machines or live processes; delete them when no sweep is running there\n";
-  }
-  std::cout << "wrote " << (std::filesystem::path(options.output) / "sweep.json").string() << "\n";
-  std::size_t failed_total = 0;
-  for (const auto& r : summary.records) failed_total += r.status == sweep::TaskStatus::failed;
-  if (failed_total > 0) {
-    std::cout << "note: " << failed_total << " task(s) failed (see <name>.failed); --retry-failed runs them again\n";
-  }
+  sweep::write_sweep_summary_text(std::cout, summary, spec,
+                                  {options.spec, options.output, options.shard, run.shard, options.mpi});
   // A job array or CI must see a failure: non-zero exit when a task of THIS run failed.
   if (summary.failed > 0) {
     throw NumericalError(std::to_string(summary.failed) + " task(s) of this run failed (see <name>.failed in " +

@@ -16,6 +16,7 @@ add_library(shellfrag_sweep
   src/sweep_results.cpp
   src/sweep_runner.cpp
   src/sweep_spec.cpp
+  src/sweep_summary_text.cpp
   src/sweep_task.cpp
   src/task_line.cpp
   $<IF:$<BOOL:${SHELLFRAG_WITH_MPI}>,src/mpi_farm.cpp,src/mpi_unavailable.cpp>)

@@ -96,6 +96,7 @@ shellfrag_test(sweep_tests
           sweep/job_count_test.cpp
           sweep/criticality_options_check_test.cpp
           sweep/task_line_test.cpp
+          sweep/sweep_summary_text_test.cpp
   LIBS shellfrag_sweep)
 target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            $<$<BOOL:${SHELLFRAG_WITH_MPI}>:SHELLFRAG_TEST_WITH_MPI>)
