@@ -21,7 +21,12 @@ The proof is a rerun with the shorter window, compared run by run:
     scripts/study/stop_replay.py --compare OLD_SWEEP_FOLDER NEW_SWEEP_FOLDER
 
 prints, for every run file in both, the steps of each, the share saved and whether the
-fragment masses are the same to the bit.
+fragment masses are the same to the bit. And how a run broke up over time:
+
+    scripts/study/stop_replay.py --at 0.005 0.01 0.02 0.05 0.1 -- SWEEP_FOLDER_OR_RUN_FILES...
+
+prints Mmax/Mtot and the fragment count of every run at those times (its fragments then: the
+final springs with the later breaks put back) and the mean Mmax/Mtot per load.
 Needs Debian's python3-h5py, numpy and scipy.
 """
 import argparse
@@ -112,17 +117,49 @@ def compare(old_folder, new_folder):
     return 0 if runs and same == runs else 1
 
 
+def break_up_over_time(paths, times):
+    """Mmax/Mtot and fragments of every run at the given times, and the mean per load."""
+    per_load = {}
+    for path in run_files(paths):
+        with h5py.File(path, "r") as f:
+            springs = f["/connectivity/springs"][...]
+            intact = f["/springs/intact"][...].astype(bool)
+            breaks = f["/breaks/time"][...]
+            broken = f["/breaks/spring"][...]
+            node_mass = f["/particles/shell/mass"][...]
+            reason = f["/run"].attrs["stop_reason"]
+            reason = reason.decode() if isinstance(reason, bytes) else reason
+            end = float(f["/run"].attrs["end_time"])
+        largest, counts = [], []
+        for t in times:
+            then = intact.copy()
+            then[broken[breaks > t]] = True
+            masses = fragment_masses(springs, then, node_mass)
+            largest.append(masses[-1] / masses.sum())
+            counts.append(len(masses))
+        per_load.setdefault(path.name.split("_seed")[0], []).append(largest)
+        cells = " ".join(f"{t * 1e3:g} ms: {m:.3f} ({n})" for t, m, n in zip(times, largest, counts))
+        print(f"{path.name} ({reason} at {end * 1e3:.1f} ms): Mmax/Mtot (fragments) at {cells}")
+    for load, rows in per_load.items():
+        means = np.mean(rows, axis=0)
+        print(f"{load}, {len(rows)} runs: <Mmax/Mtot> at " +
+              " ".join(f"{t * 1e3:g} ms: {m:.3f}" for t, m in zip(times, means)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("paths", nargs="*", help="sweep folders or run files")
     parser.add_argument("--quiet", nargs="+", type=float, help="candidate windows [s]")
     parser.add_argument("--runs", action="store_true", help="one line per run and window")
     parser.add_argument("--compare", nargs=2, metavar=("OLD", "NEW"), help="two sweep folders, run by run")
+    parser.add_argument("--at", nargs="+", type=float, help="times [s]: the fragments of each run then")
     args = parser.parse_args()
     if args.compare:
         return compare(*args.compare)
+    if args.at and args.paths:
+        return break_up_over_time(args.paths, args.at)
     if not args.quiet or not args.paths:
-        parser.error("give --quiet and the run files, or --compare OLD NEW")
+        parser.error("give --quiet or --at and the run files, or --compare OLD NEW")
     totals = {q: [0, 0, 0, 0, 0.0, 0.0] for q in args.quiet}  # runs, replayable, changed, breaks after, steps, saved
     for path in run_files(args.paths):
         with h5py.File(path, "r") as f:
