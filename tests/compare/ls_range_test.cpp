@@ -6,17 +6,13 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
 
 std::string usage_error_of(const std::string& text) {
-  try {
-    parse_ls_range(text);
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::error_message_of<UsageError>([&] { parse_ls_range(text); });
 }
 
 TEST(LsRange, EitherEndMayBeEmpty) {

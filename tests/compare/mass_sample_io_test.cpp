@@ -10,6 +10,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/io/h5.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
@@ -18,14 +19,9 @@ namespace {
 using testing::TempDir;
 using testing::write_file;
 
-// The InputError message reading `path` gives, or "" when it reads fine.
+// The InputError message reading `path` gives, or "(no error)" when it reads fine.
 std::string read_error(const std::filesystem::path& path, const SampleReadOptions& options = {}) {
-  try {
-    read_mass_sample(path, options);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message_of<InputError>([&] { read_mass_sample(path, options); });
 }
 
 // Writes each case's content to `path` and expects reading it to fail with a message that

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
@@ -18,12 +19,7 @@ std::string provenance_of(const MassSample& sample, const std::string& key) {
 }
 
 std::string usage_error_of(const SampleConversion& c) {
-  try {
-    convert_sample(c);
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::error_message_of<UsageError>([&] { convert_sample(c); });
 }
 
 TEST(SampleConversion, AddsTheMetadataAndKeepsTheChainOfConversions) {

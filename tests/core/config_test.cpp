@@ -6,21 +6,13 @@
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
 namespace {
 
-// The message of the error `body` throws, or "" when it throws nothing.
-template <typename ErrorType, typename Body>
-std::string message_of(Body body) {
-  try {
-    body();
-  } catch (const ErrorType& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_message_of;
 
 constexpr const char* scene = R"(
 [mesh]
@@ -48,7 +40,7 @@ TEST(Config, IntegerIsAcceptedWhereANumberIsExpected) {
 TEST(Config, UnknownKeyIsRejectedWithTheNearestKnownKey) {
   Config config = Config::from_string("[mesh]\nnodez = 2000\n", "scene.toml");
   config.integer("mesh.nodes", 100, 4, 1'000'000);
-  const std::string message = message_of<InputError>([&] { config.finish(); });
+  const std::string message = error_message_of<InputError>([&] { config.finish(); });
   EXPECT_NE(message.find("scene.toml"), std::string::npos) << message;
   EXPECT_NE(message.find("'mesh.nodez'"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean 'mesh.nodes'"), std::string::npos) << message;
@@ -57,29 +49,30 @@ TEST(Config, UnknownKeyIsRejectedWithTheNearestKnownKey) {
 TEST(Config, OutOfRangeValueNamesKeyValueAndRange) {
   Config config = Config::from_string("[material]\nyoung_modulus = -5\n", "scene.toml");
   const std::string message =
-      message_of<InputError>([&] { config.number("material.young_modulus", 1e9, NumberRange::positive()); });
+      error_message_of<InputError>([&] { config.number("material.young_modulus", 1e9, NumberRange::positive()); });
   EXPECT_NE(message.find("scene.toml: key 'material.young_modulus' = -5"), std::string::npos) << message;
   EXPECT_NE(message.find("(0, inf)"), std::string::npos) << message;
 }
 
 TEST(Config, WrongTypeIsRejected) {
   Config config = Config::from_string("nodes = \"many\"\nflag = 1\n", "s.toml");
-  EXPECT_NE(message_of<InputError>([&] { config.integer("nodes", 1, 1, 10); }).find("must be an integer"),
+  EXPECT_NE(error_message_of<InputError>([&] { config.integer("nodes", 1, 1, 10); }).find("must be an integer"),
             std::string::npos);
-  EXPECT_NE(message_of<InputError>([&] { config.boolean("flag", false); }).find("true or false"), std::string::npos);
+  EXPECT_NE(error_message_of<InputError>([&] { config.boolean("flag", false); }).find("true or false"),
+            std::string::npos);
 }
 
 TEST(Config, ChoiceRejectsUnknownValueWithSuggestion) {
   const std::vector<std::string> integrators{"gear", "verlet"};
   Config config = Config::from_string("integrator = \"verlett\"\n", "s.toml");
-  const std::string message = message_of<InputError>([&] { config.choice("integrator", "gear", integrators); });
+  const std::string message = error_message_of<InputError>([&] { config.choice("integrator", "gear", integrators); });
   EXPECT_NE(message.find("not one of: gear, verlet"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean 'verlet'"), std::string::npos) << message;
 }
 
 TEST(Config, RequiredNumberMissingIsAnError) {
   Config config = Config::empty("s.toml");
-  const std::string message = message_of<InputError>([&] { config.required_number("load.pressure"); });
+  const std::string message = error_message_of<InputError>([&] { config.required_number("load.pressure"); });
   EXPECT_NE(message.find("'load.pressure' is required"), std::string::npos) << message;
 }
 
@@ -100,7 +93,7 @@ TEST(Config, SetOverridesFileValuesAndIsValidatedLikeThem) {
   typo.integer("mesh.nodes", 1, 4, 10'000);
   typo.number("mesh.radius", 1.0);
   typo.number("material.young_modulus", 1.0);
-  const std::string message = message_of<InputError>([&] { typo.finish(); });
+  const std::string message = error_message_of<InputError>([&] { typo.finish(); });
   EXPECT_NE(message.find("--set mesh.nodess=10"), std::string::npos) << message;
   EXPECT_NE(message.find("did you mean 'mesh.nodes'"), std::string::npos) << message;
 }
@@ -115,7 +108,7 @@ TEST(Config, MalformedSetIsAUsageError) {
 // configuration then stored other characters than the ones given.
 TEST(Config, SetRefusesTextThatIsNotUtf8) {
   Config config = Config::empty("s.toml");
-  const std::string message = message_of<UsageError>([&] { config.set("name=\"q\"\xA8\xA8"); });
+  const std::string message = error_message_of<UsageError>([&] { config.set("name=\"q\"\xA8\xA8"); });
   EXPECT_NE(message.find("--set name: not valid UTF-8"), std::string::npos) << message;
   config.set("name=Kr\xC3\xB6plin");
   EXPECT_EQ(config.text("name", ""), "Kr\xC3\xB6plin");
@@ -124,9 +117,9 @@ TEST(Config, SetRefusesTextThatIsNotUtf8) {
 TEST(Config, SyntaxErrorNamesFileLineAndColumn) {
   testing::TempDir dir;
   testing::write_file(dir / "bad.toml", "[mesh]\nnodes = = 3\n");
-  const std::string message = message_of<InputError>([&] { Config::from_file(dir / "bad.toml"); });
+  const std::string message = error_message_of<InputError>([&] { Config::from_file(dir / "bad.toml"); });
   EXPECT_NE(message.find("bad.toml:2:"), std::string::npos) << message;
-  EXPECT_NE(message_of<InputError>([&] { Config::from_file(dir / "missing.toml"); }).find("missing.toml"),
+  EXPECT_NE(error_message_of<InputError>([&] { Config::from_file(dir / "missing.toml"); }).find("missing.toml"),
             std::string::npos);
 }
 

@@ -5,23 +5,21 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
 
 std::string refusal(const std::filesystem::path& path) {
-  try {
+  return testing::error_message_of<UsageError>([&] {
     require_output_extension(path, "-o", "a run file is HDF5", {".h5", ".hdf5"});
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 TEST(OutputExtension, AcceptsTheListedExtensionsInAnyCase) {
-  EXPECT_EQ(refusal("run.h5"), "");
-  EXPECT_EQ(refusal("dir.x/run.HDF5"), "");
-  EXPECT_EQ(refusal("run.H5"), "");
+  EXPECT_EQ(refusal("run.h5"), "(no error)");
+  EXPECT_EQ(refusal("dir.x/run.HDF5"), "(no error)");
+  EXPECT_EQ(refusal("run.H5"), "(no error)");
 }
 
 TEST(OutputExtension, RefusesAnyOtherNameAndSaysWhichExtensionsWould) {

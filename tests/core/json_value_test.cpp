@@ -6,17 +6,13 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    (void)parse_json(text, "in.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message_of<InputError>([&] { (void)parse_json(text, "in.json"); });
 }
 
 TEST(JsonValue, ParsesEveryKind) {

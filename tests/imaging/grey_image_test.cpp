@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {
@@ -22,12 +23,7 @@ GreyImage gradient(int width, int height, int bit_depth) {
 }
 
 std::string read_error(const std::filesystem::path& path) {
-  try {
-    read_grey_image(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message_of<InputError>([&] { read_grey_image(path); });
 }
 
 TEST(GreyImage, LosslessFormatsRoundTripExactly) {

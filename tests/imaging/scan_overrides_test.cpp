@@ -6,6 +6,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/imaging/scan_settings.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::imaging {
 namespace {
@@ -16,12 +17,7 @@ ScanSettings settings_of(const ScanOverrides& o) {
 }
 
 std::string usage_error_of(const ScanOverrides& o) {
-  try {
-    scan_config(o);
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::error_message_of<UsageError>([&] { scan_config(o); });
 }
 
 TEST(ScanOverrides, NothingGivenIsTheDefaults) {

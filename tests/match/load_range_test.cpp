@@ -5,6 +5,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::match {
 namespace {
@@ -15,13 +16,9 @@ TEST(LoadRange, ReadsLoAndHi) {
 }
 
 TEST(LoadRange, RefusesAnythingButZeroBelowLoBelowHi) {
-  for (const char* bad : {"10", ":10", "10:", "0:10", "-1:10", "10:10", "20:10", "1:inf", "nan:1", "1:2x"}) {
-    try {
-      parse_load_range(bad);
-      ADD_FAILURE() << bad;
-    } catch (const UsageError& e) {
-      EXPECT_EQ(std::string(e.what()), "--range '" + std::string(bad) + "': expected LO:HI with 0 < LO < HI");
-    }
+  for (const std::string bad : {"10", ":10", "10:", "0:10", "-1:10", "10:10", "20:10", "1:inf", "nan:1", "1:2x"}) {
+    EXPECT_EQ(testing::error_message_of<UsageError>([&] { parse_load_range(bad); }),
+              "--range '" + bad + "': expected LO:HI with 0 < LO < HI");
   }
 }
 

@@ -6,18 +6,14 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::report {
 namespace {
 
 std::string error_of(const ReportRequest& request, const std::string& output) {
-  try {
-    check_report_request(request, output);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::error_message_of<Error>([&] { check_report_request(request, output); });
 }
 
 TEST(ReportRequestCheck, NeedsAnInputAnExistingOverlayFolderAndADeltaInRange) {
@@ -48,13 +44,9 @@ TEST(ReportRequestCheck, StagesAreNameEqualsSeconds) {
 }
 
 TEST(ReportRequestCheck, BadStagesAreUsageErrors) {
-  for (const char* bad : {"scan", "=1", "scan=", "scan=-1", "scan=nan", "scan=1s", "scan=1e999"}) {
-    try {
-      parse_stage(bad);
-      ADD_FAILURE() << bad;
-    } catch (const UsageError& e) {
-      EXPECT_EQ(std::string(e.what()), "--stage '" + std::string(bad) + "': expected NAME=SECONDS with SECONDS >= 0");
-    }
+  for (const std::string bad : {"scan", "=1", "scan=", "scan=-1", "scan=nan", "scan=1s", "scan=1e999"}) {
+    EXPECT_EQ(testing::error_message_of<UsageError>([&] { parse_stage(bad); }),
+              "--stage '" + bad + "': expected NAME=SECONDS with SECONDS >= 0");
   }
 }
 

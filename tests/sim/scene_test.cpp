@@ -4,18 +4,16 @@
 
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::sim {
 namespace {
 
 std::string error_of(const std::string& toml) {
-  try {
+  return testing::error_message_of<Error>([&] {
     Config c = Config::from_string(toml, "s.toml");
     (void)read_scene(c);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  });
 }
 
 TEST(Scene, DefaultsAreThePapersTableAndResolvedKeysAreStored) {

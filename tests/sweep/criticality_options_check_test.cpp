@@ -6,17 +6,13 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::sweep {
 namespace {
 
 std::string usage_error_of(CriticalityOptions o) {
-  try {
-    resolve_criticality_options(o);
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::error_message_of<UsageError>([&] { resolve_criticality_options(o); });
 }
 
 TEST(CriticalityOptionsCheck, TheDefaultsPassAndLeaveTheBracketAutomatic) {

@@ -8,6 +8,7 @@
 #include "shellfrag/core/config.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/sweep_task.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 #include "sweep/sweep_support.hpp"
 
@@ -24,12 +25,7 @@ SweepSpec spec_from(const std::string& toml, const TempDir& dir) {
 
 std::string error_of(const std::string& toml) {
   TempDir dir;
-  try {
-    plan_tasks(spec_from(toml, dir));
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return testing::error_message_of<Error>([&] { plan_tasks(spec_from(toml, dir)); });
 }
 
 TEST(SweepSpec, LinearLogAndRefinedGrids) {
