@@ -11,24 +11,12 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/integrator.hpp"
 #include "shellfrag/sim/simulation.hpp"
+#include "sim/elastic_impact_scene.hpp"
 
 namespace shellfrag::sim {
 namespace {
 
-Scene small(std::string integrator) {
-  Scene s;
-  s.nodes = 300;
-  s.seed = 5;
-  s.integrator = std::move(integrator);
-  s.loading = Loading::impact;
-  s.velocity = 5.0;
-  s.damping = 0.0;
-  s.breaking_strain = 1e6;  // nothing breaks
-  s.max_time = 0.002;
-  s.quiet_time = 1.0;
-  s.observe_every = 5;
-  return s;
-}
+Scene small(std::string integrator) { return testing::elastic_impact_scene(std::move(integrator), 300, 5, 0.002); }
 
 bool all_finite(const std::vector<double>& v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });

@@ -10,23 +10,13 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/integrator.hpp"
+#include "sim/elastic_impact_scene.hpp"
 
 namespace shellfrag::sim {
 namespace {
 
 Scene small_scene(std::string integrator) {
-  Scene s;
-  s.nodes = 500;
-  s.seed = 17;
-  s.integrator = std::move(integrator);
-  s.loading = Loading::impact;
-  s.velocity = 5.0;
-  s.damping = 0.0;
-  s.breaking_strain = 10.0;  // no breaking
-  s.max_time = 0.01;
-  s.quiet_time = 1.0;
-  s.observe_every = 5;
-  return s;
+  return testing::elastic_impact_scene(std::move(integrator), 500, 17, 0.01);
 }
 
 // C of E_el = C e^2 for a uniform expansion by 1 + e: every spring stretches by e L0, so
