@@ -46,6 +46,21 @@ std::string estimator_option_problem(const EstimatorOptions& o, const EstimatorO
   return {};
 }
 
+namespace {
+
+// The columns that every maximum-likelihood tail fit (plain, bounded, with cut-off) fills alike.
+template <typename TailFit>
+void fill_tail_fit_columns(EstimatorRow& row, const TailFit& fit) {
+  row.n_tail = fit.n_tail;
+  row.tau = fit.tau;
+  row.tau_err = fit.tau_err;
+  row.xmin = fit.xmin;
+  row.ks = fit.ks;
+  row.log_likelihood = fit.log_likelihood;
+}
+
+}  // namespace
+
 const EstimatorRow* EstimatorTable::row(std::string_view method) const {
   for (const EstimatorRow& r : rows) {
     if (r.method == method) return &r;
@@ -69,15 +84,13 @@ EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass,
   bo.replicates = o.gof;
   if (o.gof > 0) r.gof = goodness_of_fit(m, r.mle, plo, bo);
 
-  EstimatorRow mle{"mle", r.mle.n, r.mle.n_tail, r.mle.tau, r.mle.tau_err};
+  EstimatorRow mle{"mle", r.mle.n};
+  fill_tail_fit_columns(mle, r.mle);
   if (o.bootstrap > 0) {
     mle.tau_low = r.interval.tau_low;
     mle.tau_high = r.interval.tau_high;
   }
-  mle.xmin = r.mle.xmin;
-  mle.ks = r.mle.ks;
   if (o.gof > 0) mle.p_value = r.gof.p_value;
-  mle.log_likelihood = r.mle.log_likelihood;
   r.rows.push_back(mle);
 
   // The secondary methods may fail where the main fit succeeds (e.g. fewer than 3 log bins):
@@ -94,25 +107,15 @@ EstimatorTable fit_every_estimator(std::span<const double> m, double total_mass,
   };
   attempt("mle_bounded", [&](EstimatorRow& row) {
     const BoundedPowerLawFit b = fit_bounded_power_law(m, {r.kind, r.mle.xmin, o.xmax}, where);
-    row.n_tail = b.n_tail;
-    row.tau = b.tau;
-    row.tau_err = b.tau_err;
-    row.xmin = b.xmin;
+    fill_tail_fit_columns(row, b);
     row.xmax = b.xmax;
-    row.ks = b.ks;
-    row.log_likelihood = b.log_likelihood;
   });
   std::optional<CutoffPowerLawFit> cutoff;  // reused by the likelihood-ratio test below
   attempt("mle_cutoff", [&](EstimatorRow& row) {
     const CutoffPowerLawFit& c = cutoff.emplace(fit_cutoff_power_law(m, {r.kind, r.mle.xmin}, where));
-    row.n_tail = c.n_tail;
-    row.tau = c.tau;
-    row.tau_err = c.tau_err;
-    row.xmin = c.xmin;
-    row.ks = c.ks;
+    fill_tail_fit_columns(row, c);
     row.m0 = c.m0;
     row.m0_err = c.m0_err;
-    row.log_likelihood = c.log_likelihood;
   });
   LogBinOptions lb;
   lb.bins_per_decade = o.bins_per_decade;

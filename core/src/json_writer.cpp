@@ -47,44 +47,38 @@ JsonWriter& JsonWriter::key(std::string_view name) {
   return *this;
 }
 
-JsonWriter& JsonWriter::begin_object() {
+JsonWriter& JsonWriter::open(char bracket, Frame frame) {
   before_value();
-  out_ << '{';
-  stack_.push_back(Frame::object_expect_key);
+  out_ << bracket;
+  stack_.push_back(frame);
   first_.push_back(true);
   return *this;
 }
+
+JsonWriter& JsonWriter::close(char bracket) {
+  const bool empty = first_.back();
+  stack_.pop_back();
+  first_.pop_back();
+  if (!empty) newline();
+  out_ << bracket;
+  if (stack_.empty() && indent_ > 0) out_ << '\n';
+  return *this;
+}
+
+JsonWriter& JsonWriter::begin_object() { return open('{', Frame::object_expect_key); }
 
 JsonWriter& JsonWriter::end_object() {
   if (stack_.empty() || stack_.back() != Frame::object_expect_key) {
     throw std::logic_error("JsonWriter: end_object without an open object (or a key without value)");
   }
-  const bool empty = first_.back();
-  stack_.pop_back();
-  first_.pop_back();
-  if (!empty) newline();
-  out_ << '}';
-  if (stack_.empty() && indent_ > 0) out_ << '\n';
-  return *this;
+  return close('}');
 }
 
-JsonWriter& JsonWriter::begin_array() {
-  before_value();
-  out_ << '[';
-  stack_.push_back(Frame::array);
-  first_.push_back(true);
-  return *this;
-}
+JsonWriter& JsonWriter::begin_array() { return open('[', Frame::array); }
 
 JsonWriter& JsonWriter::end_array() {
   if (stack_.empty() || stack_.back() != Frame::array) throw std::logic_error("JsonWriter: end_array without an array");
-  const bool empty = first_.back();
-  stack_.pop_back();
-  first_.pop_back();
-  if (!empty) newline();
-  out_ << ']';
-  if (stack_.empty() && indent_ > 0) out_ << '\n';
-  return *this;
+  return close(']');
 }
 
 JsonWriter& JsonWriter::value(double x) {

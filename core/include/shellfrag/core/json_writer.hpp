@@ -47,6 +47,9 @@ class JsonWriter {
  private:
   enum class Frame : std::uint8_t { object_expect_key, object_expect_value, array };
   void before_value();
+  // What begin_object and begin_array, end_object and end_array share (the ends check first).
+  JsonWriter& open(char bracket, Frame frame);
+  JsonWriter& close(char bracket);
   void newline();
   void write_string(std::string_view text);
 
