@@ -52,10 +52,8 @@ void write_vuong(JsonWriter& j, const std::vector<FittedSample>& results) {
 // "moments": the paper's single-event moments, and their averages per unit.
 void write_moments(JsonWriter& j, const std::vector<FittedSample>& results, const std::vector<UnitAverage>& averages) {
   j.key("moments").begin_object();
-  j.key("events").begin_array();
-  for (const auto& r : results) {
+  j.key("events").objects(results, [&](const auto& r) {
     const EventMoments& e = r.table.moments;
-    j.begin_object();
     j.key("sample").value(r.name);
     j.key("fragments").value(e.fragments);
     j.key("total_mass").value(e.total_mass);
@@ -64,9 +62,7 @@ void write_moments(JsonWriter& j, const std::vector<FittedSample>& results, cons
     j.key("average_mass").value(e.average_mass);
     j.key("mmax_over_total").value(e.largest_fraction);
     j.key("m2nd_over_total").value(e.second_fraction);
-    j.end_object();
-  }
-  j.end_array();
+  });
   const auto mean_err = [&](const char* name, const MeanWithError& v) {
     j.key(name).begin_object().key("mean").value(v.mean).key("error").value(v.error).end_object();
   };
@@ -87,38 +83,26 @@ void write_moments(JsonWriter& j, const std::vector<FittedSample>& results, cons
 // "comparisons": each pair of samples.
 void write_comparisons(JsonWriter& j, const SampleSetFit& fit) {
   const auto& results = fit.samples;
-  j.key("comparisons").begin_array();
-  for (const auto& p : fit.pairs) {
+  j.key("comparisons").objects(fit.pairs, [&](const auto& p) {
     const auto& c = p.comparison;
-    j.begin_object();
     j.key("a").value(results[p.a].name);
     j.key("b").value(results[p.b].name);
     j.key("normalisation").value(normalisation_name(fit.options.normalisation));
     write_two_sample_fields(j, c);
-    j.end_object();
-  }
-  j.end_array();
+  });
 }
 
 // "log_bins": each sample's log-binned F(m).
 void write_log_bins(JsonWriter& j, const SampleSetFit& fit) {
   const auto& results = fit.samples;
-  j.key("log_bins").begin_array();
-  for (const auto& r : results) {
-    j.begin_object();
+  j.key("log_bins").objects(results, [&](const auto& r) {
     j.key("sample").value(r.name);
     j.key("bins_per_decade").value(fit.options.fit.bins_per_decade);
-    j.key("bins").begin_array();
-    for (const auto& b : r.table.bins) {
-      j.begin_object();
+    j.key("bins").objects(r.table.bins, [&](const auto& b) {
       j.key("lower").value(b.lower).key("upper").value(b.upper).key("centre").value(b.centre);
       j.key("count").value(b.count).key("F").value(b.density).key("error").value(b.error);
-      j.end_object();
-    }
-    j.end_array();
-    j.end_object();
-  }
-  j.end_array();
+    });
+  });
 }
 
 }  // namespace

@@ -58,9 +58,7 @@ std::string match_json(const LoadMatch& m, const MatchOptions& o) {
   j.key("runs_now").value(m.runs_now);
   j.key("wall_seconds").value(m.wall_seconds);
   j.key("runs_folder").value((o.output_dir / "runs").string());
-  j.key("evaluations").begin_array();
-  for (const auto& e : m.evaluations) {
-    j.begin_object();
+  j.key("evaluations").objects(m.evaluations, [&](const auto& e) {
     j.key("load").value(e.load);
     j.key("round").value(e.round);
     j.key("model_fragments").value(e.comparison.model_fragments);
@@ -81,9 +79,7 @@ std::string match_json(const LoadMatch& m, const MatchOptions& o) {
     j.key("runs").begin_array();
     for (const auto& r : e.runs) j.value(r);
     j.end_array();
-    j.end_object();
-  }
-  j.end_array();
+  });
   j.end_object();
   out << "\n";
   return out.str();

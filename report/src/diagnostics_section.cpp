@@ -243,9 +243,7 @@ std::optional<ReportSection> diagnostics_section(const std::vector<ModelInput>& 
   section.title = "Simulation diagnostics";
   section.html = h.str();
   section.write_numbers = [numbers](JsonWriter& w) {
-    w.begin_array();
-    for (const Numbers& n : numbers) {
-      w.begin_object();
+    w.objects(numbers, [&](const Numbers& n) {
       w.key("label").value(n.label);
       w.key("load").value(n.load);
       w.key("nodes").value(n.nodes);
@@ -258,9 +256,7 @@ std::optional<ReportSection> diagnostics_section(const std::vector<ModelInput>& 
       w.key("max_elastic_energy").value(n.eel_max);
       w.key("affine_elastic_constant_C").value(n.c);
       w.key("wall_time_s").value(n.wall);
-      w.end_object();
-    }
-    w.end_array();
+    });
   };
   return section;
 }

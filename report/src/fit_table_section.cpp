@@ -57,13 +57,7 @@ void write_fit(JsonWriter& w, const SampleFit& f) {
     w.end_object();
   }
   w.end_array();
-  w.key("vuong").begin_array();
-  for (const VuongResult& v : f.table.vuong) {
-    w.begin_object();
-    write_vuong_fields(w, v, f.table.mle.xmin);
-    w.end_object();
-  }
-  w.end_array();
+  w.key("vuong").objects(f.table.vuong, [&](const VuongResult& v) { write_vuong_fields(w, v, f.table.mle.xmin); });
   // Why there are no likelihood-ratio tests (the HTML says it too); null when they ran.
   w.key("vuong_error");
   if (f.table.vuong_error.empty()) {
@@ -295,15 +289,11 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
     w.key("fits").begin_array();
     for (const SampleFit& f : copy.samples) write_fit(w, f);
     w.end_array();
-    w.key("no_fit").begin_array();
-    for (const FailedFit& f : copy.failed) {
-      w.begin_object();
+    w.key("no_fit").objects(copy.failed, [&](const FailedFit& f) {
       w.key("label").value(f.label);
       w.key("role").value(f.role);
       w.key("error").value(f.error);
-      w.end_object();
-    }
-    w.end_array();
+    });
     w.key("comparisons").begin_array();
     for (const PairComparison& c : copy.comparisons) write_comparison(w, c);
     w.end_array();

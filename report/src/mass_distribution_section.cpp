@@ -96,9 +96,7 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     w.begin_object();
     w.key("bins_per_decade").value(copy.options.bins_per_decade);
     w.key("common_lower_edge").value(copy.common_lower);
-    w.key("samples").begin_array();
-    for (const SampleFit& f : copy.samples) {
-      w.begin_object();
+    w.key("samples").objects(copy.samples, [&](const SampleFit& f) {
       w.key("label").value(f.label);
       w.key("role").value(f.role);
       w.key("total_mass").value(f.total_mass);
@@ -107,21 +105,15 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
       w.key("unit").value(f.unit);
       w.key("resolution_limit_fraction").value(f.resolution_limit / f.event_mass);
       w.key("xmin_fraction").value(f.table.mle.xmin / f.event_mass);
-      w.key("bins").begin_array();
-      for (const LogBin& b : f.bins) {
-        w.begin_object();
+      w.key("bins").objects(f.bins, [&](const LogBin& b) {
         w.key("lower").value(b.lower);
         w.key("upper").value(b.upper);
         w.key("centre").value(b.centre);
         w.key("count").value(b.count);
         w.key("density").value(b.density);
         w.key("error").value(b.error);
-        w.end_object();
-      }
-      w.end_array();
-      w.end_object();
-    }
-    w.end_array();
+      });
+    });
     w.end_object();
   };
   return section;

@@ -61,30 +61,22 @@ ReportSection provenance_section(const std::string& command, const FitOptions& o
     w.key("bootstrap").value(options.bootstrap);
     w.key("gof").value(options.gof);
     w.key("permutations").value(options.permutations);
-    w.key("inputs").begin_array();
-    for (const InputFile& f : inputs) {
-      w.begin_object();
+    w.key("inputs").objects(inputs, [&](const InputFile& f) {
       w.key("role").value(f.role);
       w.key("path").value(f.path);
       w.key("bytes").value(static_cast<std::int64_t>(f.bytes));
       w.key("sha256").value(f.sha256);
       w.key("written_by").value(f.written_by);
       w.key("command").value(f.command);
-      w.end_object();
-    }
-    w.end_array();
+    });
     w.key("seeds").begin_object();
     for (const auto& [name, seed] : seeds) w.key(name).value(seed);
     w.end_object();
-    w.key("stages").begin_array();
-    for (const Stage& s : stages) {
-      w.begin_object();
+    w.key("stages").objects(stages, [&](const Stage& s) {
       w.key("name").value(s.name);
       w.key("seconds").value(s.seconds);
       w.key("source").value(s.note);
-      w.end_object();
-    }
-    w.end_array();
+    });
     w.end_object();
   };
   return section;

@@ -67,9 +67,7 @@ std::optional<ReportSection> rescaled_section(const std::vector<ModelInput>& mod
   section.write_numbers = [curves, delta](JsonWriter& w) {
     w.begin_object();
     w.key("delta").value(delta);
-    w.key("runs").begin_array();
-    for (const Curve& c : curves) {
-      w.begin_object();
+    w.key("runs").objects(curves, [&](const Curve& c) {
       w.key("label").value(c.label);
       w.key("load").value(c.load);
       w.key("average_mass").value(c.average_mass);
@@ -79,9 +77,7 @@ std::optional<ReportSection> rescaled_section(const std::vector<ModelInput>& mod
       w.key("y").begin_array();
       for (const auto& b : c.bins) w.value(b.density * std::pow(c.average_mass, delta));
       w.end_array();
-      w.end_object();
-    }
-    w.end_array();
+    });
     w.end_object();
   };
   return section;

@@ -50,9 +50,7 @@ std::optional<ReportSection> scan_overlays_section(const std::vector<ExperimentI
   section.title = "Scans: QC overlays";
   section.html = h.str();
   section.write_numbers = [shown](JsonWriter& w) {
-    w.begin_array();
-    for (const Shown& s : shown) {
-      w.begin_object();
+    w.objects(shown, [&](const Shown& s) {
       w.key("experiment").value(s.experiment);
       w.key("image").value(s.image);
       w.key("overlay").value(s.overlay);
@@ -60,9 +58,7 @@ std::optional<ReportSection> scan_overlays_section(const std::vector<ExperimentI
       w.key("dust").value(s.dust);
       w.key("width").value(s.width);
       w.key("height").value(s.height);
-      w.end_object();
-    }
-    w.end_array();
+    });
   };
   return section;
 }

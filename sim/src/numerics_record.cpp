@@ -25,9 +25,7 @@ void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
   j.key("reference_dt").value(s.reference_dt);
   j.key("fracture_reference_dt").value(s.fracture_reference_dt);
   j.key("reference_position_error").value(s.reference_position_error);
-  j.key("ladder").begin_array();
-  for (const auto& p : s.ladder) {
-    j.begin_object();
+  j.key("ladder").objects(s.ladder, [&](const auto& p) {
     j.key("integrator").value(p.integrator);
     j.key("level").value(p.level);
     j.key("dt").value(p.dt);
@@ -38,12 +36,8 @@ void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
     j.key("noise_floor").value(p.noise_floor);
     j.key("wall_seconds").value(p.wall_seconds);
     j.key("steps").value(p.steps);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("orders").begin_array();
-  for (const auto& o : s.orders) {
-    j.begin_object();
+  });
+  j.key("orders").objects(s.orders, [&](const auto& o) {
     j.key("integrator").value(o.integrator);
     j.key("observable").value(o.observable);
     j.key("order").value(o.order);
@@ -51,21 +45,13 @@ void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
     j.key("at_floor").value(o.at_floor);
     j.key("curved").value(o.curved);
     j.key("local_slopes").values(o.local_slopes);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("reference_spread").begin_array();
-  for (const auto& r : s.reference_spread) {
-    j.begin_object();
+  });
+  j.key("reference_spread").objects(s.reference_spread, [&](const auto& r) {
     j.key("observable").value(r.observable);
     j.key("mean").value(r.mean);
     j.key("sd").value(r.sd);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("stability").begin_array();
-  for (const auto& r : s.stability) {
-    j.begin_object();
+  });
+  j.key("stability").objects(s.stability, [&](const auto& r) {
     j.key("integrator").value(r.integrator);
     j.key("theory_omega_dt").value(r.theory_omega_dt);
     j.key("accepted_dt").value(r.accepted_dt);
@@ -81,9 +67,7 @@ void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
     j.key("auto_fragments").value(r.auto_fragments);
     j.key("auto_wall_seconds").value(r.auto_wall_seconds);
     j.key("auto_steps").value(r.auto_steps);
-    j.end_object();
-  }
-  j.end_array();
+  });
   j.end_object();
 }
 
@@ -181,16 +165,12 @@ std::string numerics_json(const NumericsRecord& record) {
   j.key("ladder").value(options.ladder);
   j.key("fracture").value(options.fracture);
   j.end_object();
-  j.key("scenes").begin_array();
-  for (const NumericsScene& scene : record.scenes) {
-    j.begin_object();
+  j.key("scenes").objects(record.scenes, [&](const NumericsScene& scene) {
     j.key("file").value(scene.file);
     j.key("resolved_scene").value(scene.resolved_scene);
     j.key("study");
     write_study_json(j, scene.study);
-    j.end_object();
-  }
-  j.end_array();
+  });
   j.end_object();
   json_text << '\n';
   return json_text.str();

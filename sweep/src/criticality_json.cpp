@@ -78,18 +78,14 @@ void write_options(JsonWriter& j, const CriticalityAnalysis& a, const Criticalit
 }
 
 void write_controls(JsonWriter& j, const CriticalityAnalysis& a) {
-  j.key("controls").begin_array();
-  for (const auto& c : a.averages) {
-    j.begin_object();
+  j.key("controls").objects(a.averages, [&](const auto& c) {
     j.key("control").value(c.control);
     j.key("events").value(c.events);
     write_mean(j, "largest_fraction", c.largest_fraction);
     write_mean(j, "second_fraction", c.second_fraction);
     write_mean(j, "average_mass", c.average_mass);
     write_mean(j, "fragments", c.fragments);
-    j.end_object();
-  }
-  j.end_array();
+  });
 }
 
 void write_critical_point(JsonWriter& j, const CriticalityAnalysis& a, sim::Loading loading) {
@@ -178,18 +174,14 @@ void write_collapse(JsonWriter& j, const CriticalityAnalysis& a, sim::Loading lo
   j.key("tau_max_u").value(col.tau_max_u);
   j.key("paper_delta").value(paper("delta"));
   j.key("paper_tau").value(paper("tau"));
-  j.key("curves").begin_array();
-  for (const auto& c : collapse.curves) {
-    j.begin_object();
+  j.key("curves").objects(collapse.curves, [&](const auto& c) {
     j.key("control").value(c.control);
     j.key("average_mass").value(c.average_mass);
     j.key("events").value(c.events);
     j.key("used").value(c.used);
     j.key("u").values(c.u);
     j.key("density").values(c.density);
-    j.end_object();
-  }
-  j.end_array();
+  });
   j.end_object();
 }
 

@@ -41,6 +41,18 @@ class JsonWriter {
   JsonWriter& null();
   JsonWriter& values(std::span<const double> numbers);  // one array of them
 
+  // One array of objects, one per item: `write_members(item)` writes the keys and values of each.
+  template <typename Items, typename WriteMembers>
+  JsonWriter& objects(const Items& items, WriteMembers&& write_members) {
+    begin_array();
+    for (const auto& item : items) {
+      begin_object();
+      write_members(item);
+      end_object();
+    }
+    return end_array();
+  }
+
   // True once the outermost value is complete.
   [[nodiscard]] bool complete() const { return stack_.empty() && wrote_root_; }
 
