@@ -2,6 +2,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "log_bin_plot.hpp"
 #include "report_text.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
@@ -16,7 +17,7 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
   fig.width_px = 860;
   fig.height_px = 560;
   std::ostringstream s, plot;
-  s << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid lc rgb '#dddddd'\n"
+  s << log_log_axes
     << "set xlabel 'm / M_{tot}'\nset ylabel 'F(m / M_{tot})  (fragments per unit m/M_{tot}, per fragment)'\n"
     << "set key top right font ',9' spacing 1.1\nset bars small\n";
   plot << "plot ";
@@ -33,14 +34,7 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
     // Fit range of the ML line: from xmin up.
     s << "set arrow " << i + 1 << " from first " << shortest_decimal(f.table.mle.xmin / M) << ", graph 0 to first "
       << shortest_decimal(f.table.mle.xmin / M) << ", graph 1 nohead lc rgb '" << c << "' dt 2 lw 1\n";
-    DataBlock bins{"B" + id, {{}, {}, {}, {}}};
-    for (const LogBin& b : f.bins) {
-      bins.columns[0].push_back(b.centre);
-      bins.columns[1].push_back(b.density);
-      bins.columns[2].push_back(std::max(b.density - b.error, b.density * 1e-3));
-      bins.columns[3].push_back(b.density + b.error);
-    }
-    fig.data.push_back(bins);
+    fig.data.push_back(error_bar_block("B" + id, f.bins));
     // ML: F(x) = (n_tail / n) (tau - 1) / x_min (x / x_min)^-tau, x from xmin to the largest mass.
     const double largest = f.bins.empty() ? f.table.mle.xmin / M : f.bins.back().upper;
     const double x0 = f.table.mle.xmin / M;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "log_bin_plot.hpp"
 #include "report_text.hpp"
 #include "shellfrag/compare/log_binning.hpp"
 #include "shellfrag/match/load_match.hpp"
@@ -49,8 +50,7 @@ std::string distributions_figure(const match::MatchRecord& r, const match::Match
   bins.bins_per_decade = bins_per_decade;
   bins.lower = r.cut;
   std::ostringstream s, plot;
-  s << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid lc rgb '#dddddd'\n"
-    << "set xlabel 'm / M_{shell}'\nset ylabel 'F(m / M_{shell})'\nset key top right\nset bars small\n";
+  s << log_log_axes << "set xlabel 'm / M_{shell}'\nset ylabel 'F(m / M_{shell})'\nset key top right\nset bars small\n";
   plot << "plot ";
   const double best = r.evaluations[r.matched.best].load;
   int k = 0;
@@ -58,14 +58,7 @@ std::string distributions_figure(const match::MatchRecord& r, const match::Match
        {std::tuple{std::string("experiment"), &d.experiment, std::string("#1f77b4"), 7},
         std::tuple{"model at " + symbol_of(r) + " = " + significant(best, 4) + " " + r.unit, &d.model,
                    std::string("#d62728"), 4}}) {
-    DataBlock b{"B" + std::to_string(k), {{}, {}, {}, {}}};
-    for (const LogBin& bin : log_binned_density(*sample, bins)) {
-      b.columns[0].push_back(bin.centre);
-      b.columns[1].push_back(bin.density);
-      b.columns[2].push_back(std::max(bin.density - bin.error, bin.density * 1e-3));
-      b.columns[3].push_back(bin.density + bin.error);
-    }
-    fig.data.push_back(b);
+    fig.data.push_back(error_bar_block("B" + std::to_string(k), log_binned_density(*sample, bins)));
     plot << (k ? ", \\\n     " : "") << "$B" << k << " using 1:2:3:4 with yerrorbars pt " << point << " ps 0.7 lc rgb '"
          << colour << "' title " << gp_text(name);
     ++k;

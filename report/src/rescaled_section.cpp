@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "log_bin_plot.hpp"
 #include "report_text.hpp"
 #include "shellfrag/compare/fragment_moments.hpp"
 #include "shellfrag/compare/log_binning.hpp"
@@ -30,8 +31,8 @@ std::optional<ReportSection> rescaled_section(const std::vector<ModelInput>& mod
   fig.width_px = 760;
   fig.height_px = 500;
   std::ostringstream s, plot;
-  s << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid lc rgb '#dddddd'\n"
-    << "set xlabel 'm / M'\nset ylabel 'F(m) M^{" << num(delta, 3) << "}'\nset key top right font ',9'\n";
+  s << log_log_axes << "set xlabel 'm / M'\nset ylabel 'F(m) M^{" << num(delta, 3)
+    << "}'\nset key top right font ',9'\n";
   plot << "plot ";
   // Inputs are the experiments, then the models (run_report): a fit's model is input - experiments.
   const std::size_t experiments = fits.inputs - models.size();
