@@ -124,12 +124,37 @@ TEST(CriticalPoint, RecoversImpactCriticalPointAndBothBranchesWithoutNoise) {
   EXPECT_NEAR(p.gamma_below, kGamma, 1e-5);
 }
 
+// The estimates of c and alpha over independent sweeps, with their bootstrap errors.
+struct EstimatesOverSweeps {
+  std::vector<double> c_hat, alpha_hat, c_sd, alpha_sd;
+
+  void add(const CriticalPoint& p, const CriticalBootstrap& b) {
+    c_hat.push_back(p.critical), alpha_hat.push_back(p.alpha);
+    c_sd.push_back(b.critical.sd), alpha_sd.push_back(b.alpha.sd);
+  }
+
+  static double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  }
+
+  // The mean bootstrap error lies between `low` and `high` times the spread of the estimates.
+  void expect_errors_match_spread(double low, double high) const {
+    const double true_alpha_sd = spread(alpha_hat).sd, true_c_sd = spread(c_hat).sd;
+    EXPECT_GT(mean(alpha_sd), low * true_alpha_sd);
+    EXPECT_LT(mean(alpha_sd), high * true_alpha_sd);
+    EXPECT_GT(mean(c_sd), low * true_c_sd);
+    EXPECT_LT(mean(c_sd), high * true_c_sd);
+  }
+};
+
 // With noise: the estimate is within 4 bootstrap standard deviations of the truth, and the
 // bootstrap standard deviation matches the spread of the estimates over independent data sets
 // (within a factor 2: 24 data sets estimate a standard deviation to about 15%).
 TEST(CriticalPoint, BootstrapErrorsMatchTheSpreadOverIndependentSweeps) {
   CriticalOptions o;
-  std::vector<double> c_hat, alpha_hat, c_sd, alpha_sd;
+  EstimatesOverSweeps sweeps;
   for (std::uint64_t s = 0; s < 24; ++s) {
     const auto events = synthetic(kPressureGrid, Load::pressure, 8, 0.15, 100 + s);
     const CriticalPoint p = find_critical_point(control_averages(events), o);
@@ -138,20 +163,11 @@ TEST(CriticalPoint, BootstrapErrorsMatchTheSpreadOverIndependentSweeps) {
     EXPECT_LT(std::abs(p.critical - kC), 4 * b.critical.sd + 1e-9) << s;
     EXPECT_LT(std::abs(p.alpha - kAlpha), 4 * b.alpha.sd) << s;
     EXPECT_LT(std::abs(p.gamma - kGamma), 4 * b.gamma.sd) << s;
-    c_hat.push_back(p.critical), alpha_hat.push_back(p.alpha);
-    c_sd.push_back(b.critical.sd), alpha_sd.push_back(b.alpha.sd);
+    sweeps.add(p, b);
   }
-  const auto mean = [](const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return s / static_cast<double>(v.size());
-  };
-  const double true_alpha_sd = spread(alpha_hat).sd, true_c_sd = spread(c_hat).sd;
-  EXPECT_GT(mean(alpha_sd), 0.5 * true_alpha_sd);
-  EXPECT_LT(mean(alpha_sd), 2.0 * true_alpha_sd);
-  EXPECT_GT(mean(c_sd), 0.5 * true_c_sd);
-  EXPECT_LT(mean(c_sd), 2.0 * true_c_sd);
-  EXPECT_LT(std::abs(mean(alpha_hat) - kAlpha), 3 * true_alpha_sd / std::sqrt(24.0) + 0.01);
+  sweeps.expect_errors_match_spread(0.5, 2.0);
+  EXPECT_LT(std::abs(EstimatesOverSweeps::mean(sweeps.alpha_hat) - kAlpha),
+            3 * spread(sweeps.alpha_hat).sd / std::sqrt(24.0) + 0.01);
 }
 
 // Seed s is the same mesh at every control value, so one realization's events are correlated
@@ -163,7 +179,7 @@ TEST(CriticalPoint, BootstrapErrorsMatchTheSpreadOverIndependentSweeps) {
 // it into noise and gives errors several times too large.
 TEST(CriticalPoint, BootstrapResamplesWholeSeedsAcrossControlValues) {
   CriticalOptions o;
-  std::vector<double> c_hat, alpha_hat, c_sd, alpha_sd;
+  EstimatesOverSweeps sweeps;
   for (std::uint64_t s = 0; s < 16; ++s) {
     auto events = synthetic(kPressureGrid, Load::pressure, 8, 0.03, 300 + s);
     Rng rng(900 + s);
@@ -177,19 +193,9 @@ TEST(CriticalPoint, BootstrapResamplesWholeSeedsAcrossControlValues) {
     const CriticalPoint p = find_critical_point(control_averages(events), o);
     const CriticalBootstrap b = bootstrap_critical_point(events, p, o, 100, s);
     EXPECT_EQ(b.failed, 0u);
-    c_hat.push_back(p.critical), alpha_hat.push_back(p.alpha);
-    c_sd.push_back(b.critical.sd), alpha_sd.push_back(b.alpha.sd);
+    sweeps.add(p, b);
   }
-  const auto mean = [](const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return s / static_cast<double>(v.size());
-  };
-  const double true_alpha_sd = spread(alpha_hat).sd, true_c_sd = spread(c_hat).sd;
-  EXPECT_GT(mean(alpha_sd), 0.4 * true_alpha_sd);
-  EXPECT_LT(mean(alpha_sd), 2.5 * true_alpha_sd);
-  EXPECT_GT(mean(c_sd), 0.4 * true_c_sd);
-  EXPECT_LT(mean(c_sd), 2.5 * true_c_sd);
+  sweeps.expect_errors_match_spread(0.4, 2.5);
 }
 
 // A grid with seeds missing at some control values still bootstraps (those values fall back to
