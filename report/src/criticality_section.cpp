@@ -98,21 +98,19 @@ std::vector<NamedFigure> criticality_figures(const sweep::CriticalityRecord& r) 
                           "$C using 1:4:5 with yerrorlines pt 5 title '<M_{2nd}/M_{tot}>'";
     out.push_back(std::move(order));
 
-    NamedFigure mass{"average-mass", {}};
-    mass.figure.title = "Average fragment mass" + where;
-    mass.figure.data.push_back({"C", {c.x, c.mass, c.mass_err}});
-    mass.figure.script = xlabel + crit +
-                         "set ylabel '<M_2/M_1>/M_{tot}'\nset logscale y\n"
-                         "plot $C using 1:2:3 with yerrorlines pt 7 title 'average mass'";
-    out.push_back(std::move(mass));
-
-    NamedFigure frag{"fragments", {}};
-    frag.figure.title = "Number of fragments" + where;
-    frag.figure.data.push_back({"C", {c.x, c.fragments, c.fragments_err}});
-    frag.figure.script = xlabel + crit +
-                         "set ylabel 'fragments per event'\nset logscale y\n"
-                         "plot $C using 1:2:3 with yerrorlines pt 7 title 'mean fragment count'";
-    out.push_back(std::move(frag));
+    // One mean with its error bars against the control value, on a log y axis.
+    const auto against_control = [&](const std::string& stem, const std::string& title, const Column& y,
+                                     const Column& err, const std::string& ylabel, const std::string& legend) {
+      NamedFigure f{stem, {}};
+      f.figure.title = title + where;
+      f.figure.data.push_back({"C", {c.x, y, err}});
+      f.figure.script = xlabel + crit + "set ylabel '" + ylabel + "'\nset logscale y\n" +
+                        "plot $C using 1:2:3 with yerrorlines pt 7 title '" + legend + "'";
+      out.push_back(std::move(f));
+    };
+    against_control("average-mass", "Average fragment mass", c.mass, c.mass_err, "<M_2/M_1>/M_{tot}", "average mass");
+    against_control("fragments", "Number of fragments", c.fragments, c.fragments_err, "fragments per event",
+                    "mean fragment count");
 
     const auto loglog = [&](const std::string& stem, const std::string& title, const Column& y, const Column& err,
                             const LineFit& above, const LineFit& below, const std::string& ylabel,
