@@ -110,6 +110,14 @@ std::vector<T> read_dataset(hid_t parent, const std::string& where, std::string_
   return values;
 }
 
+// The callback of H5Literate and H5Aiterate2 that collects each name visited into the
+// std::vector<std::string> at `names`.
+template <typename Info>
+herr_t append_name(hid_t, const char* name, const Info*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->emplace_back(name);
+  return 0;
+}
+
 }  // namespace
 
 Handle::Handle(std::int64_t id) : id_(id) {}
@@ -194,13 +202,7 @@ Group Group::create_group(std::string_view name) {
 
 std::vector<std::string> Group::children() const {
   std::vector<std::string> names;
-  H5Literate(
-      self_.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr,
-      [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-        return 0;
-      },
-      &names);
+  H5Literate(self_.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, append_name<H5L_info_t>, &names);
   return names;
 }
 
@@ -369,13 +371,7 @@ std::vector<std::string> Group::attribute_names() const {
     H5Pclose(props);
   }
   const H5_index_t index = (flags & H5P_CRT_ORDER_INDEXED) ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
-  H5Aiterate2(
-      self_.id(), index, H5_ITER_INC, nullptr,
-      [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
-        static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-        return 0;
-      },
-      &names);
+  H5Aiterate2(self_.id(), index, H5_ITER_INC, nullptr, append_name<H5A_info_t>, &names);
   return names;
 }
 
