@@ -14,6 +14,7 @@
 #include "numpy_arrays.hpp"
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/report/report_inputs.hpp"
+#include "without_gil.hpp"
 
 namespace shellfrag::python {
 namespace {
@@ -45,11 +46,7 @@ void add_file_readers(py::module_& m) {
   m.def(
       "read_sample",
       [](const std::string& path, const std::string& group, const std::string& column) {
-        SampleFile file;
-        {
-          py::gil_scoped_release unlocked;
-          file = read_mass_sample(path, {group, column});
-        }
+        SampleFile file = without_gil([&] { return read_mass_sample(path, {group, column}); });
         py::dict d = sample_dict(std::move(file.sample));
         d["format"] = std::string(format_name(file.format));
         d["written_by"] = file.written_by;
@@ -60,11 +57,7 @@ void add_file_readers(py::module_& m) {
   m.def(
       "read_run",
       [](const std::string& path) {
-        report::ModelInput r;
-        {
-          py::gil_scoped_release unlocked;
-          r = report::read_model(path);
-        }
+        report::ModelInput r = without_gil([&] { return report::read_model(path); });
         py::dict d = sample_dict(std::move(r.sample));
         d["file"] = file_dict(r.file);
         d["load_kind"] = r.load_kind;
@@ -98,11 +91,7 @@ void add_file_readers(py::module_& m) {
   m.def(
       "read_experiment",
       [](const std::string& path) {
-        report::ExperimentInput e;
-        {
-          py::gil_scoped_release unlocked;
-          e = report::read_experiment(path);
-        }
+        report::ExperimentInput e = without_gil([&] { return report::read_experiment(path); });
         py::dict d = sample_dict(std::move(e.sample));
         d["file"] = file_dict(e.file);
         d["settings"] = e.settings;

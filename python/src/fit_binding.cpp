@@ -16,6 +16,7 @@
 #include "shellfrag/compare/mass_sample.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "without_gil.hpp"
 
 namespace shellfrag::python {
 namespace {
@@ -129,11 +130,8 @@ void add_fit(py::module_& m) {
         o.seed = seed;
         o.threads = threads;
         o.significance = significance;
-        EstimatorTable table;
-        {
-          py::gil_scoped_release unlocked;  // the bootstrap runs for seconds on its own threads
-          table = fit_every_estimator(m, total, o, where);
-        }
+        // The bootstrap runs for seconds on its own threads.
+        const EstimatorTable table = without_gil([&] { return fit_every_estimator(m, total, o, where); });
         return table_dict(table);
       },
       py::arg("masses"), py::arg("total_mass"), py::arg("kind"), py::arg("xmin"), py::arg("xmax"), py::arg("min_tail"),
