@@ -7,6 +7,7 @@
 #include "gsl_support.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
+#include "tail_ks.hpp"
 
 namespace shellfrag {
 namespace {
@@ -46,17 +47,11 @@ double ks_discrete(const SortedMasses& s, std::size_t i, double xmin, double tau
   }
   const double z0 = xmin == s.value[i] ? z_at[i] : detail::hurwitz_zeta(tau, xmin);
   const double nt = static_cast<double>(s.at_or_above[i]);
-  double below = 0.0;
-  double d = 0.0;
-  for (std::size_t k = i; k < U; ++k) {
-    const double before = below / nt;
-    below += static_cast<double>(s.count(k));
-    const double after = below / nt;
+  return detail::max_over_empirical_steps(s, i, U, nt, [&](std::size_t k, double before, double after) {
     const double p_before = 1.0 - z_at[k] / z0;  // P(M <= value[k] - 1)
     const double p_at = 1.0 - z_above[k] / z0;   // P(M <= value[k])
-    d = std::max(d, std::max(std::fabs(p_before - before), std::fabs(p_at - after)));
-  }
-  return d;
+    return std::max(std::fabs(p_before - before), std::fabs(p_at - after));
+  });
 }
 
 TailFit fit_at(const SortedMasses& s, std::size_t i, double xmin, MassKind kind) {

@@ -10,23 +10,32 @@
 
 namespace shellfrag::detail {
 
-template <class Cdf>
-double ks_tail(const SortedMasses& s, std::size_t i, std::size_t end, MassKind kind, Cdf&& cdf) {
-  const double nt = static_cast<double>(s.at_or_above[i] - (end < s.distinct() ? s.at_or_above[end] : 0));
+// The walk every KS distance of a tail makes: for each distinct value k in [i, end), of the `nt`
+// masses of the tail, `distance(k, before, after)` compares the model with the empirical CDF just
+// below value[k] (`before`) and at it (`after`); the largest distance is returned.
+template <class Distance>
+double max_over_empirical_steps(const SortedMasses& s, std::size_t i, std::size_t end, double nt, Distance&& distance) {
   double below = 0.0;
   double d = 0.0;
   for (std::size_t k = i; k < end; ++k) {
     const double before = below / nt;
     below += static_cast<double>(s.count(k));
     const double after = below / nt;
-    if (kind == MassKind::continuous) {
-      const double f = cdf(s.value[k]);
-      d = std::max(d, std::max(f - before, after - f));
-    } else {
-      d = std::max(d, std::max(std::fabs(cdf(s.value[k] - 0.5) - before), std::fabs(cdf(s.value[k] + 0.5) - after)));
-    }
+    d = std::max(d, distance(k, before, after));
   }
   return d;
+}
+
+template <class Cdf>
+double ks_tail(const SortedMasses& s, std::size_t i, std::size_t end, MassKind kind, Cdf&& cdf) {
+  const double nt = static_cast<double>(s.at_or_above[i] - (end < s.distinct() ? s.at_or_above[end] : 0));
+  return max_over_empirical_steps(s, i, end, nt, [&](std::size_t k, double before, double after) {
+    if (kind == MassKind::continuous) {
+      const double f = cdf(s.value[k]);
+      return std::max(f - before, after - f);
+    }
+    return std::max(std::fabs(cdf(s.value[k] - 0.5) - before), std::fabs(cdf(s.value[k] + 0.5) - after));
+  });
 }
 
 // ln((e^y - 1) / y), accurate for all y (0 at y = 0).
