@@ -15,6 +15,25 @@ namespace {
 
 using testing::JsonParser;
 
+// objects() writes what the array, object and key calls by hand write.
+TEST(JsonWriter, ObjectsIsOneObjectPerItem) {
+  struct Point {
+    double x;
+    int n;
+  };
+  const std::vector<Point> points{{0.5, 1}, {2.0, 3}};
+  std::ostringstream by_hand, with_objects;
+  JsonWriter a(by_hand), b(with_objects);
+  a.begin_object().key("points").begin_array();
+  for (const Point& p : points) a.begin_object().key("x").value(p.x).key("n").value(p.n).end_object();
+  a.end_array().key("none").begin_array().end_array().end_object();
+  b.begin_object().key("points").objects(points, [&](const Point& p) { b.key("x").value(p.x).key("n").value(p.n); });
+  b.key("none").objects(std::vector<Point>{}, [](const Point&) {});
+  b.end_object();
+  EXPECT_TRUE(b.complete());
+  EXPECT_EQ(with_objects.str(), by_hand.str());
+}
+
 TEST(JsonWriter, WritesNestedValuesThatParseBack) {
   std::ostringstream out;
   JsonWriter j(out);
