@@ -4,6 +4,7 @@ find_package(tomlplusplus 3 REQUIRED)
 
 add_library(shellfrag_core
   src/atomic_file.cpp
+  src/backslash_quoted.cpp
   src/config.cpp
   src/csv_text.cpp
   src/display_text.cpp

@@ -3,26 +3,15 @@
 #include <cmath>
 #include <tuple>
 
+#include "shellfrag/core/backslash_quoted.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/whole_number.hpp"
 #include "shellfrag/imaging/image_resolution.hpp"
 
 namespace shellfrag::imaging {
-namespace {
 
-// A TOML string literal of any text (the value of a key= assignment).
-std::string toml_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
+// The text values of the options go into the configuration as TOML basic strings (backslash_quoted).
 Config scan_config(const ScanOverrides& o) {
   Config config = o.config_file.empty() ? Config::empty("command line") : Config::from_file(o.config_file);
   if (o.dpi) {
@@ -31,10 +20,10 @@ Config scan_config(const ScanOverrides& o) {
     }
     config.set("dpi=" + shortest_decimal(*o.dpi), "--dpi " + shortest_decimal(*o.dpi));
   }
-  if (o.foreground) config.set("foreground=" + toml_string(*o.foreground), "--foreground " + *o.foreground);
+  if (o.foreground) config.set("foreground=" + backslash_quoted(*o.foreground), "--foreground " + *o.foreground);
   if (o.threshold) {
     if (*o.threshold == "otsu" || *o.threshold == "adaptive") {
-      config.set("threshold.method=" + toml_string(*o.threshold), "--threshold " + *o.threshold);
+      config.set("threshold.method=" + backslash_quoted(*o.threshold), "--threshold " + *o.threshold);
     } else {
       const double t = parse_whole_number(*o.threshold).value_or(NAN);
       if (!std::isfinite(t)) {
@@ -55,7 +44,7 @@ Config scan_config(const ScanOverrides& o) {
   }
   if (o.flat) {
     config.set("illumination.method=\"flat\"");
-    config.set("illumination.flat=" + toml_string(*o.flat));
+    config.set("illumination.flat=" + backslash_quoted(*o.flat));
   }
   if (o.background) config.set("illumination.method=\"background\"");
   if (o.background_radius)
@@ -71,7 +60,7 @@ Config scan_config(const ScanOverrides& o) {
   if (o.split_fraction)
     config.set("split.peak_fraction=" + shortest_decimal(*o.split_fraction),
                "--split-fraction " + shortest_decimal(*o.split_fraction));
-  if (o.loading) config.set("experiment.loading=" + toml_string(*o.loading), "--loading " + *o.loading);
+  if (o.loading) config.set("experiment.loading=" + backslash_quoted(*o.loading), "--loading " + *o.loading);
   const std::tuple<const char*, const char*, const std::optional<double>&> stated[] = {
       {"--drop-height", "experiment.drop_height", o.drop_height},
       {"--hole-diameter", "experiment.hole_diameter", o.hole_diameter},

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "shellfrag/core/backslash_quoted.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/report/html.hpp"
@@ -61,16 +62,6 @@ bool valid_block_name(const std::string& name) {
   return true;
 }
 
-// "sans,11" -> sans,11 inside a gnuplot string: only the quote needs care.
-std::string gnuplot_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string script_text(const GnuplotFigure& figure) {
   std::ostringstream s;
   s << "set encoding utf8\n";
@@ -93,7 +84,8 @@ std::string script_text(const GnuplotFigure& figure) {
     s << "EOD\n";
   }
   s << "set terminal svg size " << figure.width_px << ',' << figure.height_px << " enhanced font "
-    << gnuplot_string(figure.font) << " background \"white\"\n"
+    << backslash_quoted(figure.font)  // "sans,11": a gnuplot string
+    << " background \"white\"\n"
     << "set output\n"  // stdout
     << figure.script << '\n';
   return s.str();
