@@ -9,6 +9,7 @@
 #include "shellfrag/compare/power_law_fit.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
@@ -44,12 +45,8 @@ TEST(EstimatorTable, RefusesAnOptionOutOfRangeWithTheSameMessage) {
   EstimatorOptions o;
   o.xmin = -1.0;
   const std::vector<double> m{1.0, 2.0, 3.0};
-  try {
-    fit_every_estimator(m, 6.0, o);
-    FAIL() << "accepted xmin -1";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), estimator_option_problem(o));
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { fit_every_estimator(m, 6.0, o); });
+  EXPECT_EQ(message, estimator_option_problem(o));
 }
 
 TEST(EstimatorTable, TheMleRowIsTheMaximumLikelihoodFitAndEveryMethodHasARow) {

@@ -317,14 +317,10 @@ TEST(Formats, WriteFailuresNameTheFinalFileNotTheTemporaryOne) {
   TempDir dir;
   std::filesystem::create_directory(dir / "taken.h5");  // a directory where the result should go
   for (const auto format : {SampleFormat::hdf5, SampleFormat::text}) {
-    try {
-      write_mass_sample(sample_of_size(3), dir / "taken.h5", format);
-      FAIL() << "wrote over a directory";
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("taken.h5"), std::string::npos) << message;
-      EXPECT_EQ(message.find(".tmp-"), std::string::npos) << message;
-    }
+    const std::string message =
+        testing::error_message_of<InputError>([&] { write_mass_sample(sample_of_size(3), dir / "taken.h5", format); });
+    EXPECT_NE(message.find("taken.h5"), std::string::npos) << message;
+    EXPECT_EQ(message.find(".tmp-"), std::string::npos) << message;
   }
   EXPECT_EQ(dir.entry_count(), 1u);  // only the directory: the temporary files are gone
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
@@ -24,12 +25,8 @@ TEST(MassSample, BadMassesAreRejectedNamingTheIndex) {
                            std::numeric_limits<double>::denorm_min(), 6.9213979e-310}) {
     MassSample s = valid_sample();
     s.masses[1] = bad;
-    try {
-      validate(s, "file.h5");
-      FAIL() << "accepted mass " << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("file.h5: mass[1]"), std::string::npos) << e.what();
-    }
+    const std::string message = testing::error_message_of<InputError>([&] { validate(s, "file.h5"); });
+    EXPECT_NE(message.find("file.h5: mass[1]"), std::string::npos) << message;
   }
 }
 

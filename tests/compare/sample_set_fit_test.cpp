@@ -12,6 +12,7 @@
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/json_value.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
@@ -114,12 +115,8 @@ TEST(SampleSetFit, RefusesAnOptionByItsCallersNameAndAFileByItsName) {
       },
       UsageError);
   const std::vector<std::string> missing{files.paths[0], (files.dir / "missing.txt").string()};
-  try {
-    fit_sample_files(missing, quick());
-    FAIL() << "read a missing file";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.txt"), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { fit_sample_files(missing, quick()); });
+  EXPECT_NE(message.find("missing.txt"), std::string::npos) << message;
 }
 
 }  // namespace

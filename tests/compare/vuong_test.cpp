@@ -10,6 +10,7 @@
 #include "shellfrag/compare/cutoff_power_law.hpp"
 #include "shellfrag/compare/random_masses.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
@@ -85,12 +86,10 @@ TEST(Vuong, DiscreteDataAndBadInput) {
 TEST(Vuong, DiscreteDataAtSmallXminAreRefusedAndAcceptedOnesHoldTheirSize) {
   Rng rng(11);
   const auto small = draw_sample(5000, [&] { return draw_discrete_power_law(rng, 2.5, 2.0); });
-  try {
+  const std::string message = testing::error_message_of<InputError>([&] {
     vuong_tests(small, {MassKind::discrete, 2.0, 0.1});
-    ADD_FAILURE() << "xmin = 2 with 5000 masses accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("midpoint"), std::string::npos) << e.what();
-  }
+  });
+  EXPECT_NE(message.find("midpoint"), std::string::npos) << message;
   EXPECT_THROW(fit_cutoff_power_law(small, {MassKind::discrete, 2.0}), InputError);
   EXPECT_THROW(fit_bounded_power_law(small, {MassKind::discrete, 2.0}), InputError);
   // Accepted: 1000 masses at xmin = 8 (n eps^2 = 0.03). The alternatives are rejected in

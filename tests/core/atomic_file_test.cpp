@@ -9,6 +9,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag {
@@ -59,24 +60,17 @@ TEST(AtomicFile, ExistingResultIsReplacedOnlyAtCommit) {
 
 TEST(AtomicFile, MissingDirectoryIsAnInputErrorNamingIt) {
   TempDir dir;
-  try {
-    AtomicFile out(dir / "no-such-dir" / "x.h5");
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("no-such-dir"), std::string::npos) << e.what();
-  }
+  const std::string message =
+      testing::error_message_of<InputError>([&] { AtomicFile out(dir / "no-such-dir" / "x.h5"); });
+  EXPECT_NE(message.find("no-such-dir"), std::string::npos) << message;
 }
 
 // A folder under the final name is found before any work, not at the rename.
 TEST(AtomicFile, AFolderUnderTheFinalNameIsAnInputErrorAtOnce) {
   TempDir dir;
   std::filesystem::create_directories(dir / "run.xdmf");
-  try {
-    AtomicFile out(dir / "run.xdmf");
-    FAIL() << "accepted a folder";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.xdmf: is a folder"), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { AtomicFile out(dir / "run.xdmf"); });
+  EXPECT_NE(message.find("run.xdmf: is a folder"), std::string::npos) << message;
   EXPECT_EQ(dir.entry_count(), 1u);
 }
 
@@ -138,13 +132,9 @@ TEST(AtomicFile, CommitTogetherIsAllOrNothing) {
       write_file(json.temp_path(), "new json");
       std::filesystem::create_directories(dir / "report.json" / "in-the-way");  // appears after the check
       AtomicFile* const both[] = {&html, &json};
-      try {
-        AtomicFile::commit_together(both);
-        FAIL() << "committed over a folder";
-      } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("report.json: cannot rename"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("rolled back"), std::string::npos) << e.what();
-      }
+      const std::string message = testing::error_message_of<InputError>([&] { AtomicFile::commit_together(both); });
+      EXPECT_NE(message.find("report.json: cannot rename"), std::string::npos) << message;
+      EXPECT_NE(message.find("rolled back"), std::string::npos) << message;
     }
     if (existed_before) {
       EXPECT_EQ(read_file(dir / "report.html"), "old html");

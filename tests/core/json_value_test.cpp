@@ -60,18 +60,9 @@ TEST(JsonValue, InvalidTextNamesSourceAndOffset) {
 
 TEST(JsonValue, WrongKindAndMissingKeyAreInputErrors) {
   const JsonValue doc = parse_json(R"({"tau": "1.3"})", "in.json");
-  try {
-    (void)doc["tau"].number();
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "JSON: expected a number, found string");
-  }
-  try {
-    (void)doc["xmin"];
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "JSON: no key \"xmin\"");
-  }
+  EXPECT_EQ(testing::error_message_of<InputError>([&] { (void)doc["tau"].number(); }),
+            "JSON: expected a number, found string");
+  EXPECT_EQ(testing::error_message_of<InputError>([&] { (void)doc["xmin"]; }), "JSON: no key \"xmin\"");
   EXPECT_THROW((void)doc.array(), InputError);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag {
 namespace {
@@ -52,27 +53,19 @@ TEST(MemoryBudget, TheUserLimitCapsTheBudgetInPowersOf1024) {
 TEST(MemoryBudget, AMalformedLimitIsAnInputErrorNamingTheVariable) {
   for (const char* bad : {"lots", "-1G", "0", "4GB", "1e30"}) {
     const MemoryLimit limit(bad);
-    try {
-      (void)memory_budget_bytes();
-      FAIL() << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("SHELLFRAG_MEMORY_LIMIT = '" + std::string(bad) + "'"), std::string::npos)
-          << e.what();
-    }
+    const std::string message = testing::error_message_of<InputError>([&] { (void)memory_budget_bytes(); });
+    EXPECT_NE(message.find("SHELLFRAG_MEMORY_LIMIT = '" + std::string(bad) + "'"), std::string::npos) << message;
   }
 }
 
 TEST(MemoryBudget, RequireMemoryRefusesWithBothNumbers) {
   const MemoryLimit limit("1M");
   EXPECT_NO_THROW(require_memory(1024.0 * 1024.0, "fits exactly"));
-  try {
-    require_memory(2.7e9, "bomb.png: 30000 x 30000 px");
-    FAIL() << "2.7 GB accepted under a 1 MiB budget";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "bomb.png: 30000 x 30000 px needs about 2.7 GB of memory; 1.0 MB are available (the machine's free "
-              "memory, its cgroup limit or SHELLFRAG_MEMORY_LIMIT)");
-  }
+  const std::string message =
+      testing::error_message_of<InputError>([&] { require_memory(2.7e9, "bomb.png: 30000 x 30000 px"); });
+  EXPECT_EQ(message,
+            "bomb.png: 30000 x 30000 px needs about 2.7 GB of memory; 1.0 MB are available (the machine's free "
+            "memory, its cgroup limit or SHELLFRAG_MEMORY_LIMIT)");
 }
 
 TEST(MemoryBudget, MemoryTextUsesDecimalUnits) {

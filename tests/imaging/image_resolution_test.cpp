@@ -9,6 +9,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/imaging/grey_image.hpp"
 #include "shellfrag/imaging/scan_image.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {
@@ -164,12 +165,9 @@ TEST(ImageResolution, AbsurdMetadataIsAnErrorNamingTheFile) {
   GreyImage image = testing::to_grey(testing::page(8, 8));
   image.resolution = Resolution{0.0254, 0.0254, ""};  // 1 pixel per metre
   write_grey_image(image, dir / "silly.png");
-  try {
-    read_grey_image(dir / "silly.png");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("silly.png: PNG pHYs states dpi 0.0254"), std::string::npos) << e.what();
-  }
+  const std::string message =
+      shellfrag::testing::error_message_of<InputError>([&] { read_grey_image(dir / "silly.png"); });
+  EXPECT_NE(message.find("silly.png: PNG pHYs states dpi 0.0254"), std::string::npos) << message;
 }
 
 // JPEG's block artefacts and sensor noise (sigma 12) stay far below the half contrast

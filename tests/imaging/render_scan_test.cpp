@@ -20,6 +20,7 @@
 #include "shellfrag/imaging/scan_truth.hpp"
 #include "shellfrag/imaging/shell_geometry.hpp"
 #include "shellfrag/io/h5.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::imaging {
@@ -105,13 +106,8 @@ TEST(LayFlat, PiecesKeepTheirAreaAndTheirMassAndLieFromTheOrigin) {
 
 TEST(LayFlat, AFragmentCoveringTheWholeShellCannotBeLaidFlat) {
   const ShellGeometry g = run(1, [](const Vec3&) { return std::int64_t{0}; });
-  try {
-    (void)lay_flat(g, 45);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fragment 0 (42 of 42 nodes) covers the point opposite"), std::string::npos)
-        << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { (void)lay_flat(g, 45); });
+  EXPECT_NE(message.find("fragment 0 (42 of 42 nodes) covers the point opposite"), std::string::npos) << message;
 }
 
 // A shell with one node knocked out passes the antipode check (the point opposite the big
@@ -120,13 +116,8 @@ TEST(LayFlat, AFragmentCoveringTheWholeShellCannotBeLaidFlat) {
 TEST(LayFlat, AShellWithOneNodeKnockedOutFoldsAndIsRefusedNamingTheFragment) {
   std::int64_t node = 0;
   const ShellGeometry g = run(3, [&](const Vec3&) { return std::int64_t{node++ == 100 ? 1 : 0}; });
-  try {
-    (void)lay_flat(g, 45);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fragment 0 (641 of 642 nodes) folds over itself"), std::string::npos)
-        << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { (void)lay_flat(g, 45); });
+  EXPECT_NE(message.find("fragment 0 (641 of 642 nodes) folds over itself"), std::string::npos) << message;
   // Every cell of a proper piece keeps its orientation: the octants lay flat.
   EXPECT_NO_THROW((void)lay_flat(run(3, testing::octants_with_singles(0.97)), 45));
 }
@@ -377,13 +368,9 @@ TEST(ShellGeometry, BadRunFilesNameTheFileAndTheDataset) {
     h5::File f = h5::File::create(dir / "empty.h5");
     f.close();
   }
-  try {
-    (void)read_shell_geometry(dir / "empty.h5");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("empty.h5: no /particles/shell/initial_position"), std::string::npos)
-        << e.what();
-  }
+  const std::string message =
+      testing::error_message_of<InputError>([&] { (void)read_shell_geometry(dir / "empty.h5"); });
+  EXPECT_NE(message.find("empty.h5: no /particles/shell/initial_position"), std::string::npos) << message;
   testing::write_icosphere_run(dir / "bad.h5", 1, 1.0, [](const Vec3& u) { return u[2] > 0 ? 0 : 99; });
   EXPECT_THROW((void)read_shell_geometry(dir / "bad.h5"), InputError);  // id 99 >= 42 nodes
   EXPECT_THROW((void)read_shell_geometry(dir / "missing.h5"), InputError);

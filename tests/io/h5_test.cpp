@@ -7,6 +7,7 @@
 
 #include "shellfrag/compare/mass_sample_io.hpp"
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::h5 {
@@ -142,15 +143,12 @@ TEST(H5, AGlobalHeapThatWouldHangLibhdf5IsRefused) {
   ASSERT_NE(at, std::string::npos);
   for (std::size_t k = 0; k < 16; ++k) bytes[at + 16 + k] = '\0';
   testing::write_file(path, bytes);
-  try {
-    (void)File::open_read(path).string_attribute("unit");
-    FAIL() << "read a string through a looping global heap";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("py.h5:/@unit: corrupt file: the global heap collection at byte " +
-                                         std::to_string(at) + " holds an object of size 0"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string message =
+      testing::error_message_of<InputError>([&] { (void)File::open_read(path).string_attribute("unit"); });
+  EXPECT_NE(message.find("py.h5:/@unit: corrupt file: the global heap collection at byte " + std::to_string(at) +
+                         " holds an object of size 0"),
+            std::string::npos)
+      << message;
 }
 
 // Found by fuzz_mass_sample_hdf5 (the files are its inputs): a variable-length string whose
@@ -163,17 +161,12 @@ TEST(H5, CorruptVariableLengthStringsAreErrorsNotCrashes) {
   for (const char* name : {"vlen-index-crash.h5", "vlen-length-4gib.h5"}) {
     SCOPED_TRACE(name);
     const auto path = std::filesystem::path(SHELLFRAG_SOURCE_DIR) / "tests/data/hostile" / name;
-    try {
-      (void)read_mass_sample(path);
-      FAIL() << "read a corrupt string";
-    } catch (const InputError& e) {
-      const std::string what = e.what();
-      const bool refused =
-          what.find(std::string(name) + ":/fragments@unit: cannot read attribute") != std::string::npos;
-      const bool timed_out = what.find(std::string(name) + ": libhdf5 took more than 30 s on it") != std::string::npos;
-      EXPECT_TRUE(refused || (timed_out && std::string(name) == "vlen-length-4gib.h5")) << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    const std::string message = testing::error_message_of<InputError>([&] { (void)read_mass_sample(path); });
+    const std::string what = message;
+    const bool refused = what.find(std::string(name) + ":/fragments@unit: cannot read attribute") != std::string::npos;
+    const bool timed_out = what.find(std::string(name) + ": libhdf5 took more than 30 s on it") != std::string::npos;
+    EXPECT_TRUE(refused || (timed_out && std::string(name) == "vlen-length-4gib.h5")) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);  // nothing left open in this process
   }
 }
@@ -182,12 +175,8 @@ TEST(H5, MissingAndNonHdf5FilesAreInputErrorsNamingTheFile) {
   testing::TempDir dir;
   testing::write_file(dir / "text.h5", "not hdf5 at all\n");
   for (const auto& path : {dir / "missing.h5", dir / "text.h5"}) {
-    try {
-      (void)File::open_read(path);
-      FAIL() << "opened " << path;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-    }
+    const std::string message = testing::error_message_of<InputError>([&] { (void)File::open_read(path); });
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   }
   EXPECT_FALSE(has_hdf5_signature(dir / "text.h5"));
   EXPECT_FALSE(has_hdf5_signature(dir / "missing.h5"));

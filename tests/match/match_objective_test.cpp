@@ -9,6 +9,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/match/shell_fractions.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::match {
 namespace {
@@ -71,25 +72,16 @@ TEST(CompareShells, TheJackknifeErrorGrowsWithTheSpreadOfTheModelsShells) {
 TEST(CompareShells, TooFewFragmentsAboveTheCutIsAnError) {
   const std::vector<ShellFractions> intact{shell({1.0})};
   const std::vector<ShellFractions> broken{shell({0.5, 0.5})};
-  try {
-    compare_shells(broken, intact, 0.01);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("fewer than 2 fragments above the common cut-off 0.01"), std::string::npos)
-        << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { compare_shells(broken, intact, 0.01); });
+  EXPECT_NE(message.find("fewer than 2 fragments above the common cut-off 0.01"), std::string::npos) << message;
 }
 
 TEST(ObjectiveNames, RoundTrip) {
   for (const Objective o : all_objectives) EXPECT_EQ(objective_named(objective_name(o)), o);
   EXPECT_FALSE(objective_named("chi2").has_value());
   EXPECT_EQ(parse_objective("ad", "--objective"), Objective::ad);
-  try {
-    parse_objective("chi2", "--objective");
-    ADD_FAILURE() << "chi2 accepted";
-  } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--objective chi2: must be one of ks, ad, average_mass, fragment_count");
-  }
+  const std::string message = testing::error_message_of<UsageError>([&] { parse_objective("chi2", "--objective"); });
+  EXPECT_EQ(message, "--objective chi2: must be one of ks, ad, average_mass, fragment_count");
 }
 
 TEST(ShellFractions, ASampleIsOneShellAndAnExperimentOneShellPerImage) {

@@ -17,6 +17,7 @@
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/sweep/criticality_analysis.hpp"
 #include "shellfrag/sweep/criticality_json.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -192,14 +193,12 @@ TEST(CriticalitySection, RealizationDropIsShownWhereMeasured) {
 }
 
 TEST(CriticalitySection, AMissingFieldNamesTheFileAndTheField) {
-  try {
+  const std::string message = testing::error_message_of<InputError>([&] {
     (void)record_of(R"({"load": "pressure", "nodes": 2000, "run_files": 3, "bootstrap_replicates": 9, "controls": []})",
                     "bad.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json: "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("critical"), std::string::npos) << e.what();
-  }
+  });
+  EXPECT_NE(message.find("bad.json: "), std::string::npos) << message;
+  EXPECT_NE(message.find("critical"), std::string::npos) << message;
   EXPECT_THROW((void)record_of(R"({"load": "explosion"})"), InputError);
 }
 

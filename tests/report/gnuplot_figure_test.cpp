@@ -12,6 +12,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/output_files.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::report {
@@ -82,13 +83,9 @@ TEST(GnuplotFigure, ScriptErrorIsANumericalErrorWithGnuplotsMessage) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   GnuplotFigure fig = power_law_figure();
   fig.script = "plot $Nowhere using 1:2";
-  try {
-    (void)render_svg(fig);
-    FAIL() << "no error";
-  } catch (const NumericalError& e) {
-    EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("Nowhere"), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<NumericalError>([&] { (void)render_svg(fig); });
+  EXPECT_NE(message.find("gnuplot failed"), std::string::npos) << message;
+  EXPECT_NE(message.find("Nowhere"), std::string::npos) << message;
 }
 
 TEST(GnuplotFigure, MalformedBlocksAreCallerBugs) {

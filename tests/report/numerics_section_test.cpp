@@ -12,6 +12,7 @@
 #include "shellfrag/core/json_value.hpp"
 #include "shellfrag/core/json_writer.hpp"
 #include "shellfrag/sim/numerics_record.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -110,14 +111,12 @@ TEST(NumericsSection, TheRecordWrittenAndReadBackIsTheSame) {
   EXPECT_NE(ladder.find("tiny<scene>,gear,1,2e-05,0.9,broken_curve,completed,0.0136,0.00368,0.07,900\n"),
             std::string::npos)
       << ladder;
-  try {
+  const std::string message = testing::error_message_of<InputError>([&] {
     std::string broken = kDocument;
     broken.replace(broken.find("\"omega_dt\": 1.8"), 15, "\"omega_dt\": \"x\"");
     (void)sim::read_numerics_record(parse_json(broken, "broken.json"), "broken.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.json: "), std::string::npos) << e.what();
-  }
+  });
+  EXPECT_NE(message.find("broken.json: "), std::string::npos) << message;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sweep/criticality_json.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -59,14 +60,9 @@ TEST(PaperSection, RowsPutOursBesideThePapersWithTheDifferenceInSigmas) {
 
 TEST(PaperSection, ALoadMixUpNamesTheFile) {
   const auto impact = study(sim::Loading::impact, TransitionKind::continuous, 0.7, 0.03);
-  try {
-    (void)paper_section(impact, "i.json", impact, "second.json");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("second.json: not the criticality.json of a pressure sweep"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string message =
+      testing::error_message_of<InputError>([&] { (void)paper_section(impact, "i.json", impact, "second.json"); });
+  EXPECT_NE(message.find("second.json: not the criticality.json of a pressure sweep"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/report/experiment_model_sections.hpp"
 #include "shellfrag/report/gnuplot_figure.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::report {
 namespace {
@@ -193,12 +194,9 @@ TEST(FitSamples, EachSampleGetsFitsEstimatorTableWithItsDefaults) {
 TEST(FitSamples, AnOptionOutOfRangeIsTheCallersMistakeNotANoFitRow) {
   FitOptions o = quick();
   o.confidence = 1.5;
-  try {
-    (void)fit_samples({power_law("egg", "experiment", 1.8, 3, 1.0)}, o);
-    FAIL() << "expected UsageError";
-  } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("confidence 1.5"), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<UsageError>(
+      [&] { (void)fit_samples({power_law("egg", "experiment", 1.8, 3, 1.0)}, o); });
+  EXPECT_NE(message.find("confidence 1.5"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::sim {
@@ -31,12 +32,10 @@ TEST(NumericsScenes, TwoFilesOfOneNameWouldClash) {
   std::filesystem::create_directories(dir / "x");
   testing::write_file(dir / "a.toml", impact);
   testing::write_file(dir / "x" / "a.toml", impact);
-  try {
+  const std::string message = testing::error_message_of<UsageError>([&] {
     read_numerics_scenes({(dir / "a.toml").string(), (dir / "x" / "a.toml").string()}, {});
-    ADD_FAILURE();
-  } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "two scenes named 'a' (their tables would clash)");
-  }
+  });
+  EXPECT_EQ(message, "two scenes named 'a' (their tables would clash)");
 }
 
 TEST(NumericsScenes, ABadSceneIsAnInputError) {

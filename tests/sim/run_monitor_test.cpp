@@ -12,6 +12,7 @@
 #include "shellfrag/sim/integrator.hpp"
 #include "shellfrag/sim/simulation.hpp"
 #include "sim/elastic_impact_scene.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -69,13 +70,9 @@ TEST(RunMonitor, NonFiniteStateStopsTheRunNamingStepAndNode) {
     expect_last_good_state(r);
     EXPECT_EQ(r.steps, 0);  // observed only at step 0
     // The default: an error with the same message, no result.
-    try {
-      (void)simulate(s);
-      ADD_FAILURE() << "no error";
-    } catch (const NumericalError& e) {
-      EXPECT_NE(std::string(e.what()).find(r.failure), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("lower time.dt"), std::string::npos) << e.what();
-    }
+    const std::string message = testing::error_message_of<NumericalError>([&] { (void)simulate(s); });
+    EXPECT_NE(message.find(r.failure), std::string::npos) << message;
+    EXPECT_NE(message.find("lower time.dt"), std::string::npos) << message;
   }
 }
 
@@ -164,12 +161,8 @@ TEST(RunMonitor, ToleranceIsASceneKey) {
   Config d = Config::from_string("[load]\npressure = 1.0\n", "s.toml");
   EXPECT_DOUBLE_EQ(read_scene(d).energy_tolerance, 0.05);
   Config bad = Config::from_string("[load]\npressure = 1.0\n[monitor]\nenergy_tolerance = 0.0\n", "s.toml");
-  try {
-    (void)read_scene(bad);
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("monitor.energy_tolerance"), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>([&] { (void)read_scene(bad); });
+  EXPECT_NE(message.find("monitor.energy_tolerance"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "shellfrag/core/errors.hpp"
+#include "support/error_message.hpp"
 #include "support/temp_dir.hpp"
 
 namespace shellfrag::sim {
@@ -39,12 +40,8 @@ TEST(SimulateRequest, RefusesBadOptionsBeforeRunning) {
   testing::TempDir dir;
   SimulateRequest r = impact_request(dir);
   r.threads = 0;
-  try {
-    prepare_run(r);
-    ADD_FAILURE();
-  } catch (const UsageError& e) {
-    EXPECT_STREQ(e.what(), "--threads 0: must be in [1, 1024]");
-  }
+  const std::string message = testing::error_message_of<UsageError>([&] { prepare_run(r); });
+  EXPECT_EQ(message, "--threads 0: must be in [1, 1024]");
   r = impact_request(dir);
   r.output = (dir / "run.txt").string();
   EXPECT_THROW(prepare_run(r), UsageError);

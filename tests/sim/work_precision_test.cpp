@@ -13,6 +13,7 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/integrator.hpp"
 #include "shellfrag/sim/simulation.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -220,12 +221,9 @@ TEST(WorkPrecision, PlateImpactIsRefusedForWantOfAReference) {
   Scene scene = tiny();
   scene.loading = Loading::impact;
   scene.impact = ImpactMotion::plate;
-  try {
-    (void)run_work_precision(scene, "drop.toml", WorkPrecisionOptions{});
-    FAIL() << "a plate scene was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("drop.toml: load.impact = \"plate\""), std::string::npos) << e.what();
-  }
+  const std::string message = testing::error_message_of<InputError>(
+      [&] { (void)run_work_precision(scene, "drop.toml", WorkPrecisionOptions{}); });
+  EXPECT_NE(message.find("drop.toml: load.impact = \"plate\""), std::string::npos) << message;
 }
 
 }  // namespace
