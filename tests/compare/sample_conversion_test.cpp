@@ -22,12 +22,18 @@ std::string usage_error_of(const SampleConversion& c) {
   return testing::error_message_of<UsageError>([&] { convert_sample(c); });
 }
 
-TEST(SampleConversion, AddsTheMetadataAndKeepsTheChainOfConversions) {
-  testing::TempDir dir;
+// A conversion of the sample 1, 2, 3, written to a.txt in `dir`, to `output` in `dir`.
+SampleConversion conversion_of_a_small_sample(const testing::TempDir& dir, const std::string& output) {
   testing::write_file(dir / "a.txt", "1\n2\n3\n");
   SampleConversion c;
   c.input = (dir / "a.txt").string();
-  c.output = (dir / "b.csv").string();
+  c.output = (dir / output).string();
+  return c;
+}
+
+TEST(SampleConversion, AddsTheMetadataAndKeepsTheChainOfConversions) {
+  testing::TempDir dir;
+  SampleConversion c = conversion_of_a_small_sample(dir, "b.csv");
   c.unit = "mm2";
   c.total_mass = 10;
   c.resolution_limit = 0.5;
@@ -55,10 +61,7 @@ TEST(SampleConversion, AddsTheMetadataAndKeepsTheChainOfConversions) {
 
 TEST(SampleConversion, RefusesValuesThatContradictTheSample) {
   testing::TempDir dir;
-  testing::write_file(dir / "a.txt", "1\n2\n3\n");
-  SampleConversion c;
-  c.input = (dir / "a.txt").string();
-  c.output = (dir / "b.txt").string();
+  SampleConversion c = conversion_of_a_small_sample(dir, "b.txt");
   c.total_mass = 5;
   EXPECT_EQ(usage_error_of(c),
             "--total-mass 5: must be finite and at least the sum of the masses in " + c.input + " (6)");

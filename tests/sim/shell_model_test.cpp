@@ -9,21 +9,13 @@
 
 #include "shellfrag/sim/fragments.hpp"
 #include "shellfrag/sim/sphere_points.hpp"
+#include "sim/two_node_mesh.hpp"
 
 namespace shellfrag::sim {
 namespace {
 
 // Two nodes 2 m apart along x, one spring with w = 0.5 m: k = Y th w / L = 1e9 * 1e-3 * 0.25.
-ShellMesh two_nodes() {
-  ShellMesh m;
-  m.radius = 1.0;
-  m.positions = {{-1, 0, 0}, {1, 0, 0}};
-  m.springs = {{0, 1}};
-  m.node_area = {2.0, 3.0};
-  m.rest_length = {2.0};
-  m.dual_length = {0.5};
-  return m;
-}
+ShellMesh two_nodes() { return testing::two_node_mesh(2.0, 3.0); }
 
 // One triangle in the plane z = 0 with legs 3 and 4 along x and y (area 6, normal +z) and its
 // three springs.

@@ -11,6 +11,8 @@
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/integrator.hpp"
 #include "sim/elastic_impact_scene.hpp"
+#include "sim/two_node_mesh.hpp"
+#include "support/error_message.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -79,13 +81,7 @@ TEST_P(EveryIntegrator, ConservesMomentumAndAngularMomentumThroughBreakUp) {
 // elastic), and E_kin + the plate's energy stays E0 meanwhile. The spring between them stays
 // at rest length throughout.
 TEST_P(EveryIntegrator, PlateReturnsAFallingNodeElastically) {
-  ShellMesh mesh;
-  mesh.radius = 1.0;
-  mesh.positions = {{-1, 0, 0}, {1, 0, 0}};
-  mesh.springs = {{0, 1}};
-  mesh.node_area = {2.0, 2.0};
-  mesh.rest_length = {2.0};
-  mesh.dual_length = {0.5};
+  const ShellMesh mesh = testing::two_node_mesh(2.0, 2.0);
   ModelParameters p;
   p.thickness = 1e-3;
   p.density = 1000.0;
@@ -345,12 +341,8 @@ TEST(Simulation, UnstableTimeStepIsRefusedUnlessOverridden) {
   EXPECT_NEAR(ok.stable_dt, kSafety * 2.0 / ok.stability.power_omega, 1e-15);
   EXPECT_LE(ok.stability.power_omega, ok.stability.gershgorin_omega);
   scene.dt = 1.01 * ok.stable_dt;
-  try {
-    (void)simulate(scene);
-    ADD_FAILURE() << "no error";
-  } catch (const NumericalError& error) {
-    EXPECT_NE(std::string(error.what()).find("exceeds the stable limit"), std::string::npos) << error.what();
-  }
+  const std::string message = testing::error_message_of<NumericalError>([&] { (void)simulate(scene); });
+  EXPECT_NE(message.find("exceeds the stable limit"), std::string::npos) << message;
   scene.allow_unstable_dt = true;
   EXPECT_NO_THROW((void)simulate(scene));
   scene.integrator = "gear";  // Gear's limit is about half of Verlet's
