@@ -184,51 +184,46 @@ class Parser {
     }
   }
 
-  JsonValue array(int depth) {
+  // What follows the opening bracket of an array or object: members separated by commas, each
+  // read by `read_member`, up to the closing bracket `close` (at once for an empty one).
+  template <typename ReadMember>
+  void members(char close, const char* expected_after_member, ReadMember&& read_member) {
     ++i_;
-    JsonValue::Array a;
     ws();
-    if (at(']')) {
+    if (at(close)) {
       ++i_;
-      return JsonValue(std::move(a));
+      return;
     }
     for (;;) {
       ws();
-      a.push_back(value(depth + 1));
+      read_member();
       ws();
       if (at(',')) {
         ++i_;
         continue;
       }
-      expect(']', "expected ',' or ']'");
-      return JsonValue(std::move(a));
+      expect(close, expected_after_member);
+      return;
     }
   }
 
+  JsonValue array(int depth) {
+    JsonValue::Array a;
+    members(']', "expected ',' or ']'", [&] { a.push_back(value(depth + 1)); });
+    return JsonValue(std::move(a));
+  }
+
   JsonValue object(int depth) {
-    ++i_;
     JsonValue::Object o;
-    ws();
-    if (at('}')) {
-      ++i_;
-      return JsonValue(std::move(o));
-    }
-    for (;;) {
-      ws();
+    members('}', "expected ',' or '}'", [&] {
       if (!at('"')) fail("expected a key in quotes");
       std::string key = string();
       ws();
       expect(':', "expected ':'");
       ws();
       o.insert_or_assign(std::move(key), value(depth + 1));
-      ws();
-      if (at(',')) {
-        ++i_;
-        continue;
-      }
-      expect('}', "expected ',' or '}'");
-      return JsonValue(std::move(o));
-    }
+    });
+    return JsonValue(std::move(o));
   }
 
   std::string_view t_;
