@@ -1,3 +1,11 @@
+// GCC 12 with the sanitizers reports -Wmaybe-uninitialized inside std::string when a test assigns
+// a string to an empty std::optional<std::string> member (a false positive: the optional is
+// disengaged, nothing is read). The warning points into <string>, so it is turned off before
+// any header.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include "shellfrag/imaging/scan_overrides.hpp"
 
 #include <gtest/gtest.h>
@@ -31,19 +39,18 @@ TEST(ScanOverrides, NothingGivenIsTheDefaults) {
 }
 
 TEST(ScanOverrides, OptionsBecomeTheirKeys) {
-  // Built in one initializer: assigning a string to an empty optional member trips GCC 12's
-  // -Wmaybe-uninitialized under the sanitizers (a false positive).
-  const ScanOverrides o{.dpi = 600,
-                        .foreground = "bright",
-                        .threshold = "100.5",
-                        .connectivity = 4,
-                        .split_fraction = 0.4,
-                        .dust = 7,
-                        .no_fill_holes = true,
-                        .split = true,
-                        .loading = "impact",
-                        .drop_height = 0.3,
-                        .eggs = 20};
+  ScanOverrides o;
+  o.dpi = 600;
+  o.foreground = "bright";
+  o.threshold = "100.5";
+  o.connectivity = 4;
+  o.no_fill_holes = true;
+  o.dust = 7;
+  o.split = true;
+  o.split_fraction = 0.4;
+  o.loading = "impact";
+  o.drop_height = 0.3;
+  o.eggs = 20;
   const ScanSettings s = settings_of(o);
   EXPECT_EQ(s.dpi, 600.0);
   EXPECT_EQ(s.foreground, Foreground::bright);
@@ -60,20 +67,31 @@ TEST(ScanOverrides, OptionsBecomeTheirKeys) {
 }
 
 TEST(ScanOverrides, SetAssignmentsComeLast) {
-  const ScanOverrides o{.set = {"threshold.offset=8"}, .threshold = "adaptive", .adaptive_offset = 5};
+  ScanOverrides o;
+  o.threshold = "adaptive";
+  o.adaptive_offset = 5;
+  o.set = {"threshold.offset=8"};
   const ScanSettings s = settings_of(o);
   EXPECT_EQ(s.threshold, ThresholdMethod::adaptive);
   EXPECT_EQ(s.adaptive_offset, 8.0);
 }
 
 TEST(ScanOverrides, RefusesWhatNoKeyCouldHold) {
-  EXPECT_EQ(usage_error_of(ScanOverrides{.threshold = "12x"}),
-            "--threshold '12x': expected otsu, adaptive or a grey value");
-  EXPECT_EQ(usage_error_of(ScanOverrides{.threshold = "inf"}),
-            "--threshold 'inf': expected otsu, adaptive or a grey value");
-  EXPECT_EQ(usage_error_of(ScanOverrides{.flat = "blank.png", .background = true}),
+  ScanOverrides bad_threshold;
+  bad_threshold.threshold = "12x";
+  EXPECT_EQ(usage_error_of(bad_threshold), "--threshold '12x': expected otsu, adaptive or a grey value");
+  bad_threshold.threshold = "inf";
+  EXPECT_EQ(usage_error_of(bad_threshold), "--threshold 'inf': expected otsu, adaptive or a grey value");
+
+  ScanOverrides both;
+  both.flat = "blank.png";
+  both.background = true;
+  EXPECT_EQ(usage_error_of(both),
             "--flat and --background-correction exclude each other (one illumination correction)");
-  EXPECT_NE(usage_error_of(ScanOverrides{.dpi = 0}).find("--dpi 0: out of range, allowed "), std::string::npos);
+
+  ScanOverrides dpi;
+  dpi.dpi = 0;
+  EXPECT_NE(usage_error_of(dpi).find("--dpi 0: out of range, allowed "), std::string::npos);
 }
 
 TEST(ScanOverrides, AMissingConfigFileIsAnInputError) {
