@@ -32,6 +32,8 @@ Needs Debian's python3-h5py, numpy and scipy.
 import argparse
 import pathlib
 import sys
+import tomllib
+from types import SimpleNamespace
 
 import h5py
 import numpy as np
@@ -44,18 +46,29 @@ def run_files(paths):
         yield from sorted(p.glob("*.h5")) if p.is_dir() else [p]
 
 
-def scene_value(scene_text, section, key):
-    """A number from the resolved scene (TOML) stored in the run file."""
-    current = None
-    for line in scene_text.splitlines():
-        line = line.split("#", 1)[0].strip()
-        if line.startswith("["):
-            current = line.strip("[]")
-        elif current == section and "=" in line:
-            name, value = (s.strip() for s in line.split("=", 1))
-            if name == key:
-                return float(value)
-    raise KeyError(f"{section}.{key}")
+def text(value):
+    return value.decode() if isinstance(value, bytes) else value
+
+
+def read_run(path):
+    """What the replays need of one run file, with its resolved scene (TOML) as a dict."""
+    with h5py.File(path, "r") as f:
+        run = f["/run"].attrs
+        strain = f["/observables/max_intact_strain"]
+        return SimpleNamespace(
+            name=path.name,
+            scene=tomllib.loads(text(f["/parameters"].attrs["scene"])),
+            end=float(run["end_time"]),
+            steps=int(run["steps"]),
+            stop_reason=text(run["stop_reason"]),
+            strain_time=strain["time"][...],
+            strain=strain["value"][...],
+            break_time=f["/breaks/time"][...],
+            broken=f["/breaks/spring"][...],
+            springs=f["/connectivity/springs"][...],
+            intact=f["/springs/intact"][...].astype(bool),
+            node_mass=f["/particles/shell/mass"][...],
+        )
 
 
 def fragment_masses(springs, intact, node_mass):
@@ -67,6 +80,13 @@ def fragment_masses(springs, intact, node_mass):
     return np.sort(np.bincount(label, weights=node_mass))
 
 
+def masses_at(run, t):
+    """The run's fragment masses at time t: its final springs with the breaks after t put back."""
+    then = run.intact.copy()
+    then[run.broken[run.break_time > t]] = True
+    return fragment_masses(run.springs, then, run.node_mass)
+
+
 def strains_settled(first, second, now, quiet, max_time, eps_c):
     """sim::strains_settled on the halves' largest strains."""
     rise = second - first
@@ -76,11 +96,13 @@ def strains_settled(first, second, now, quiet, max_time, eps_c):
     return second + rise * halves_left < eps_c
 
 
-def replay(times, strains, breaks, quiet, max_time, eps_c):
+def replay(run, quiet):
     """The first observed time at which the final-state rule with window quiet stops, or None."""
-    for k, now in enumerate(times):
-        before = breaks[breaks <= now]
-        last = before[-1] if len(before) else 0.0
+    times, strains, breaks = run.strain_time, run.strain, run.break_time  # breaks in time order
+    max_time, eps_c = run.scene["time"]["max_time"], run.scene["material"]["breaking_strain"]
+    for now in times:
+        seen = np.searchsorted(breaks, now, side="right")
+        last = breaks[seen - 1] if seen else 0.0
         if now - last < quiet:
             continue
         window = (times >= now - quiet) & (times <= now)
@@ -121,29 +143,48 @@ def break_up_over_time(paths, times):
     """Mmax/Mtot and fragments of every run at the given times, and the mean per load."""
     per_load = {}
     for path in run_files(paths):
-        with h5py.File(path, "r") as f:
-            springs = f["/connectivity/springs"][...]
-            intact = f["/springs/intact"][...].astype(bool)
-            breaks = f["/breaks/time"][...]
-            broken = f["/breaks/spring"][...]
-            node_mass = f["/particles/shell/mass"][...]
-            reason = f["/run"].attrs["stop_reason"]
-            reason = reason.decode() if isinstance(reason, bytes) else reason
-            end = float(f["/run"].attrs["end_time"])
-        largest, counts = [], []
-        for t in times:
-            then = intact.copy()
-            then[broken[breaks > t]] = True
-            masses = fragment_masses(springs, then, node_mass)
-            largest.append(masses[-1] / masses.sum())
-            counts.append(len(masses))
+        run = read_run(path)
+        at = [masses_at(run, t) for t in times]
+        largest = [m[-1] / m.sum() for m in at]
         per_load.setdefault(path.name.split("_seed")[0], []).append(largest)
-        cells = " ".join(f"{t * 1e3:g} ms: {m:.3f} ({n})" for t, m, n in zip(times, largest, counts))
-        print(f"{path.name} ({reason} at {end * 1e3:.1f} ms): Mmax/Mtot (fragments) at {cells}")
+        cells = " ".join(f"{t * 1e3:g} ms: {m[-1] / m.sum():.3f} ({len(m)})" for t, m in zip(times, at))
+        print(f"{path.name} ({run.stop_reason} at {run.end * 1e3:.1f} ms): Mmax/Mtot (fragments) at {cells}")
     for load, rows in per_load.items():
         means = np.mean(rows, axis=0)
         print(f"{load}, {len(rows)} runs: <Mmax/Mtot> at " +
               " ".join(f"{t * 1e3:g} ms: {m:.3f}" for t, m in zip(times, means)))
+
+
+def shorter_windows(paths, windows, per_run):
+    """For each window: the runs replayed, those whose masses would differ, the breaks after the
+    earlier stops and the share of the steps saved; with per_run a line per run and window."""
+    totals = {q: [0, 0, 0, 0, 0.0, 0.0] for q in windows}  # runs, replayed, changed, breaks after, steps, saved
+    for path in run_files(paths):
+        run = read_run(path)
+        final = fragment_masses(run.springs, run.intact, run.node_mass)
+        for q in windows:
+            t = totals[q]
+            t[0] += 1
+            if q > run.scene["time"]["quiet_time"]:
+                continue
+            stop = replay(run, q)
+            stop = run.end if stop is None else stop
+            after = int(np.count_nonzero(run.break_time > stop))
+            earlier = masses_at(run, stop) if after else final
+            changed = earlier.shape != final.shape or not np.all(earlier == final)
+            t[1] += 1
+            t[2] += changed
+            t[3] += after
+            t[4] += run.steps
+            t[5] += run.steps * (run.end - stop) / run.end
+            if per_run:
+                print(f"{run.name}: q {q * 1e3:g} ms: stop {stop * 1e3:.2f} of {run.end * 1e3:.2f} ms, "
+                      f"steps saved {(run.end - stop) / run.end:.2f}, breaks after {after}, "
+                      f"fragment masses {'DIFFERENT' if changed else 'the same'}")
+    print("quiet [ms] | runs replayed | runs whose fragment masses would differ | breaks after the stop | steps saved")
+    for q, (runs, replayed, changed, after, steps, saved) in totals.items():
+        share = saved / steps if steps else 0.0
+        print(f"{q * 1e3:g} | {replayed}/{runs} | {changed} | {after} | {share:.2f}")
 
 
 def main():
@@ -160,52 +201,7 @@ def main():
         return break_up_over_time(args.paths, args.at)
     if not args.quiet or not args.paths:
         parser.error("give --quiet or --at and the run files, or --compare OLD NEW")
-    totals = {q: [0, 0, 0, 0, 0.0, 0.0] for q in args.quiet}  # runs, replayable, changed, breaks after, steps, saved
-    for path in run_files(args.paths):
-        with h5py.File(path, "r") as f:
-            run = f["/run"].attrs
-            scene = f["/parameters"].attrs["scene"]
-            scene = scene.decode() if isinstance(scene, bytes) else scene
-            own_quiet = scene_value(scene, "time", "quiet_time")
-            max_time = scene_value(scene, "time", "max_time")
-            eps_c = scene_value(scene, "material", "breaking_strain")
-            observed = f["/observables/max_intact_strain"]
-            times, strains = observed["time"][...], observed["value"][...]
-            breaks = f["/breaks/time"][...]
-            broken = f["/breaks/spring"][...]
-            springs = f["/connectivity/springs"][...]
-            intact = f["/springs/intact"][...].astype(bool)
-            node_mass = f["/particles/shell/mass"][...]
-            end, steps = float(run["end_time"]), int(run["steps"])
-        final = fragment_masses(springs, intact, node_mass)
-        for q in args.quiet:
-            t = totals[q]
-            t[0] += 1
-            if q > own_quiet:
-                continue
-            stop = replay(times, strains, breaks, q, max_time, eps_c)
-            stop = end if stop is None else stop
-            after = int(np.count_nonzero(breaks > stop))
-            changed = False
-            if after:
-                then = intact.copy()
-                then[broken[breaks > stop]] = True
-                earlier = fragment_masses(springs, then, node_mass)
-                changed = earlier.shape != final.shape or not np.all(earlier == final)
-            t[1] += 1
-            t[2] += changed
-            t[3] += after
-            t[4] += steps
-            t[5] += steps * (end - stop) / end
-            if args.runs:
-                print(f"{path.name}: q {q * 1e3:g} ms: stop {stop * 1e3:.2f} of {end * 1e3:.2f} ms, "
-                      f"steps saved {(end - stop) / end:.2f}, breaks after {after}, "
-                      f"fragment masses {'DIFFERENT' if changed else 'the same'}")
-    print("quiet [ms] | runs replayed | runs whose fragment masses would differ | breaks after the stop | steps saved")
-    for q, (runs, replayed, changed, after, steps, saved) in totals.items():
-        share = saved / steps if steps else 0.0
-        print(f"{q * 1e3:g} | {replayed}/{runs} | {changed} | {after} | {share:.2f}")
-
+    return shorter_windows(args.paths, args.quiet, args.runs)
 
 if __name__ == "__main__":
     sys.exit(main())
