@@ -7,6 +7,7 @@
 // for the baseline (two SSE2 registers), and the loader picks one for the machine.
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 // -DSHELLFRAG_LANE_CLONES= (empty) builds the baseline alone, e.g. to compare its bits.
 #ifndef SHELLFRAG_LANE_CLONES
@@ -72,16 +73,21 @@ struct LaneVec {
   return {m ? a.x : b, m ? a.y : b, m ? a.z : b};
 }
 
-// Lane l of v from or to a point's three doubles.
-[[gnu::always_inline]] inline void set(LaneVec& v, int l, const double* p) {
-  v.x[l] = p[0];
-  v.y[l] = p[1];
-  v.z[l] = p[2];
+// kLanes doubles from or to memory (any alignment), one vector load or store.
+[[gnu::always_inline]] inline Lane load(const double* p) {
+  Lane v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
-[[gnu::always_inline]] inline void get(const LaneVec& v, int l, double* p) {
-  p[0] = v.x[l];
-  p[1] = v.y[l];
-  p[2] = v.z[l];
+[[gnu::always_inline]] inline void store(Lane v, double* p) { std::memcpy(p, &v, sizeof v); }
+// The points p[l][0..2] of the lanes, built in registers: a lane written one at a time goes
+// through memory, and the vector load after four scalar stores stalls (no store forwarding).
+[[gnu::always_inline]] inline LaneVec points(const double* p0, const double* p1, const double* p2, const double* p3) {
+  return {Lane{p0[0], p1[0], p2[0], p3[0]}, Lane{p0[1], p1[1], p2[1], p3[1]}, Lane{p0[2], p1[2], p2[2], p3[2]}};
+}
+// A mask from kLanes truths, built in registers as points() is.
+[[gnu::always_inline]] inline Mask mask(bool m0, bool m1, bool m2, bool m3) {
+  return Mask{-std::int64_t{m0}, -std::int64_t{m1}, -std::int64_t{m2}, -std::int64_t{m3}};
 }
 
 }  // namespace shellfrag::sim::lanes

@@ -226,13 +226,35 @@ void ShellModel::build_corners() {
     }
   }
   corner_intact.assign(corners.size(), 1);
+  const std::size_t nt = triangles.size(), groups = (nt + kCornerLanes - 1) / kCornerLanes;
+  corner_lanes_.resize(kGroupValues * groups);
+  corner_edge_.resize(nt);
+  for (std::size_t g = 0; g < groups; ++g) {
+    for (std::size_t l = 0; l < kCornerLanes; ++l) {
+      const std::size_t t = std::min(kCornerLanes * g + l, nt - 1);
+      double* lane = &corner_lanes_[kGroupValues * g + l];
+      for (std::size_t k = 0; k < 3; ++k) {
+        const Corner& corner = corners[3 * t + k];
+        lane[kCornerLanes * k] = corner.cosine_stiffness;
+        lane[kCornerLanes * (3 + k)] = corner.rest_cosine;
+        lane[kCornerLanes * (6 + k)] = crushed_cross2(corner);
+      }
+    }
+  }
+  for (std::size_t t = 0; t < nt; ++t) {
+    for (std::size_t k = 0; k < 3; ++k) corner_edge_[t][k] = corners[3 * t + k].springs[0];  // edge k: (t_k, t_k+1)
+  }
   // One force row per (triangle, node): the angular pass sums a triangle's three corners there,
   // so that node n gathers 6 rows (its triangles) rather than 18 (their corners).
-  corner_force_.assign(9 * triangles.size(), 0.0);
+  corner_force_.assign(kGroupValues * groups, 0.0);
   build_csr(
-      nodes_, triangles.size(), 3, [&](std::size_t t, int k) { return triangles[t][k]; }, corner_begin_, corner_of_,
+      nodes_, nt, 3, [&](std::size_t t, int k) { return triangles[t][k]; }, corner_begin_, corner_of_,
       /*slots=*/true);
-  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(triangles.size())), 0.0);
+  for (std::int32_t& slot : corner_of_) {  // 3 t + node -> the lane-major offset of its x
+    const auto t = static_cast<std::size_t>(slot) / 3, node = static_cast<std::size_t>(slot) % 3;
+    slot = static_cast<std::int32_t>(kGroupValues * (t / kCornerLanes) + 3 * kCornerLanes * node + t % kCornerLanes);
+  }
+  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(nt)), 0.0);
 }
 
 void ShellModel::rebuild_active() {
@@ -437,37 +459,44 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
   using lanes::Lane;
   using lanes::LaneVec;
   using lanes::Mask;
+  static_assert(kLanes == kCornerLanes && kBlock % kCornerLanes == 0, "a lane group lies within one block");
   double* __restrict f = corner_force_.data();
   const double* __restrict x = position.data();
+  const double* __restrict constants = corner_lanes_.data();
+  const std::uint8_t* __restrict spring_on = intact.data();
   double lost = 0.0;
   for (std::size_t t0 = begin; t0 < end; t0 += kLanes) {
-    // Gather the lanes. A lane past the block's end, or of a triangle whose corners are all
-    // lost (its rows were zeroed when the last one went), is computed on a copy and not kept.
-    // Every lane of these is set below: no zero-fill (it cost as much as the arithmetic).
-    LaneVec pa, pb, pc;
-    std::array<Lane, 3> k_a, cos0, floor2;
-    std::array<Mask, 3> alive, springs;
+    // The lanes' triangles; a lane past the block's end repeats its last triangle. A lane whose
+    // triangle has lost all its corners (or lies past the end) acts nowhere, so its forces are
+    // exact zeros: the group's rows are stored whole.
+    std::array<std::size_t, kLanes> t;
     std::array<bool, kLanes> kept;
-    for (int l = 0; l < kLanes; ++l) {
-      const std::size_t t = std::min(t0 + static_cast<std::size_t>(l), end - 1);
-      const std::uint8_t* on = &corner_intact[3 * t];
-      kept[static_cast<std::size_t>(l)] = t0 + static_cast<std::size_t>(l) < end && (on[0] | on[1] | on[2]) != 0;
-      const Corner* corner = &corners[3 * t];
-      // Slot k of the triangle (a, b, c) is corner k's apex: corner 0 at a spans a->b and a->c,
-      // corner 1 at b spans b->c and b->a, corner 2 at c spans c->a and c->b.
-      lanes::set(pa, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[0]));
-      lanes::set(pb, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[1]));
-      lanes::set(pc, l, x + 3 * static_cast<std::size_t>(corner[0].nodes[2]));
+    std::array<std::array<bool, 3>, kLanes> acts, springs;
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      t[l] = std::min(t0 + l, end - 1);
+      const std::uint8_t* on = &corner_intact[3 * t[l]];
+      kept[l] = t0 + l < end && (on[0] | on[1] | on[2]) != 0;
+      const auto& edge = corner_edge_[t[l]];
+      const bool e0 = spring_on[edge[0]] != 0, e1 = spring_on[edge[1]] != 0, e2 = spring_on[edge[2]] != 0;
+      const std::array<bool, 3> both{e0 && e2, e1 && e0, e2 && e1};  // corner k spans edges k and k + 2
       for (std::size_t k = 0; k < 3; ++k) {
-        k_a[k][l] = corner[k].cosine_stiffness;
-        cos0[k][l] = corner[k].rest_cosine;
-        floor2[k][l] = crushed_cross2(corner[k]);
-        const bool acts = kept[static_cast<std::size_t>(l)] && on[k] != 0;
-        alive[k][l] = acts ? -1 : 0;
-        springs[k][l] = acts && corner_springs_intact(corner[k]) ? -1 : 0;
+        acts[l][k] = kept[l] && on[k] != 0;
+        springs[l][k] = acts[l][k] && both[k];
       }
     }
-    if (std::none_of(kept.begin(), kept.end(), [](bool k) { return k; })) continue;  // a broken-up region
+    if (!(kept[0] || kept[1] || kept[2] || kept[3])) continue;  // a broken-up region: its rows stay zero
+    const auto node = [&](std::size_t l, std::size_t c) {
+      return x + 3 * static_cast<std::size_t>(triangles[t[l]][c]);
+    };
+    const LaneVec pa = lanes::points(node(0, 0), node(1, 0), node(2, 0), node(3, 0));
+    const LaneVec pb = lanes::points(node(0, 1), node(1, 1), node(2, 1), node(3, 1));
+    const LaneVec pc = lanes::points(node(0, 2), node(1, 2), node(2, 2), node(3, 2));
+    const double* group = constants + kGroupValues * (t0 / kLanes);
+    std::array<Mask, 3> alive, spring_mask;
+    for (std::size_t k = 0; k < 3; ++k) {
+      alive[k] = lanes::mask(acts[0][k], acts[1][k], acts[2][k], acts[3][k]);
+      spring_mask[k] = lanes::mask(springs[0][k], springs[1][k], springs[2][k], springs[3][k]);
+    }
     const LaneVec ab = pb - pa, bc = pc - pb, ca = pa - pc;
     const Lane l_ab = lanes::dot(ab, ab), l_bc = lanes::dot(bc, bc), l_ca = lanes::dot(ca, ca);  // [m^2]
     const Lane i_ab = lanes::inverse_sqrt(l_ab), i_bc = lanes::inverse_sqrt(l_bc);  // [1/m], 0 for zero length
@@ -481,12 +510,14 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     // grad_j = v / (|u||v|) - cos u / |u|^2 and grad_k = u / (|u||v|) - cos v / |v|^2.
     const auto add_corner = [&](std::size_t k, const LaneVec& u, const LaneVec& w, Lane uu, Lane vv, Lane iu, Lane iv,
                                 LaneVec& fi, LaneVec& fj, LaneVec& fk) __attribute__((always_inline)) {
+      const Lane k_a = lanes::load(group + kLanes * k), cos0 = lanes::load(group + kLanes * (3 + k));
+      const Lane floor2 = lanes::load(group + kLanes * (6 + k));
       const Lane uv = -lanes::dot(u, w);
       const Lane inv = iu * iv;
       cosine[k] = uv * inv;
       // (2 A)^2 by Lagrange's identity, not below 0 (as std::max(0.0, .)); corner_whole's test
-      whole[k] = springs[k] & (lanes::at_least_zero(uu * vv - uv * uv) >= floor2[k]);
-      const Lane moment = -k_a[k] * (cosine[k] - cos0[k]);
+      whole[k] = spring_mask[k] & (lanes::at_least_zero(uu * vv - uv * uv) >= floor2);
+      const Lane moment = -k_a * (cosine[k] - cos0);
       const Lane cu = cosine[k] * iu * iu, cv = cosine[k] * iv * iv;
       const LaneVec gj = lanes::select(whole[k], moment * (-w * inv - cu * u), zero);
       const LaneVec gk = lanes::select(whole[k], moment * (u * inv + cv * w), zero);
@@ -497,18 +528,24 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     add_corner(0, ab, ca, l_ab, l_ca, i_ab, i_ca, fa, fb, fc);
     add_corner(1, bc, ab, l_bc, l_ab, i_bc, i_ab, fb, fc, fa);
     add_corner(2, ca, bc, l_ca, l_bc, i_ca, i_bc, fc, fa, fb);
-    for (int l = 0; l < kLanes; ++l) {
-      if (!kept[static_cast<std::size_t>(l)]) continue;
-      const std::size_t t = t0 + static_cast<std::size_t>(l);
-      for (std::size_t k = 0; k < 3 && break_springs; ++k) {
-        if (alive[k][l] != 0 && whole[k][l] == 0) {  // lost now: book its energy, in triangle and corner order
-          corner_intact[3 * t + k] = 0;
-          lost += CornerAngle::energy(k_a[k][l], cosine[k][l], cos0[k][l]);
+    double* rows = f + kGroupValues * (t0 / kLanes);
+    const std::array<const LaneVec*, 3> at_node{&fa, &fb, &fc};
+    for (std::size_t c = 0; c < 3; ++c) {
+      lanes::store(at_node[c]->x, rows + kLanes * (3 * c));
+      lanes::store(at_node[c]->y, rows + kLanes * (3 * c + 1));
+      lanes::store(at_node[c]->z, rows + kLanes * (3 * c + 2));
+    }
+    if (!break_springs) continue;
+    const Mask lost_now = (alive[0] & ~whole[0]) | (alive[1] & ~whole[1]) | (alive[2] & ~whole[2]);
+    if (!(lost_now[0] || lost_now[1] || lost_now[2] || lost_now[3])) continue;
+    for (std::size_t l = 0; l < kLanes; ++l) {  // lost now: book its energy, in triangle and corner order
+      for (std::size_t k = 0; k < 3; ++k) {
+        if (alive[k][l] != 0 && whole[k][l] == 0) {
+          corner_intact[3 * t[l] + k] = 0;
+          const double* lane = group + l;
+          lost += CornerAngle::energy(lane[kLanes * k], cosine[k][l], lane[kLanes * (3 + k)]);
         }
       }
-      lanes::get(fa, l, f + 9 * t);
-      lanes::get(fb, l, f + 9 * t + 3);
-      lanes::get(fc, l, f + 9 * t + 6);
     }
   }
   return lost;
@@ -552,7 +589,15 @@ void ShellModel::gather_pass() {
     };
     if (pressure) add(triangle_begin_, triangle_of_, ft);
     if (bending) add(hinge_begin_, hinge_of_, fh);
-    if (angular) add(corner_begin_, corner_of_, fc);
+    if (angular) {  // lane-major rows (build_corners): x, y and z one lane row apart
+      for (auto k = static_cast<std::size_t>(corner_begin_[i]); k < static_cast<std::size_t>(corner_begin_[i + 1]);
+           ++k) {
+        const double* row = fc + corner_of_[k];
+        fx += row[0];
+        fy += row[kCornerLanes];
+        fz += row[2 * kCornerLanes];
+      }
+    }
     if (node_damping) {
       fx += damping.force(v[3 * i]);
       fy += damping.force(v[3 * i + 1]);

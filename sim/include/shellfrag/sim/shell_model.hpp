@@ -195,10 +195,19 @@ class ShellModel {
   // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
   std::vector<double> hinge_force_, block_hinge_lost_energy_;
   std::vector<std::int32_t> hinge_begin_, hinge_of_;
-  // Corner forces summed per triangle, xyz per (triangle, node) at 3 t + node, gathered via
-  // corner_begin_ / corner_of_ (corners 3 t, 3 t + 1, 3 t + 2 are triangle t's).
-  std::vector<double> corner_force_, block_corner_lost_energy_;
+  // The angular pass takes triangles in groups of kCornerLanes (4 g .. 4 g + 3, one per vector
+  // lane) and reads and writes them lane by lane ("lane-major"): value v of lane l of group g
+  // at kGroupValues g + kCornerLanes v + l. corner_lanes_ holds the corners' constants
+  // (v = k: k_a / sin^2 theta0, 3 + k: cos theta0, 6 + k: crushed (2 A)^2, of corner k);
+  // corner_force_ the forces summed per triangle node (v = 3 node + xyz), gathered via
+  // corner_begin_ / corner_of_ (each entry the offset of its x, y and z one lane row apart);
+  // corner_edge_ the springs along each triangle's edges ab, bc, ca (corner k spans edges k
+  // and k + 2 mod 3). Lanes past the last triangle repeat it and are never read.
+  static constexpr std::size_t kCornerLanes = 4;
+  static constexpr std::size_t kGroupValues = 9 * kCornerLanes;
+  std::vector<double> corner_lanes_, corner_force_, block_corner_lost_energy_;
   std::vector<std::int32_t> corner_begin_, corner_of_;
+  std::vector<std::array<std::int32_t, 3>> corner_edge_;
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;
