@@ -229,6 +229,7 @@ void ShellModel::build_corners() {
   const std::size_t nt = triangles.size(), groups = (nt + kCornerLanes - 1) / kCornerLanes;
   corner_lanes_.resize(kGroupValues * groups);
   corner_edge_.resize(nt);
+  spring_inverse_length_.assign(spring_count(), 0.0);
   for (std::size_t g = 0; g < groups; ++g) {
     for (std::size_t l = 0; l < kCornerLanes; ++l) {
       const std::size_t t = std::min(kCornerLanes * g + l, nt - 1);
@@ -317,6 +318,8 @@ void ShellModel::spring_pass(const Dashpot& dashpot, bool break_springs) {
   const double* __restrict k_s = active_stiffness_.data();
   const double* __restrict rest_s = active_rest_.data();
   std::uint8_t* __restrict alive_s = active_intact_.data();
+  const std::int32_t* __restrict id_s = active_id_.data();
+  double* __restrict inverse_length = spring_inverse_length_.empty() ? nullptr : spring_inverse_length_.data();
   const double eps_c = parameters_.breaking_strain;
   const std::int64_t blocks = block_count(n);
 #pragma omp parallel for num_threads(team_) schedule(static)
@@ -332,7 +335,7 @@ void ShellModel::spring_pass(const Dashpot& dashpot, bool break_springs) {
       const double rest = rest_s[s];
       if (break_springs && alive_s[s] != 0 && length - rest > eps_c * rest) [[unlikely]] {
         alive_s[s] = 0;  // removed for good (paper: "the spring breaks")
-        const std::int32_t id = active_id_[s];
+        const std::int32_t id = id_s[s];
         intact[static_cast<std::size_t>(id)] = 0;
         const auto u = static_cast<std::size_t>(b);
         block_breaks_[u].push_back({step_, time_, id, (length - rest) / rest});
@@ -340,6 +343,7 @@ void ShellModel::spring_pass(const Dashpot& dashpot, bool break_springs) {
       }
       const double alive = alive_s[s];
       const double inv_length = 1.0 / length;
+      if (inverse_length != nullptr) inverse_length[id_s[s]] = inv_length;  // for the angular pass
       double tension = LinearSpring::tension(k_s[s], rest, length);
       if constexpr (!std::is_same_v<Dashpot, NoDashpot>) {
         const double rate =
@@ -464,6 +468,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
   const double* __restrict x = position.data();
   const double* __restrict constants = corner_lanes_.data();
   const std::uint8_t* __restrict spring_on = intact.data();
+  const double* __restrict inverse_length = spring_inverse_length_.data();
   double lost = 0.0;
   for (std::size_t t0 = begin; t0 < end; t0 += kLanes) {
     // The lanes' triangles; a lane past the block's end repeats its last triangle. A lane whose
@@ -499,8 +504,15 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     }
     const LaneVec ab = pb - pa, bc = pc - pb, ca = pa - pc;
     const Lane l_ab = lanes::dot(ab, ab), l_bc = lanes::dot(bc, bc), l_ca = lanes::dot(ca, ca);  // [m^2]
-    const Lane i_ab = lanes::inverse_sqrt(l_ab), i_bc = lanes::inverse_sqrt(l_bc);  // [1/m], 0 for zero length
-    const Lane i_ca = lanes::inverse_sqrt(l_ca);
+    // 1 / |edge| [1/m], 0 for zero length: the spring pass's 1 / sqrt of the same squared length
+    // (x_j - x_i or its negation, summed in the same order: the same bits), where the spring is
+    // intact; a broken edge's value is stale, but only corners without force read it.
+    const auto inverse = [&](std::size_t e, Lane squared) __attribute__((always_inline)) {
+      const auto of = [&](std::size_t l) { return inverse_length[corner_edge_[t[l]][e]]; };
+      const Lane zero{};
+      return squared > zero ? Lane{of(0), of(1), of(2), of(3)} : zero;
+    };
+    const Lane i_ab = inverse(0, l_ab), i_bc = inverse(1, l_bc), i_ca = inverse(2, l_ca);
     const Lane zero{};
     LaneVec fa{zero, zero, zero}, fb = fa, fc = fa;  // the triangles' corner forces on a, b, c [N]
     std::array<Lane, 3> cosine;

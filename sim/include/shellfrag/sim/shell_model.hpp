@@ -208,6 +208,7 @@ class ShellModel {
   std::vector<double> corner_lanes_, corner_force_, block_corner_lost_energy_;
   std::vector<std::int32_t> corner_begin_, corner_of_;
   std::vector<std::array<std::int32_t, 3>> corner_edge_;
+  std::vector<double> spring_inverse_length_;  // 1 / L of each spring at the last spring pass [1/m]
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
   std::vector<double> block_broken_energy_;
