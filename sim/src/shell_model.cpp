@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,40 @@ void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of,
   }
 }
 
+// The gather adds a node's rows in list order, the first kUnrolled of them without a branch on
+// their count: a row past the count adds -0.0, which changes no bit (x + -0.0 == x for every x,
+// both zeros included), so that a count varying from node to node costs no mispredicted loop
+// exit (they took a fifth of the step). The lists and force arrays are padded so that the
+// rows read past a count are real memory.
+constexpr std::size_t kUnrolled = 8;
+
+[[gnu::always_inline]] inline double or_negative_zero(bool keep, double value) {
+  const std::uint64_t mask = std::uint64_t{0} - std::uint64_t{keep};
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(value) & mask) |
+                               (std::bit_cast<std::uint64_t>(-0.0) & ~mask));
+}
+
+// f += rows 0 .. count - 1, row k at row_of(k) with its x, y and z `stride` doubles apart.
+template <std::size_t Stride, class RowOf>
+[[gnu::always_inline]] inline void add_rows(std::size_t count, RowOf row_of, double& fx, double& fy, double& fz) {
+  for (std::size_t k = 0; k < kUnrolled; ++k) {
+    const double* row = row_of(k);
+    const double x = row[0], y = row[Stride], z = row[2 * Stride];  // loaded in any case: no branch
+    const bool in = k < count;
+    fx += or_negative_zero(in, x);
+    fy += or_negative_zero(in, y);
+    fz += or_negative_zero(in, z);
+  }
+  for (std::size_t k = kUnrolled; k < count; ++k) {
+    const double* row = row_of(k);
+    fx += row[0];
+    fy += row[Stride];
+    fz += row[2 * Stride];
+  }
+}
+
+void pad_list(std::vector<std::int32_t>& list) { list.insert(list.end(), kUnrolled, 0); }
+
 }  // namespace
 
 ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
@@ -96,6 +131,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     triangle_force_.assign(3 * triangles.size(), 0.0);
     build_csr(
         n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
+    pad_list(triangle_of_);
     // The three springs along each triangle's edges (springs of node a: one sorted range),
     // which broken_edge venting looks at.
     if (parameters.venting == Venting::broken_edge) triangle_springs_.resize(triangles.size());
@@ -189,6 +225,7 @@ void ShellModel::build_hinges() {
   build_csr(
       nodes_, hinges.size(), 4, [&](std::size_t h, int c) { return hinges[h].nodes[c]; }, hinge_begin_, hinge_of_,
       /*slots=*/true);
+  pad_list(hinge_of_);
   block_hinge_lost_energy_.assign(static_cast<std::size_t>(block_count(hinges.size())), 0.0);
 }
 
@@ -255,6 +292,7 @@ void ShellModel::build_corners() {
     const auto t = static_cast<std::size_t>(slot) / 3, node = static_cast<std::size_t>(slot) % 3;
     slot = static_cast<std::int32_t>(kGroupValues * (t / kCornerLanes) + 3 * kCornerLanes * node + t % kCornerLanes);
   }
+  pad_list(corner_of_);
   block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(nt)), 0.0);
 }
 
@@ -296,7 +334,7 @@ void ShellModel::rebuild_active() {
       minus_slot_[static_cast<std::size_t>(minus_list[static_cast<std::size_t>(k)])] =
           slot_begin_[i] + own + (k - minus_begin[i]);
   }
-  node_force_.assign(6 * e, 0.0);
+  node_force_.assign(6 * e + 3 * kUnrolled, 0.0);  // padded for the gather (add_rows)
   broken_at_rebuild_ = breaks_.size();
 }
 
@@ -584,31 +622,25 @@ void ShellModel::gather_pass() {
     const auto i = static_cast<std::size_t>(ii);
     double fx = 0.0, fy = 0.0, fz = 0.0;
     // Own springs (i < j), then the others' (j = i), each in spring order.
-    for (auto k = static_cast<std::size_t>(slot_begin_[i]); k < static_cast<std::size_t>(slot_begin_[i + 1]); ++k) {
-      fx += force[3 * k];
-      fy += force[3 * k + 1];
-      fz += force[3 * k + 2];
-    }
+    const auto first_slot = static_cast<std::size_t>(slot_begin_[i]);
+    add_rows<1>(
+        static_cast<std::size_t>(slot_begin_[i + 1]) - first_slot,
+        [&](std::size_t k) { return force + 3 * (first_slot + k); }, fx, fy, fz);
     // Then each many-node term's share, listed per node in item order (build_csr).
     const auto add = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& list,
                          const double* __restrict f) {
-      for (auto k = static_cast<std::size_t>(begin[i]); k < static_cast<std::size_t>(begin[i + 1]); ++k) {
-        const auto slot = static_cast<std::size_t>(list[k]);
-        fx += f[3 * slot];
-        fy += f[3 * slot + 1];
-        fz += f[3 * slot + 2];
-      }
+      const auto first = static_cast<std::size_t>(begin[i]);
+      add_rows<1>(
+          static_cast<std::size_t>(begin[i + 1]) - first,
+          [&](std::size_t k) { return f + 3 * static_cast<std::size_t>(list[first + k]); }, fx, fy, fz);
     };
     if (pressure) add(triangle_begin_, triangle_of_, ft);
     if (bending) add(hinge_begin_, hinge_of_, fh);
     if (angular) {  // lane-major rows (build_corners): x, y and z one lane row apart
-      for (auto k = static_cast<std::size_t>(corner_begin_[i]); k < static_cast<std::size_t>(corner_begin_[i + 1]);
-           ++k) {
-        const double* row = fc + corner_of_[k];
-        fx += row[0];
-        fy += row[kCornerLanes];
-        fz += row[2 * kCornerLanes];
-      }
+      const auto first = static_cast<std::size_t>(corner_begin_[i]);
+      add_rows<kCornerLanes>(
+          static_cast<std::size_t>(corner_begin_[i + 1]) - first,
+          [&](std::size_t k) { return fc + corner_of_[first + k]; }, fx, fy, fz);
     }
     if (node_damping) {
       fx += damping.force(v[3 * i]);
