@@ -6,7 +6,8 @@
 // that dropping them from the loop shows as a gain); the fastest of five rounds (see run()).
 //   build/bench/bench_sim_step [steps] [only: "21000-1" = N 21000, one thread, gear, intact;
 //                                        "corners [N]" = the same with and without angular
-//                                        springs, N = 21000 unless given]
+//                                        springs, and the radial paper scene's terms
+//                                        ("paper"), N = 21000 unless given]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -23,8 +24,10 @@ using namespace shellfrag::sim;
 
 namespace {
 
-// The scene's terms: radial impact (springs alone), internal pressure, or angular springs.
-enum class Terms { impact, pressure, corners };
+// The scene's terms: radial impact (springs alone), internal pressure, angular springs, or
+// the radial paper scene's (data/scenes/impact-paper.toml: node damping at the breathing
+// mode's damping ratio 0.3, gamma = 0.029 kg/s per node at N = 21000, and lambda = 0.1).
+enum class Terms { impact, pressure, corners, paper };
 
 void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrator, int steps,
          Terms terms = Terms::impact) {
@@ -33,6 +36,11 @@ void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrat
   p.threads = threads;
   p.pressure = terms == Terms::pressure ? 4000.0 : 0.0;
   p.angular_stiffness = terms == Terms::corners ? 0.3 : 0.0;
+  if (terms == Terms::paper) {
+    p.damping_kind = DampingKind::node;
+    p.damping = 0.029;
+    p.angular_stiffness = 0.1;
+  }
   ShellModel model(mesh, p);
   const std::size_t n = model.node_count();
   // Breaking: every spring at 2.9% strain (eps_c = 3%) moving apart at 30 m/s radially, so that
@@ -77,8 +85,11 @@ void run(const ShellMesh& mesh, int threads, bool breaking, const char* integrat
       "N=%-7zu %-6s %-8s %-8s threads=%d  %6.2f ns/spring-update (cpu/thread %6.2f, mean %6.2f)  %8.3g node-steps/s  "
       "%6.0f steps/s  broken %zu\n",
       n, integrator, breaking ? "breaking" : "intact",
-      terms == Terms::pressure ? "pressure" : (terms == Terms::corners ? "corners" : "impact"), threads,
-      1e9 * best_wall / updates, 1e9 * best_cpu / threads / updates, 1e9 * total_wall / (kRounds * updates),
+      terms == Terms::pressure  ? "pressure"
+      : terms == Terms::corners ? "corners"
+      : terms == Terms::paper   ? "paper"
+                                : "impact",
+      threads, 1e9 * best_wall / updates, 1e9 * best_cpu / threads / updates, 1e9 * total_wall / (kRounds * updates),
       per_round * static_cast<double>(n) / best_wall, per_round / best_wall, model.breaks().size() - broken_before);
 }
 
@@ -96,6 +107,7 @@ int main(int argc, char** argv) {
     for (const int threads : {1, 2}) {
       run(mesh, threads, false, "gear", steps);
       run(mesh, threads, false, "gear", steps, Terms::corners);
+      run(mesh, threads, false, "gear", steps, Terms::paper);
     }
     return 0;
   }
@@ -108,6 +120,7 @@ int main(int argc, char** argv) {
     run(mesh, 1, false, "verlet", s);
     run(mesh, 1, false, "gear", s, Terms::pressure);
     run(mesh, 1, false, "gear", s, Terms::corners);
+    run(mesh, 1, false, "gear", s, Terms::paper);
   }
   return 0;
 }
