@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -420,6 +421,41 @@ TEST(ShellModel, AngularForceStaysTheGradientWithLostCornersAndAPartLastLane) {
   ASSERT_GT(model.angular_energy(), 0.0);
   const auto energy = [&] { return model.elastic_energy() + model.angular_energy(); };
   const GradientGap gap = gap_to_energy_gradient(model, model_force(model), energy, 1e-7, 1);
+  EXPECT_LT(gap.worst, 1e-6 * gap.largest);
+}
+
+// The gather adds a node's first eight rows of each list without a branch and the rest in a
+// loop (sim/src/shell_model.cpp, add_rows). A bipyramid over a ring of 10 nodes gives its two
+// poles 10 springs, 10 triangles and 10 corner rows each: with the springs, the angular term and
+// the pressure on, the force must be the gradient of E_el + E_angular - P0 V at every node
+// (the pressure force P0 A n / 3 per node is P0 grad V on a closed surface).
+TEST(ShellModel, ForceIsTheGradientAtNodesWithMoreThanEightNeighbours) {
+  constexpr int kRing = 10;
+  std::vector<Vec3> points{{0.0, 0.0, 1.0}, {0.0, 0.0, -1.0}};
+  for (int k = 0; k < kRing; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / kRing;
+    points.push_back({std::cos(phi), std::sin(phi), 0.0});
+  }
+  const ShellMesh mesh = build_shell_mesh(points, 1.0);
+  ASSERT_EQ(mesh.triangles.size(), 2u * kRing);
+  auto p = parameters();
+  p.breaking_strain = 10.0;  // nothing breaks, no triangle vents
+  p.angular_stiffness = 0.5;
+  p.pressure = 2e4;
+  p.venting = Venting::open_crack;
+  ShellModel model(mesh, p);
+  std::vector<int> degree(model.node_count(), 0);
+  for (std::size_t s = 0; s < model.spring_count(); ++s) {
+    ++degree[static_cast<std::size_t>(model.spring_i[s])];
+    ++degree[static_cast<std::size_t>(model.spring_j[s])];
+  }
+  ASSERT_EQ(*std::max_element(degree.begin(), degree.end()), kRing);
+  std::mt19937_64 engine(9);
+  for (auto& x : model.position) x += 2e-2 * (static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5);
+  model.evaluate(/*break_springs=*/false);
+  const auto energy = [&] { return model.elastic_energy() + model.angular_energy() - p.pressure * model.volume(); };
+  const GradientGap gap = gap_to_energy_gradient(model, model_force(model), energy, 1e-7, 1);
+  ASSERT_GT(gap.largest, 0.0);
   EXPECT_LT(gap.worst, 1e-6 * gap.largest);
 }
 
