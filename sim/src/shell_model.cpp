@@ -126,20 +126,21 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
       plate_stiffness[static_cast<std::size_t>(spring_j[s])] += parameters.plate_stiffness * stiffness[s];
     }
   }
-  rebuild_active();                  // all springs: active index = spring index until the first compaction
+  rebuild_active();  // all springs: active index = spring index until the first compaction
+  // The three springs along each triangle's edges (springs of node a: one sorted range), which
+  // broken_edge venting and the angular pass look at.
+  const bool vents_at_edges = parameters.pressure != 0.0 && parameters.venting == Venting::broken_edge;
+  if (vents_at_edges || parameters.angular_stiffness > 0.0) triangle_springs_.resize(triangles.size());
+  for (std::size_t t = 0; t < triangle_springs_.size(); ++t) {
+    for (int c = 0; c < 3; ++c) {
+      triangle_springs_[t][c] = spring_between(triangles[t][c], triangles[t][(c + 1) % 3]);
+    }
+  }
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
     triangle_force_.assign(3 * triangles.size(), 0.0);
     build_csr(
         n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
     pad_list(triangle_of_);
-    // The three springs along each triangle's edges (springs of node a: one sorted range),
-    // which broken_edge venting looks at.
-    if (parameters.venting == Venting::broken_edge) triangle_springs_.resize(triangles.size());
-    for (std::size_t t = 0; t < triangle_springs_.size(); ++t) {
-      for (int c = 0; c < 3; ++c) {
-        triangle_springs_[t][c] = spring_between(triangles[t][c], triangles[t][(c + 1) % 3]);
-      }
-    }
     if (parameters.venting == Venting::open_crack) {
       // The force per node is P0 A n / 3, so the area exceeds (1 + 2 eps_c)^2 A0 exactly when
       // |force|^2 exceeds (1 + 2 eps_c)^4 |force at rest|^2.
@@ -265,7 +266,6 @@ void ShellModel::build_corners() {
   corner_intact.assign(corners.size(), 1);
   const std::size_t nt = triangles.size(), groups = (nt + kCornerLanes - 1) / kCornerLanes;
   corner_lanes_.resize(kGroupValues * groups);
-  corner_edge_.resize(nt);
   spring_inverse_length_.assign(spring_count(), 0.0);
   for (std::size_t g = 0; g < groups; ++g) {
     for (std::size_t l = 0; l < kCornerLanes; ++l) {
@@ -278,9 +278,6 @@ void ShellModel::build_corners() {
         lane[kCornerLanes * (6 + k)] = crushed_cross2(corner);
       }
     }
-  }
-  for (std::size_t t = 0; t < nt; ++t) {
-    for (std::size_t k = 0; k < 3; ++k) corner_edge_[t][k] = corners[3 * t + k].springs[0];  // edge k: (t_k, t_k+1)
   }
   // One force row per (triangle, node): the angular pass sums a triangle's three corners there,
   // so that node n gathers 6 rows (its triangles) rather than 18 (their corners).
@@ -519,7 +516,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
       t[l] = std::min(t0 + l, end - 1);
       const std::uint8_t* on = &corner_intact[3 * t[l]];
       kept[l] = t0 + l < end && (on[0] | on[1] | on[2]) != 0;
-      const auto& edge = corner_edge_[t[l]];
+      const auto& edge = triangle_springs_[t[l]];
       const bool e0 = spring_on[edge[0]] != 0, e1 = spring_on[edge[1]] != 0, e2 = spring_on[edge[2]] != 0;
       const std::array<bool, 3> both{e0 && e2, e1 && e0, e2 && e1};  // corner k spans edges k and k + 2
       for (std::size_t k = 0; k < 3; ++k) {
@@ -546,7 +543,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     // (x_j - x_i or its negation, summed in the same order: the same bits), where the spring is
     // intact; a broken edge's value is stale, but only corners without force read it.
     const auto inverse = [&](std::size_t e, Lane squared) __attribute__((always_inline)) {
-      const auto of = [&](std::size_t l) { return inverse_length[corner_edge_[t[l]][e]]; };
+      const auto of = [&](std::size_t l) { return inverse_length[triangle_springs_[t[l]][e]]; };
       const Lane zero{};
       return squared > zero ? Lane{of(0), of(1), of(2), of(3)} : zero;
     };

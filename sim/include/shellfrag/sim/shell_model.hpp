@@ -189,7 +189,8 @@ class ShellModel {
   std::vector<double> active_stiffness_, active_rest_;
   std::vector<std::uint8_t> active_intact_;
   std::size_t broken_at_rebuild_ = 0;
-  std::vector<std::array<std::int32_t, 3>> triangle_springs_;  // springs along each edge (broken_edge venting)
+  // The springs along each triangle's edges ab, bc, ca (broken_edge venting, the angular pass).
+  std::vector<std::array<std::int32_t, 3>> triangle_springs_;
   std::vector<double>
       triangle_vent_force2_;  // |pressure force per node|^2 above which a triangle vents (open_crack) [N^2]
   // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
@@ -200,14 +201,13 @@ class ShellModel {
   // at kGroupValues g + kCornerLanes v + l. corner_lanes_ holds the corners' constants
   // (v = k: k_a / sin^2 theta0, 3 + k: cos theta0, 6 + k: crushed (2 A)^2, of corner k);
   // corner_force_ the forces summed per triangle node (v = 3 node + xyz), gathered via
-  // corner_begin_ / corner_of_ (each entry the offset of its x, y and z one lane row apart);
-  // corner_edge_ the springs along each triangle's edges ab, bc, ca (corner k spans edges k
-  // and k + 2 mod 3). Lanes past the last triangle repeat it and are never read.
+  // corner_begin_ / corner_of_ (each entry the offset of its x, y and z one lane row apart).
+  // Corner k spans edges k and k + 2 mod 3 of triangle_springs_. Lanes past the last triangle
+  // repeat it and are never read.
   static constexpr std::size_t kCornerLanes = 4;
   static constexpr std::size_t kGroupValues = 9 * kCornerLanes;
   std::vector<double> corner_lanes_, corner_force_, block_corner_lost_energy_;
   std::vector<std::int32_t> corner_begin_, corner_of_;
-  std::vector<std::array<std::int32_t, 3>> corner_edge_;
   std::vector<double> spring_inverse_length_;  // 1 / L of each spring at the last spring pass [1/m]
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
