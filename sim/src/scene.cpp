@@ -126,6 +126,14 @@ void read_time_and_output(Config& config, Scene& s) {
   } else {
     config.choice("time.dt", "auto", automatic);
     s.dt = 0.0;
+    // (Optional: the scenes and sweep folders from before it resolve as they did.)
+    if (config.contains("time.auto_fraction")) {
+      s.auto_fraction = config.required_number("time.auto_fraction", {0.0, 1.0, true, false});
+    }
+  }
+  if (s.dt > 0.0 && config.contains("time.auto_fraction")) {
+    throw InputError(config.source() + ": time.auto_fraction applies to time.dt = \"auto\" only, and time.dt = " +
+                     shortest_decimal(s.dt) + " s is given; give one");
   }
   s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
   s.max_time = config.number("time.max_time", s.max_time, positive);

@@ -64,13 +64,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The integrator's step: the scene's, or kAutoFraction of the stable limit; NumericalError for
+// The integrator's step: the scene's, or its auto_fraction of the stable limit; NumericalError for
 // a given step above the limit unless the scene allows it.
 void choose_time_step(const Scene& scene, const IntegratorEntry& entry, SimulationResult& result) {
   // The scheme's limit on the damped oscillator with the mesh's damping ratio (integrator.hpp).
   const double limit_omega_dt = damped_omega_dt_limit(entry, result.stability.damping_ratio());
   result.stable_dt = kSafety * limit_omega_dt / result.stability.power_omega;
-  result.dt = scene.dt > 0.0 ? scene.dt : kAutoFraction * result.stable_dt;
+  result.dt = scene.dt > 0.0 ? scene.dt : scene.auto_fraction * result.stable_dt;
   if (result.dt > result.stable_dt && !scene.allow_unstable_dt) {
     throw NumericalError("time.dt = " + shortest_decimal(result.dt) + " s exceeds the stable limit " +
                          shortest_decimal(result.stable_dt) + " s of integrator '" + scene.integrator +

@@ -88,6 +88,22 @@ TEST(Scene, BendingAndAngularRigidityAreOffUnlessGiven) {
             std::string::npos);
 }
 
+TEST(Scene, AutoStepTakesItsFractionOfTheLimitOnlyWhenNamed) {
+  Config plain = Config::from_string("[load]\npressure = 1.0\n", "s.toml");
+  EXPECT_EQ(read_scene(plain).auto_fraction, kAutoFraction);
+  EXPECT_EQ(plain.resolved().find("auto_fraction"), std::string::npos) << plain.resolved();
+  Config named = Config::from_string("[load]\npressure = 1.0\n[time]\nauto_fraction = 0.75\n", "s.toml");
+  EXPECT_DOUBLE_EQ(read_scene(named).auto_fraction, 0.75);
+  EXPECT_NE(named.resolved().find("auto_fraction = 0.75"), std::string::npos) << named.resolved();
+  for (const char* bad : {"0.0", "1.5", "-0.5"}) {
+    const std::string message = error_of(std::string("[load]\npressure = 1.0\n[time]\nauto_fraction = ") + bad + "\n");
+    EXPECT_NE(message.find("time.auto_fraction"), std::string::npos) << message;
+    EXPECT_NE(message.find("(0, 1]"), std::string::npos) << message;
+  }
+  const std::string fixed = error_of("[load]\npressure = 1.0\n[time]\ndt = 1e-7\nauto_fraction = 0.75\n");
+  EXPECT_NE(fixed.find("time.auto_fraction applies to time.dt = \"auto\" only"), std::string::npos) << fixed;
+}
+
 TEST(Scene, DampingIsGivenByOneMeasureAndASetReplacesTheFilesOther) {
   Config c = Config::from_string("[load]\npressure = 1.0\n[damping]\nratio = 0.3\nkind = \"node\"\n", "s.toml");
   const Scene s = read_scene(c);

@@ -41,6 +41,9 @@ enum class DampingMeasure { gamma, ratio, rate };
 //   quiet: no spring broke for quiet_time (counted from t = 0), whatever the strains do.
 enum class StopRule { final_state, quiet };
 
+// The default share of the stable limit that time.dt = "auto" takes.
+inline constexpr double kAutoFraction = 0.5;
+
 struct Scene {
   // [mesh]
   std::int64_t nodes = 21000;
@@ -76,6 +79,9 @@ struct Scene {
   // [time]
   std::string integrator = "gear";
   double dt = 0.0;  // [s]; 0 = "auto"
+  // time.dt = "auto" takes this fraction of the integrator's stable limit (time.auto_fraction,
+  // in (0, 1]; listed in the resolved scene only when the scene names it).
+  double auto_fraction = kAutoFraction;
   bool allow_unstable_dt = false;
   double max_time = 0.05;    // [s]
   double quiet_time = 0.01;  // [s]: no spring broke for this long (see StopRule)

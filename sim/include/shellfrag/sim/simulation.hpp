@@ -96,9 +96,8 @@ struct Progress {
 
 // Fraction of the integrator's stability limit below which dt must stay (margin for the
 // power iteration converging from below, dashpot damping and pressure stiffening); "auto"
-// takes half of the allowed maximum.
+// takes the scene's auto_fraction of the allowed maximum (kAutoFraction, half, by default).
 inline constexpr double kSafety = 0.9;
-inline constexpr double kAutoFraction = 0.5;
 
 // The mesh of a scene (points by its point process and seed, then CGAL).
 ShellMesh make_mesh(const Scene& scene);
