@@ -264,12 +264,41 @@ void ShellModel::build_corners() {
     }
   }
   corner_intact.assign(corners.size(), 1);
-  const std::size_t nt = triangles.size(), groups = (nt + kCornerLanes - 1) / kCornerLanes;
-  corner_lanes_.resize(kGroupValues * groups);
   spring_inverse_length_.assign(spring_count(), 0.0);
+  const auto blocks = static_cast<std::size_t>(block_count(triangles.size()));
+  block_corner_lost_energy_.assign(blocks, 0.0);
+  block_triangles_lost_.assign(blocks, 0);
+  rebuild_corner_lanes();
+}
+
+// The lane groups of the triangles that have a corner left, block by block in triangle order,
+// with their constants, zeroed force rows and each node's rows in triangle order. Dropping a
+// triangle without corners changes no bit: its rows were exact zeros (+0.0), and a node's sum,
+// started at +0.0, is never -0.0 (x + -x is +0.0), so adding them changed nothing.
+void ShellModel::rebuild_corner_lanes() {
+  const std::size_t nt = triangles.size();
+  const auto blocks = static_cast<std::size_t>(block_count(nt));
+  const auto has_corner = [&](std::size_t t) {
+    return (corner_intact[3 * t] | corner_intact[3 * t + 1] | corner_intact[3 * t + 2]) != 0;
+  };
+  corner_triangle_.clear();
+  block_group_begin_.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    for (std::size_t t = b * kBlock; t < std::min(nt, (b + 1) * kBlock); ++t) {
+      if (has_corner(t)) corner_triangle_.push_back(static_cast<std::int32_t>(t));
+    }
+    while (corner_triangle_.size() % kCornerLanes != 0) corner_triangle_.push_back(-1);
+    block_group_begin_[b + 1] = static_cast<std::int32_t>(corner_triangle_.size() / kCornerLanes);
+  }
+  const std::size_t groups = corner_triangle_.size() / kCornerLanes;
+  std::vector<std::int32_t> slot_triangle;  // the lane slots 4 g + l that hold a triangle
+  corner_lanes_.assign(kGroupValues * groups, 0.0);
   for (std::size_t g = 0; g < groups; ++g) {
     for (std::size_t l = 0; l < kCornerLanes; ++l) {
-      const std::size_t t = std::min(kCornerLanes * g + l, nt - 1);
+      const std::int32_t held = corner_triangle_[kCornerLanes * g + l];
+      if (held >= 0) slot_triangle.push_back(static_cast<std::int32_t>(kCornerLanes * g + l));
+      // A lane without a triangle takes the first lane's constants: finite, and never used.
+      const auto t = static_cast<std::size_t>(held >= 0 ? held : corner_triangle_[kCornerLanes * g]);
       double* lane = &corner_lanes_[kGroupValues * g + l];
       for (std::size_t k = 0; k < 3; ++k) {
         const Corner& corner = corners[3 * t + k];
@@ -279,18 +308,24 @@ void ShellModel::build_corners() {
       }
     }
   }
+  lane_triangles_ = slot_triangle.size();
+  triangles_lost_since_rebuild_ = 0;
   // One force row per (triangle, node): the angular pass sums a triangle's three corners there,
   // so that node n gathers 6 rows (its triangles) rather than 18 (their corners).
   corner_force_.assign(kGroupValues * groups, 0.0);
+  const auto triangle_at = [&](std::size_t q) {
+    return triangles[static_cast<std::size_t>(corner_triangle_[static_cast<std::size_t>(slot_triangle[q])])];
+  };
   build_csr(
-      nodes_, nt, 3, [&](std::size_t t, int k) { return triangles[t][k]; }, corner_begin_, corner_of_,
-      /*slots=*/true);
-  for (std::int32_t& slot : corner_of_) {  // 3 t + node -> the lane-major offset of its x
-    const auto t = static_cast<std::size_t>(slot) / 3, node = static_cast<std::size_t>(slot) % 3;
-    slot = static_cast<std::int32_t>(kGroupValues * (t / kCornerLanes) + 3 * kCornerLanes * node + t % kCornerLanes);
+      nodes_, slot_triangle.size(), 3, [&](std::size_t q, int k) { return triangle_at(q)[k]; }, corner_begin_,
+      corner_of_, /*slots=*/true);
+  for (std::int32_t& entry : corner_of_) {  // 3 q + node -> the lane-major offset of its x
+    const auto slot = static_cast<std::size_t>(slot_triangle[static_cast<std::size_t>(entry) / 3]);
+    const auto node = static_cast<std::size_t>(entry) % 3;
+    entry =
+        static_cast<std::int32_t>(kGroupValues * (slot / kCornerLanes) + 3 * kCornerLanes * node + slot % kCornerLanes);
   }
   pad_list(corner_of_);
-  block_corner_lost_energy_.assign(static_cast<std::size_t>(block_count(nt)), 0.0);
 }
 
 void ShellModel::rebuild_active() {
@@ -485,37 +520,41 @@ void ShellModel::angular_pass(bool break_springs) {
   const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
-    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
-    block_corner_lost_energy_[static_cast<std::size_t>(b)] =
-        angular_block(begin, std::min(nt, begin + kBlock), break_springs);
+    const auto u = static_cast<std::size_t>(b);
+    block_corner_lost_energy_[u] =
+        angular_block(static_cast<std::size_t>(block_group_begin_[u]),
+                      static_cast<std::size_t>(block_group_begin_[u + 1]), break_springs, block_triangles_lost_[u]);
   }
 }
 
 // Triangles [begin, end) of the pass above; returns the energy of the corners it lost. Built
 // twice where the compiler can (lanes.hpp): for AVX2 and for the x86-64 baseline, the same bits.
-SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::size_t end, bool break_springs) {
+SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t first_group, std::size_t end_group,
+                                                       bool break_springs, std::int32_t& died) {
   using lanes::kLanes;
   using lanes::Lane;
   using lanes::LaneVec;
   using lanes::Mask;
-  static_assert(kLanes == kCornerLanes && kBlock % kCornerLanes == 0, "a lane group lies within one block");
+  static_assert(kLanes == kCornerLanes, "one triangle per lane");
   double* __restrict f = corner_force_.data();
   const double* __restrict x = position.data();
   const double* __restrict constants = corner_lanes_.data();
   const std::uint8_t* __restrict spring_on = intact.data();
   const double* __restrict inverse_length = spring_inverse_length_.data();
   double lost = 0.0;
-  for (std::size_t t0 = begin; t0 < end; t0 += kLanes) {
-    // The lanes' triangles; a lane past the block's end repeats its last triangle. A lane whose
-    // triangle has lost all its corners (or lies past the end) acts nowhere, so its forces are
-    // exact zeros: the group's rows are stored whole.
+  died = 0;
+  for (std::size_t g = first_group; g < end_group; ++g) {
+    // The lanes' triangles; a lane without one repeats the first lane's. A lane whose triangle
+    // has lost all its corners (or that has none) acts nowhere, so its forces are exact zeros:
+    // the group's rows are stored whole.
     std::array<std::size_t, kLanes> t;
     std::array<bool, kLanes> kept;
     std::array<std::array<bool, 3>, kLanes> acts, springs;
     for (std::size_t l = 0; l < kLanes; ++l) {
-      t[l] = std::min(t0 + l, end - 1);
+      const std::int32_t held = corner_triangle_[kLanes * g + l];
+      t[l] = static_cast<std::size_t>(held >= 0 ? held : corner_triangle_[kLanes * g]);
       const std::uint8_t* on = &corner_intact[3 * t[l]];
-      kept[l] = t0 + l < end && (on[0] | on[1] | on[2]) != 0;
+      kept[l] = held >= 0 && (on[0] | on[1] | on[2]) != 0;
       const auto& edge = triangle_springs_[t[l]];
       const bool e0 = spring_on[edge[0]] != 0, e1 = spring_on[edge[1]] != 0, e2 = spring_on[edge[2]] != 0;
       const std::array<bool, 3> both{e0 && e2, e1 && e0, e2 && e1};  // corner k spans edges k and k + 2
@@ -531,7 +570,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     const LaneVec pa = lanes::points(node(0, 0), node(1, 0), node(2, 0), node(3, 0));
     const LaneVec pb = lanes::points(node(0, 1), node(1, 1), node(2, 1), node(3, 1));
     const LaneVec pc = lanes::points(node(0, 2), node(1, 2), node(2, 2), node(3, 2));
-    const double* group = constants + kGroupValues * (t0 / kLanes);
+    const double* group = constants + kGroupValues * g;
     std::array<Mask, 3> alive, spring_mask;
     for (std::size_t k = 0; k < 3; ++k) {
       alive[k] = lanes::mask(acts[0][k], acts[1][k], acts[2][k], acts[3][k]);
@@ -575,7 +614,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     add_corner(0, ab, ca, l_ab, l_ca, i_ab, i_ca, fa, fb, fc);
     add_corner(1, bc, ab, l_bc, l_ab, i_bc, i_ab, fb, fc, fa);
     add_corner(2, ca, bc, l_ca, l_bc, i_ca, i_bc, fc, fa, fb);
-    double* rows = f + kGroupValues * (t0 / kLanes);
+    double* rows = f + kGroupValues * g;
     const std::array<const LaneVec*, 3> at_node{&fa, &fb, &fc};
     for (std::size_t c = 0; c < 3; ++c) {
       lanes::store(at_node[c]->x, rows + kLanes * (3 * c));
@@ -586,13 +625,17 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t begin, std::s
     const Mask lost_now = (alive[0] & ~whole[0]) | (alive[1] & ~whole[1]) | (alive[2] & ~whole[2]);
     if (!(lost_now[0] || lost_now[1] || lost_now[2] || lost_now[3])) continue;
     for (std::size_t l = 0; l < kLanes; ++l) {  // lost now: book its energy, in triangle and corner order
+      bool lost_here = false;
       for (std::size_t k = 0; k < 3; ++k) {
         if (alive[k][l] != 0 && whole[k][l] == 0) {
           corner_intact[3 * t[l] + k] = 0;
           const double* lane = group + l;
           lost += CornerAngle::energy(lane[kLanes * k], cosine[k][l], lane[kLanes * (3 + k)]);
+          lost_here = true;
         }
       }
+      const std::uint8_t* on = &corner_intact[3 * t[l]];
+      if (lost_here && (on[0] | on[1] | on[2]) == 0) ++died;
     }
   }
   return lost;
@@ -677,6 +720,8 @@ void ShellModel::evaluate(bool break_springs) {
       broken_energy_ += lost;
       lost = 0.0;
     }
+    for (const std::int32_t died : block_triangles_lost_)
+      triangles_lost_since_rebuild_ += static_cast<std::size_t>(died);
   }
   gather_pass();
   // Merge in block order: breaks sorted by spring within a step, independent of threads.
@@ -701,9 +746,15 @@ void ShellModel::evaluate(bool break_springs) {
   dissipation_power_ = power;
   // Drop broken springs from the loop once an eighth of the active ones has broken (a
   // decision on break counts only: the same for any number of threads).
-  if (break_springs && parameters_.compact_broken_springs &&
+  if (break_springs && parameters_.compact_broken_terms &&
       breaks_.size() - broken_at_rebuild_ >= std::max<std::size_t>(1, active_id_.size() / 8)) {
     rebuild_active();
+  }
+  // The same for the angular pass's triangles without corners (a count of losses: the same
+  // decision for any number of threads).
+  if (break_springs && parameters_.compact_broken_terms && !corners.empty() &&
+      triangles_lost_since_rebuild_ >= std::max<std::size_t>(1, lane_triangles_ / 8)) {
+    rebuild_corner_lanes();
   }
 }
 

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <tuple>
 
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/sim/integrator.hpp"
@@ -169,27 +171,37 @@ TEST_P(EveryIntegrator, ConservesEnergyWithBendingHingesOrAngularSprings) {
   }
 }
 
-// Dropping broken springs from the loop must not change a bit: they contribute exact zeros.
-TEST(Simulation, CompactingBrokenSpringsChangesNoBit) {
+// Dropping broken springs from the spring loop, and triangles without corners from the
+// angular pass, must not change a bit: they contribute exact zeros.
+TEST(Simulation, CompactingBrokenTermsChangesNoBit) {
   Scene scene = small_scene("gear");
   scene.breaking_strain = 0.03;
   scene.damping = 0.1;
   const ShellMesh mesh = make_mesh(scene);
-  auto run = [&](bool compact) {
-    ModelParameters p = model_parameters(scene, mesh);
-    p.compact_broken_springs = compact;
-    ShellModel model(mesh, p);
-    for (std::size_t k = 0; k < model.position.size(); ++k) model.velocity[k] = 80.0 * model.position[k];
-    auto integrator = find_integrator("gear")->make();
-    integrator->start(model, 1e-6);
-    for (int step = 1; step <= 1500; ++step) {
-      model.set_clock(step, step * 1e-6);
-      integrator->step(model, 1e-6);
-    }
-    EXPECT_GT(model.breaks().size(), model.spring_count() / 4);
-    return std::make_pair(model.position, model.kinetic_energy() + model.dissipation_power());
-  };
-  EXPECT_EQ(run(true), run(false));
+  for (const double lambda : {0.0, 0.1}) {
+    auto run = [&](bool compact) {
+      ModelParameters p = model_parameters(scene, mesh);
+      p.angular_stiffness = lambda;
+      p.compact_broken_terms = compact;
+      ShellModel model(mesh, p);
+      for (std::size_t k = 0; k < model.position.size(); ++k) model.velocity[k] = 80.0 * model.position[k];
+      auto integrator = find_integrator("gear")->make();
+      integrator->start(model, 1e-6);
+      for (int step = 1; step <= 1500; ++step) {
+        model.set_clock(step, step * 1e-6);
+        integrator->step(model, 1e-6);
+      }
+      EXPECT_GT(model.breaks().size(), model.spring_count() / 4);
+      if (lambda > 0.0) {  // most triangles have lost every corner: the pass was rebuilt
+        const auto lost =
+            static_cast<std::size_t>(std::count(model.corner_intact.begin(), model.corner_intact.end(), 0));
+        EXPECT_GT(lost, model.corner_intact.size() / 2);
+      }
+      return std::make_tuple(model.position, model.velocity, model.kinetic_energy() + model.dissipation_power(),
+                             model.angular_energy(), model.broken_energy());
+    };
+    EXPECT_EQ(run(true), run(false)) << "lambda " << lambda;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, EveryIntegrator, ::testing::Values("verlet", "gear"),
@@ -338,6 +350,11 @@ TEST(Simulation, UnstableTimeStepIsRefusedUnlessOverridden) {
   scene.max_time = 1e-4;
   const SimulationResult ok = simulate(scene);
   EXPECT_NEAR(ok.dt, kAutoFraction * ok.stable_dt, 1e-15);
+  Scene larger = scene;
+  larger.auto_fraction = 0.8;  // time.auto_fraction: the same limit, a larger share of it
+  const SimulationResult faster = simulate(larger);
+  EXPECT_EQ(faster.stable_dt, ok.stable_dt);
+  EXPECT_NEAR(faster.dt, 0.8 * ok.stable_dt, 1e-15);
   EXPECT_NEAR(ok.stable_dt, kSafety * 2.0 / ok.stability.power_omega, 1e-15);
   EXPECT_LE(ok.stability.power_omega, ok.stability.gershgorin_omega);
   scene.dt = 1.01 * ok.stable_dt;

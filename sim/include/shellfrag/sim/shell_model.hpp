@@ -41,9 +41,9 @@ struct ModelParameters {
   // Below this many nodes everything runs on one thread: a step is then too short for the
   // fork/join of a thread team to pay (results are the same either way).
   std::int64_t parallel_min_nodes = 5000;
-  // Drop broken springs from the spring loop from time to time (no effect on the results;
-  // off only to test exactly that).
-  bool compact_broken_springs = true;
+  // Drop broken springs from the spring loop and triangles without corners from the angular
+  // pass from time to time (no effect on the results; off only to test exactly that).
+  bool compact_broken_terms = true;
 };
 
 // One broken spring: when, which, and its strain at that moment.
@@ -151,8 +151,11 @@ class ShellModel {
   void bending_pass(bool break_springs);
   void build_hinges();
   void angular_pass(bool break_springs);
-  double angular_block(std::size_t begin, std::size_t end, bool break_springs);  // one block's triangles
+  // One block's lane groups [first_group, end_group); the energy of the corners it lost, and
+  // in `died` the triangles that lost their last corner.
+  double angular_block(std::size_t first_group, std::size_t end_group, bool break_springs, std::int32_t& died);
   void build_corners();
+  void rebuild_corner_lanes();
   [[nodiscard]] CornerAngle::Cosine corner_cosine(const Corner& corner) const;
   // Both springs intact and the triangle not crushed below a quarter of its rest area.
   [[nodiscard]] bool corner_whole(const Corner& corner, double cross2) const;  // cross2 = (2 A)^2 now [m^4]
@@ -196,18 +199,23 @@ class ShellModel {
   // Hinge forces, xyz per (hinge, corner) at 4 h + corner, gathered via hinge_begin_ / hinge_of_.
   std::vector<double> hinge_force_, block_hinge_lost_energy_;
   std::vector<std::int32_t> hinge_begin_, hinge_of_;
-  // The angular pass takes triangles in groups of kCornerLanes (4 g .. 4 g + 3, one per vector
-  // lane) and reads and writes them lane by lane ("lane-major"): value v of lane l of group g
-  // at kGroupValues g + kCornerLanes v + l. corner_lanes_ holds the corners' constants
+  // The angular pass takes the triangles that have a corner left in groups of kCornerLanes,
+  // one per vector lane: lane l of group g is triangle corner_triangle_[4 g + l] (-1: none, a
+  // lane that acts nowhere), each block of kBlock triangles its own groups
+  // [block_group_begin_[b], block_group_begin_[b + 1]) in triangle order (rebuild_corner_lanes,
+  // which drops the triangles that lost all three corners once an eighth of those in the pass
+  // has). It reads and writes lane by lane ("lane-major"): value v of lane l of group g at
+  // kGroupValues g + kCornerLanes v + l. corner_lanes_ holds the corners' constants
   // (v = k: k_a / sin^2 theta0, 3 + k: cos theta0, 6 + k: crushed (2 A)^2, of corner k);
   // corner_force_ the forces summed per triangle node (v = 3 node + xyz), gathered via
   // corner_begin_ / corner_of_ (each entry the offset of its x, y and z one lane row apart).
-  // Corner k spans edges k and k + 2 mod 3 of triangle_springs_. Lanes past the last triangle
-  // repeat it and are never read.
+  // Corner k spans edges k and k + 2 mod 3 of triangle_springs_.
   static constexpr std::size_t kCornerLanes = 4;
   static constexpr std::size_t kGroupValues = 9 * kCornerLanes;
   std::vector<double> corner_lanes_, corner_force_, block_corner_lost_energy_;
-  std::vector<std::int32_t> corner_begin_, corner_of_;
+  std::vector<std::int32_t> corner_begin_, corner_of_, corner_triangle_, block_group_begin_;
+  std::vector<std::int32_t> block_triangles_lost_;  // triangles of block b that lost their last corner
+  std::size_t lane_triangles_ = 0, triangles_lost_since_rebuild_ = 0;
   std::vector<double> spring_inverse_length_;  // 1 / L of each spring at the last spring pass [1/m]
   std::vector<double> block_power_, block_pressure_power_;
   std::vector<std::vector<SpringBreak>> block_breaks_;
