@@ -104,7 +104,7 @@ target_compile_definitions(sweep_tests PRIVATE SHELLFRAG_SOURCE_DIR="${CMAKE_SOU
 # The Python module (python/tests, pytest): each file one ctest, run by Debian's interpreter
 # against the module in build/python. No cache or bytecode is written into the source tree.
 if(SHELLFRAG_BUILD_PYTHON)
-  foreach(part fit scan simulate match example damage_structure beta_window)
+  foreach(part fit scan simulate match example damage_structure beta_window compare_sweeps)
     add_test(NAME Python.${part}
              COMMAND ${SHELLFRAG_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_SOURCE_DIR}/python/tests/test_${part}.py)
