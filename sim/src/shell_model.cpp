@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -57,32 +56,22 @@ void build_csr(std::size_t nodes, std::size_t items, int per_item, auto node_of,
 // their count: a row past the count adds -0.0, which changes no bit (x + -0.0 == x for every x,
 // both zeros included), so that a count varying from node to node costs no mispredicted loop
 // exit (they took a fifth of the step). The lists and force arrays are padded so that the
-// rows read past a count are real memory.
+// rows read past a count are real memory. A node's x, y and z are summed in lanes 0, 1 and 2
+// of one vector (lanes.hpp: each lane the scalar sum, in the same order); lane 3 adds whatever
+// follows a row in memory and is never read, so an array of rows of 3 has one double more.
 constexpr std::size_t kUnrolled = 8;
+constexpr std::size_t kRowTail = 1;  // the double after the last row of 3 that lane 3 reads
 
-[[gnu::always_inline]] inline double or_negative_zero(bool keep, double value) {
-  const std::uint64_t mask = std::uint64_t{0} - std::uint64_t{keep};
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(value) & mask) |
-                               (std::bit_cast<std::uint64_t>(-0.0) & ~mask));
-}
-
-// f += rows 0 .. count - 1, row k at row_of(k) with its x, y and z `stride` doubles apart.
-template <std::size_t Stride, class RowOf>
-[[gnu::always_inline]] inline void add_rows(std::size_t count, RowOf row_of, double& fx, double& fy, double& fz) {
+// f += rows 0 .. count - 1, row_of(k) giving row k as (x, y, z, anything).
+template <class RowOf>
+[[gnu::always_inline]] inline void add_rows(std::size_t count, RowOf row_of, lanes::Lane& f) {
+  const lanes::Lane negative_zero{-0.0, -0.0, -0.0, -0.0};
   for (std::size_t k = 0; k < kUnrolled; ++k) {
-    const double* row = row_of(k);
-    const double x = row[0], y = row[Stride], z = row[2 * Stride];  // loaded in any case: no branch
-    const bool in = k < count;
-    fx += or_negative_zero(in, x);
-    fy += or_negative_zero(in, y);
-    fz += or_negative_zero(in, z);
+    const lanes::Lane row = row_of(k);  // loaded in any case: no branch
+    const lanes::Mask in = lanes::Mask{} - static_cast<std::int64_t>(k < count);
+    f += in ? row : negative_zero;
   }
-  for (std::size_t k = kUnrolled; k < count; ++k) {
-    const double* row = row_of(k);
-    fx += row[0];
-    fy += row[Stride];
-    fz += row[2 * Stride];
-  }
+  for (std::size_t k = kUnrolled; k < count; ++k) f += row_of(k);
 }
 
 void pad_list(std::vector<std::int32_t>& list) { list.insert(list.end(), kUnrolled, 0); }
@@ -137,7 +126,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     }
   }
   if (parameters.pressure != 0.0) {  // the pressure term exists only in pressure scenes
-    triangle_force_.assign(3 * triangles.size(), 0.0);
+    triangle_force_.assign(3 * triangles.size() + kRowTail, 0.0);
     build_csr(
         n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
     pad_list(triangle_of_);
@@ -221,7 +210,7 @@ void ShellModel::build_hinges() {
     }
   }
   hinge_intact.assign(hinges.size(), 1);
-  hinge_force_.assign(12 * hinges.size(), 0.0);
+  hinge_force_.assign(12 * hinges.size() + kRowTail, 0.0);
   // Node n's hinge corners (4 h + corner), in hinge order: the gather sums them in that order.
   build_csr(
       nodes_, hinges.size(), 4, [&](std::size_t h, int c) { return hinges[h].nodes[c]; }, hinge_begin_, hinge_of_,
@@ -366,7 +355,7 @@ void ShellModel::rebuild_active() {
       minus_slot_[static_cast<std::size_t>(minus_list[static_cast<std::size_t>(k)])] =
           slot_begin_[i] + own + (k - minus_begin[i]);
   }
-  node_force_.assign(6 * e + 3 * kUnrolled, 0.0);  // padded for the gather (add_rows)
+  node_force_.assign(6 * e + 3 * kUnrolled + kRowTail, 0.0);  // padded for the gather (add_rows)
   broken_at_rebuild_ = breaks_.size();
 }
 
@@ -642,7 +631,17 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t first_group, 
 }
 
 void ShellModel::gather_pass() {
-  const std::size_t n = nodes_;
+  const std::int64_t blocks = block_count(nodes_);
+#pragma omp parallel for num_threads(team_) schedule(static)
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
+    gather_block(begin, std::min(nodes_, begin + kBlock));
+  }
+}
+
+// Nodes [begin, end) of the gather; built for AVX2 and for the baseline as angular_block.
+SHELLFRAG_LANE_CLONES void ShellModel::gather_block(std::size_t begin, std::size_t end) {
+  using lanes::Lane;
   const double* __restrict force = node_force_.data();
   const double* __restrict ft = triangle_force_.data();
   const double* __restrict v = velocity.data();
@@ -657,41 +656,39 @@ void ShellModel::gather_pass() {
   const bool on_plate = !plate_stiffness.empty();
   const double* __restrict plate_k = plate_stiffness.data();
   const double* __restrict x = position.data();
-#pragma omp parallel for num_threads(team_) schedule(static)
-  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    double fx = 0.0, fy = 0.0, fz = 0.0;
+  for (std::size_t i = begin; i < end; ++i) {
+    Lane f{};  // x, y, z (and lane 3, unused) from +0.0
     // Own springs (i < j), then the others' (j = i), each in spring order.
     const auto first_slot = static_cast<std::size_t>(slot_begin_[i]);
-    add_rows<1>(
+    add_rows(
         static_cast<std::size_t>(slot_begin_[i + 1]) - first_slot,
-        [&](std::size_t k) { return force + 3 * (first_slot + k); }, fx, fy, fz);
+        [&](std::size_t k) { return lanes::load(force + 3 * (first_slot + k)); }, f);
     // Then each many-node term's share, listed per node in item order (build_csr).
-    const auto add = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& list,
-                         const double* __restrict f) {
-      const auto first = static_cast<std::size_t>(begin[i]);
-      add_rows<1>(
-          static_cast<std::size_t>(begin[i + 1]) - first,
-          [&](std::size_t k) { return f + 3 * static_cast<std::size_t>(list[first + k]); }, fx, fy, fz);
+    const auto add = [&](const std::int32_t* __restrict node_begin, const std::int32_t* __restrict list,
+                         const double* __restrict rows) {
+      const auto first = static_cast<std::size_t>(node_begin[i]);
+      add_rows(
+          static_cast<std::size_t>(node_begin[i + 1]) - first,
+          [&](std::size_t k) { return lanes::load(rows + 3 * static_cast<std::size_t>(list[first + k])); }, f);
     };
-    if (pressure) add(triangle_begin_, triangle_of_, ft);
-    if (bending) add(hinge_begin_, hinge_of_, fh);
+    if (pressure) add(triangle_begin_.data(), triangle_of_.data(), ft);
+    if (bending) add(hinge_begin_.data(), hinge_of_.data(), fh);
     if (angular) {  // lane-major rows (build_corners): x, y and z one lane row apart
       const auto first = static_cast<std::size_t>(corner_begin_[i]);
-      add_rows<kCornerLanes>(
+      add_rows(
           static_cast<std::size_t>(corner_begin_[i + 1]) - first,
-          [&](std::size_t k) { return fc + corner_of_[first + k]; }, fx, fy, fz);
+          [&](std::size_t k) {
+            const double* row = fc + corner_of_[first + k];
+            return Lane{row[0], row[kCornerLanes], row[2 * kCornerLanes], 0.0};
+          },
+          f);
     }
-    if (node_damping) {
-      fx += damping.force(v[3 * i]);
-      fy += damping.force(v[3 * i + 1]);
-      fz += damping.force(v[3 * i + 2]);
-    }
-    if (on_plate) fz += plate.force(plate_k[i], x[3 * i + 2]);
+    if (node_damping) f += Lane{damping.force(v[3 * i]), damping.force(v[3 * i + 1]), damping.force(v[3 * i + 2]), 0.0};
+    if (on_plate) f[2] += plate.force(plate_k[i], x[3 * i + 2]);
     const double inv_m = inverse_mass[i];
-    a[3 * i] = fx * inv_m;
-    a[3 * i + 1] = fy * inv_m;
-    a[3 * i + 2] = fz * inv_m;
+    a[3 * i] = f[0] * inv_m;
+    a[3 * i + 1] = f[1] * inv_m;
+    a[3 * i + 2] = f[2] * inv_m;
   }
 }
 

@@ -171,6 +171,7 @@ class ShellModel {
   [[nodiscard]] bool hinge_whole(const Hinge& hinge, const HingeBending::Dihedral& now) const;
   static constexpr double kCrushedArea2 = 1.0 / 16.0;  // (A / A0)^2 below which a triangle is crushed
   void gather_pass();
+  void gather_block(std::size_t begin, std::size_t end);  // one block's nodes
   void rebuild_active();
   [[nodiscard]] double spring_length(std::size_t s) const;                                // |x_j - x_i| of spring s [m]
   [[nodiscard]] std::array<double, 3> edge_vector(std::int32_t a, std::int32_t b) const;  // x_b - x_a [m]
