@@ -301,7 +301,8 @@ void ShellModel::rebuild_corner_lanes() {
   triangles_lost_since_rebuild_ = 0;
   // One force row per (triangle, node): the angular pass sums a triangle's three corners there,
   // so that node n gathers 6 rows (its triangles) rather than 18 (their corners).
-  corner_force_.assign(kGroupValues * groups, 0.0);
+  // (At least one group: the gather's padded rows point into it even when no triangle is left.)
+  corner_force_.assign(kGroupValues * std::max<std::size_t>(groups, 1), 0.0);
   const auto triangle_at = [&](std::size_t q) {
     return triangles[static_cast<std::size_t>(corner_triangle_[static_cast<std::size_t>(slot_triangle[q])])];
   };

@@ -204,6 +204,27 @@ TEST(Simulation, CompactingBrokenTermsChangesNoBit) {
   }
 }
 
+// A shell whose every spring breaks at once loses every corner: the angular pass is then
+// rebuilt with no triangle left, and the steps go on with the free nodes.
+TEST(Simulation, AShellWithoutAnyCornerLeftKeepsStepping) {
+  Scene scene = small_scene("verlet");
+  scene.breaking_strain = 1e-9;
+  scene.angular_stiffness = 0.1;
+  const ShellMesh mesh = make_mesh(scene);
+  ShellModel model(mesh, model_parameters(scene, mesh));
+  for (std::size_t k = 0; k < model.position.size(); ++k) model.velocity[k] = 80.0 * model.position[k];
+  auto integrator = find_integrator("verlet")->make();
+  integrator->start(model, 1e-6);
+  for (int step = 1; step <= 50; ++step) {
+    model.set_clock(step, step * 1e-6);
+    ASSERT_TRUE(integrator->step(model, 1e-6)) << step;
+  }
+  EXPECT_EQ(model.breaks().size(), model.spring_count());
+  EXPECT_EQ(std::count(model.corner_intact.begin(), model.corner_intact.end(), 0),
+            static_cast<std::ptrdiff_t>(model.corner_intact.size()));
+  for (const double a : model.acceleration) EXPECT_EQ(a, 0.0);  // free nodes, no term left
+}
+
 INSTANTIATE_TEST_SUITE_P(Table, EveryIntegrator, ::testing::Values("verlet", "gear"),
                          [](const auto& info) { return std::string(info.param); });
 
