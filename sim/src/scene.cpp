@@ -123,6 +123,10 @@ void read_time_and_output(Config& config, Scene& s) {
   const std::array<std::string, 1> automatic{"auto"};
   if (config.contains("time.dt") && !config.is_text("time.dt")) {
     s.dt = config.required_number("time.dt", positive);
+    if (config.contains("time.auto_fraction")) {
+      throw InputError(config.source() + ": time.auto_fraction applies to time.dt = \"auto\" only, and time.dt = " +
+                       shortest_decimal(s.dt) + " s is given; give one");
+    }
   } else {
     config.choice("time.dt", "auto", automatic);
     s.dt = 0.0;
@@ -130,10 +134,6 @@ void read_time_and_output(Config& config, Scene& s) {
     if (config.contains("time.auto_fraction")) {
       s.auto_fraction = config.required_number("time.auto_fraction", {0.0, 1.0, true, false});
     }
-  }
-  if (s.dt > 0.0 && config.contains("time.auto_fraction")) {
-    throw InputError(config.source() + ": time.auto_fraction applies to time.dt = \"auto\" only, and time.dt = " +
-                     shortest_decimal(s.dt) + " s is given; give one");
   }
   s.allow_unstable_dt = config.boolean("time.allow_unstable_dt", false);
   s.max_time = config.number("time.max_time", s.max_time, positive);

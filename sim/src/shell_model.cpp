@@ -267,9 +267,6 @@ void ShellModel::build_corners() {
 void ShellModel::rebuild_corner_lanes() {
   const std::size_t nt = triangles.size();
   const auto blocks = static_cast<std::size_t>(block_count(nt));
-  const auto has_corner = [&](std::size_t t) {
-    return (corner_intact[3 * t] | corner_intact[3 * t + 1] | corner_intact[3 * t + 2]) != 0;
-  };
   corner_triangle_.clear();
   block_group_begin_.assign(blocks + 1, 0);
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -517,7 +514,8 @@ void ShellModel::angular_pass(bool break_springs) {
   }
 }
 
-// Triangles [begin, end) of the pass above; returns the energy of the corners it lost. Built
+// Lane groups [first_group, end_group) of the pass above (one block's triangles); returns the
+// energy of the corners it lost and counts in `died` the triangles that lost their last. Built
 // twice where the compiler can (lanes.hpp): for AVX2 and for the x86-64 baseline, the same bits.
 SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t first_group, std::size_t end_group,
                                                        bool break_springs, std::int32_t& died) {
@@ -544,7 +542,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t first_group, 
       const std::int32_t held = corner_triangle_[kLanes * g + l];
       t[l] = static_cast<std::size_t>(held >= 0 ? held : corner_triangle_[kLanes * g]);
       const std::uint8_t* on = &corner_intact[3 * t[l]];
-      kept[l] = held >= 0 && (on[0] | on[1] | on[2]) != 0;
+      kept[l] = held >= 0 && has_corner(t[l]);
       const auto& edge = triangle_springs_[t[l]];
       const bool e0 = spring_on[edge[0]] != 0, e1 = spring_on[edge[1]] != 0, e2 = spring_on[edge[2]] != 0;
       const std::array<bool, 3> both{e0 && e2, e1 && e0, e2 && e1};  // corner k spans edges k and k + 2
@@ -624,8 +622,7 @@ SHELLFRAG_LANE_CLONES double ShellModel::angular_block(std::size_t first_group, 
           lost_here = true;
         }
       }
-      const std::uint8_t* on = &corner_intact[3 * t[l]];
-      if (lost_here && (on[0] | on[1] | on[2]) == 0) ++died;
+      if (lost_here && !has_corner(t[l])) ++died;
     }
   }
   return lost;

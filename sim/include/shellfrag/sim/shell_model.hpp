@@ -163,6 +163,10 @@ class ShellModel {
     return intact[static_cast<std::size_t>(corner.springs[0])] != 0 &&
            intact[static_cast<std::size_t>(corner.springs[1])] != 0;
   }
+  // Triangle t still has a corner (the angular pass keeps it until rebuild_corner_lanes).
+  [[nodiscard]] bool has_corner(std::size_t t) const {
+    return (corner_intact[3 * t] | corner_intact[3 * t + 1] | corner_intact[3 * t + 2]) != 0;
+  }
   // (2 A)^2 below which the corner's triangle is crushed [m^4]
   [[nodiscard]] static double crushed_cross2(const Corner& corner) { return kCrushedArea2 * corner.rest_cross2; }
   [[nodiscard]] std::int32_t spring_between(std::int32_t a, std::int32_t b) const;  // before any compaction
