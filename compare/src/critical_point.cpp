@@ -55,17 +55,7 @@ WindowDrop largest_window_drop(std::span<const double> x, std::span<const double
   return w;
 }
 
-std::string_view transition_name(TransitionKind kind) {
-  switch (kind) {
-    case TransitionKind::abrupt:
-      return "abrupt";
-    case TransitionKind::unresolved:
-      return "unresolved";
-    case TransitionKind::continuous:
-      break;
-  }
-  return "continuous";
-}
+std::string_view transition_name(TransitionKind kind) { return name_in(transition_names, kind); }
 
 LineFit fit_log_line(std::span<const double> x, std::span<const double> y, double c, bool above) {
   std::vector<double> lx, ly;

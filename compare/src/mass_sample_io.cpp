@@ -10,6 +10,7 @@
 #include "mass_sample_text.hpp"
 #include "shellfrag/compare/mass_sample_hdf5.hpp"
 #include "shellfrag/core/atomic_file.hpp"
+#include "shellfrag/core/enum_names.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/version.hpp"
@@ -136,15 +137,9 @@ void write_hdf5_sample(const MassSample& sample, const AtomicFile& out, std::str
 }  // namespace
 
 std::string_view format_name(SampleFormat format) {
-  switch (format) {
-    case SampleFormat::hdf5:
-      return "hdf5";
-    case SampleFormat::text:
-      return "text";
-    case SampleFormat::csv:
-      return "csv";
-  }
-  return "?";
+  constexpr EnumNames<SampleFormat, 3> names{
+      {{"hdf5", SampleFormat::hdf5}, {"text", SampleFormat::text}, {"csv", SampleFormat::csv}}};
+  return name_in(names, format);
 }
 
 SampleFormat output_format_for(const std::filesystem::path& path) {

@@ -1,17 +1,21 @@
 #include "shellfrag/imaging/experiment_metadata.hpp"
 
 #include <array>
+#include <span>
 #include <string>
 #include <utility>
 
+#include "shellfrag/core/enum_names.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
 namespace shellfrag::imaging {
 namespace {
 
-constexpr std::array<std::pair<Loading, std::string_view>, 3> loading_names{
-    {{Loading::unstated, "unstated"}, {Loading::impact, "impact"}, {Loading::explosion, "explosion"}}};
+// (A file may say "unstated"; a configuration states one of the others.)
+constexpr EnumNames<Loading, 3> loading_names{
+    {{"unstated", Loading::unstated}, {"impact", Loading::impact}, {"explosion", Loading::explosion}}};
+constexpr std::span<const EnumNames<Loading, 3>::value_type> stated_loadings = std::span(loading_names).subspan<1>();
 
 std::optional<double> optional_number(Config& config, std::string_view key, double lo, double hi) {
   if (!config.contains(key)) return std::nullopt;
@@ -29,12 +33,7 @@ constexpr std::array<std::pair<std::string_view, std::optional<double> Experimen
 
 }  // namespace
 
-std::string_view name_of(Loading loading) {
-  for (const auto& [value, name] : loading_names) {
-    if (value == loading) return name;
-  }
-  return "unstated";
-}
+std::string_view name_of(Loading loading) { return name_in(loading_names, loading); }
 
 std::string describe(const ExperimentMetadata& m) {
   std::string out = m.loading == Loading::unstated ? "" : std::string(name_of(m.loading));
@@ -51,9 +50,7 @@ std::string describe(const ExperimentMetadata& m) {
 ExperimentMetadata read_experiment_metadata(Config& config) {
   ExperimentMetadata m;
   if (config.contains("experiment.loading")) {
-    const std::string chosen =
-        config.choice("experiment.loading", "", std::array<std::string, 2>{"impact", "explosion"});
-    m.loading = chosen == "impact" ? Loading::impact : Loading::explosion;
+    m.loading = config.choose("experiment.loading", stated_loadings, Loading::impact);
   }
   m.drop_height_m = optional_number(config, "experiment.drop_height", 0, 100);
   m.hole_diameter_mm = optional_number(config, "experiment.hole_diameter", 0, 100);
@@ -94,9 +91,7 @@ void write_experiment_metadata(h5::Group& root, const ExperimentMetadata& m) {
 ExperimentMetadata read_experiment_metadata(const h5::Group& root) {
   ExperimentMetadata m;
   const std::string loading = root.string_attribute("loading").value_or("unstated");
-  for (const auto& [value, name] : loading_names) {
-    if (name == loading) m.loading = value;
-  }
+  m.loading = value_in(loading_names, loading).value_or(Loading::unstated);
   for (const auto& [name, member] : number_attributes) m.*member = root.number_attribute(name);
   if (const auto eggs = root.number_attribute("eggs")) m.eggs = static_cast<std::int64_t>(*eggs);
   return m;

@@ -8,6 +8,7 @@
 
 #include "cv_image.hpp"
 #include "pipeline_stages.hpp"
+#include "shellfrag/core/enum_names.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/memory_budget.hpp"
 #include "shellfrag/core/number_text.hpp"
@@ -42,15 +43,9 @@ void advise_huge_pages(void* data, std::size_t bytes) {
 }  // namespace
 
 std::string_view name_of(ObjectKind kind) {
-  switch (kind) {
-    case ObjectKind::fragment:
-      return "fragment";
-    case ObjectKind::dust:
-      return "dust";
-    case ObjectKind::border:
-      return "border";
-  }
-  return "?";
+  constexpr EnumNames<ObjectKind, 3> names{
+      {{"fragment", ObjectKind::fragment}, {"dust", ObjectKind::dust}, {"border", ObjectKind::border}}};
+  return name_in(names, kind);
 }
 
 std::int64_t ImageScan::count(ObjectKind kind) const {

@@ -1,7 +1,6 @@
 #include "shellfrag/match/load_match.hpp"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -13,6 +12,7 @@
 #include "shellfrag/core/file_guards.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/imaging/experiment_file.hpp"
+#include "shellfrag/sim/scene.hpp"
 
 namespace shellfrag::match {
 namespace {
@@ -31,10 +31,10 @@ SceneLoad scene_load(const MatchOptions& o) {
   require_regular_file(o.scene);
   Config config = Config::from_file(o.scene);
   for (const auto& a : o.scene_set) config.set(a);
-  const std::array<std::string, 2> kinds{"pressure", "impact"};
   SceneLoad s;
-  s.parameter = config.choice("load.kind", "pressure", kinds) == "pressure" ? ControlParameter::pressure
-                                                                            : ControlParameter::energy;
+  s.parameter = config.choose("load.kind", sim::loading_names, sim::Loading::pressure) == sim::Loading::pressure
+                    ? ControlParameter::pressure
+                    : ControlParameter::energy;
   if (s.parameter == ControlParameter::energy && config.contains("load.velocity")) {
     throw InputError(o.scene.string() + ": match varies load.energy, but the scene sets load.velocity");
   }

@@ -101,10 +101,9 @@ MatchRecord read_match_json(const std::filesystem::path& path) {
   r.file = path;
   const JsonValue& m = doc["matched"];
   const std::string parameter = m["parameter"].string();
-  if (parameter != "energy" && parameter != "pressure") {
-    throw InputError(path.string() + ": matched.parameter '" + parameter + "': must be energy or pressure");
-  }
-  r.parameter = parameter == "energy" ? sweep::ControlParameter::energy : sweep::ControlParameter::pressure;
+  const auto named = value_in(sweep::control_parameter_names, parameter);
+  if (!named) throw InputError(path.string() + ": matched.parameter '" + parameter + "': must be energy or pressure");
+  r.parameter = *named;
   r.unit = m["unit"].string();
   r.matched.value = m["value"].number();
   r.matched.low = m["low"].number();

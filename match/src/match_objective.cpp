@@ -6,6 +6,7 @@
 
 #include "shellfrag/compare/fragment_moments.hpp"
 #include "shellfrag/compare/two_sample_test.hpp"
+#include "shellfrag/core/enum_names.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 
@@ -82,34 +83,21 @@ ObjectiveValue moment_difference(std::span<const ShellFractions> experiment, std
   return v;
 }
 
+// In the order of all_objectives.
+constexpr EnumNames<Objective, 4> objective_names{{{"ks", Objective::ks},
+                                                   {"ad", Objective::ad},
+                                                   {"average_mass", Objective::average_mass},
+                                                   {"fragment_count", Objective::fragment_count}}};
+
 }  // namespace
 
-std::string_view objective_name(Objective objective) {
-  switch (objective) {
-    case Objective::ks:
-      return "ks";
-    case Objective::ad:
-      return "ad";
-    case Objective::average_mass:
-      return "average_mass";
-    case Objective::fragment_count:
-      return "fragment_count";
-  }
-  return "?";
-}
+std::string_view objective_name(Objective objective) { return name_in(objective_names, objective); }
 
-std::optional<Objective> objective_named(std::string_view name) {
-  for (const Objective o : all_objectives) {
-    if (objective_name(o) == name) return o;
-  }
-  return std::nullopt;
-}
+std::optional<Objective> objective_named(std::string_view name) { return value_in(objective_names, name); }
 
 Objective parse_objective(std::string_view name, std::string_view option) {
   if (const auto o = objective_named(name)) return *o;
-  std::string names;
-  for (const Objective o : all_objectives) names += (names.empty() ? "" : ", ") + std::string(objective_name(o));
-  throw UsageError(std::string(option) + " " + std::string(name) + ": must be one of " + names);
+  throw UsageError(std::string(option) + " " + std::string(name) + ": must be one of " + joined_names(objective_names));
 }
 
 ShellComparison compare_shells(std::span<const ShellFractions> experiment, std::span<const ShellFractions> model,

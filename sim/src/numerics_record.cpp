@@ -2,149 +2,128 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "shellfrag/core/csv_text.hpp"
 #include "shellfrag/core/errors.hpp"
-#include "shellfrag/core/json_writer.hpp"
+#include "shellfrag/core/json_fields.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/core/version.hpp"
 
 namespace shellfrag::sim {
 
-void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
-  j.begin_object();
-  j.key("scene").value(s.scene_name);
-  j.key("nodes").value(s.nodes);
-  j.key("springs").value(s.springs);
-  j.key("omega_max_power_iteration").value(s.omega_power);
-  j.key("omega_max_gershgorin_bound").value(s.omega_gershgorin);
-  j.key("breathing_omega").value(s.breathing_omega);
-  j.key("dt0").value(s.dt0);
-  j.key("position_time").value(s.position_time);
-  j.key("first_break_time").value(s.first_break_time);
-  j.key("reference_dt").value(s.reference_dt);
-  j.key("fracture_reference_dt").value(s.fracture_reference_dt);
-  j.key("reference_position_error").value(s.reference_position_error);
-  j.key("ladder").objects(s.ladder, [&](const auto& p) {
-    j.key("integrator").value(p.integrator);
-    j.key("level").value(p.level);
-    j.key("dt").value(p.dt);
-    j.key("omega_dt").value(p.omega_dt);
-    j.key("observable").value(p.observable);
-    j.key("status").value(p.status);
-    j.key("error").value(p.error);
-    j.key("noise_floor").value(p.noise_floor);
-    j.key("wall_seconds").value(p.wall_seconds);
-    j.key("steps").value(p.steps);
-  });
-  j.key("orders").objects(s.orders, [&](const auto& o) {
-    j.key("integrator").value(o.integrator);
-    j.key("observable").value(o.observable);
-    j.key("order").value(o.order);
-    j.key("points").value(o.points);
-    j.key("at_floor").value(o.at_floor);
-    j.key("curved").value(o.curved);
-    j.key("local_slopes").values(o.local_slopes);
-  });
-  j.key("reference_spread").objects(s.reference_spread, [&](const auto& r) {
-    j.key("observable").value(r.observable);
-    j.key("mean").value(r.mean);
-    j.key("sd").value(r.sd);
-  });
-  j.key("stability").objects(s.stability, [&](const auto& r) {
-    j.key("integrator").value(r.integrator);
-    j.key("theory_omega_dt").value(r.theory_omega_dt);
-    j.key("accepted_dt").value(r.accepted_dt);
-    j.key("auto_dt").value(r.auto_dt);
-    j.key("stable_dt").value(r.stable_dt);
-    j.key("blowup_dt").value(r.blowup_dt);
-    j.key("blowup_omega_dt").value(r.blowup_omega_dt);
-    j.key("blowup_gershgorin_omega_dt").value(s.omega_gershgorin * r.blowup_dt);
-    j.key("blowup_reason").value(r.blowup_reason);
-    j.key("auto_status").value(r.auto_status);
-    j.key("auto_energy_error").value(r.auto_energy_error);
-    j.key("auto_broken_fraction").value(r.auto_broken_fraction);
-    j.key("auto_fragments").value(r.auto_fragments);
-    j.key("auto_wall_seconds").value(r.auto_wall_seconds);
-    j.key("auto_steps").value(r.auto_steps);
-  });
-  j.end_object();
-}
-
 namespace {
 
-// --- reading back
-
-std::string text_at(const JsonValue& v, std::string_view key) { return v[key].string(); }
-double number_at(const JsonValue& v, std::string_view key) { return v[key].number_or_nan(); }
-std::int64_t integer_at(const JsonValue& v, std::string_view key) { return static_cast<std::int64_t>(v[key].number()); }
+// The keys of numerics.json, one table per struct: the writer and the reader below use them both.
+using Study = WorkPrecisionStudy;
+constexpr auto study_fields = std::tuple{
+    json_field("scene", &Study::scene_name),
+    json_field("nodes", &Study::nodes),
+    json_field("springs", &Study::springs),
+    json_field("omega_max_power_iteration", &Study::omega_power),
+    json_field("omega_max_gershgorin_bound", &Study::omega_gershgorin),
+    json_field("breathing_omega", &Study::breathing_omega),
+    json_field("dt0", &Study::dt0),
+    json_field("position_time", &Study::position_time),
+    json_field("first_break_time", &Study::first_break_time),
+    json_field("reference_dt", &Study::reference_dt),
+    json_field("fracture_reference_dt", &Study::fracture_reference_dt),
+    json_field("reference_position_error", &Study::reference_position_error),
+};
+constexpr auto ladder_fields = std::tuple{
+    json_field("integrator", &LadderPoint::integrator),
+    json_field("level", &LadderPoint::level),
+    json_field("dt", &LadderPoint::dt),
+    json_field("omega_dt", &LadderPoint::omega_dt),
+    json_field("observable", &LadderPoint::observable),
+    json_field("status", &LadderPoint::status),
+    json_field("error", &LadderPoint::error),
+    json_field("noise_floor", &LadderPoint::noise_floor),
+    json_field("wall_seconds", &LadderPoint::wall_seconds),
+    json_field("steps", &LadderPoint::steps),
+};
+// (and at_floor, curved, local_slopes: older files lack them)
+constexpr auto order_fields = std::tuple{
+    json_field("integrator", &ConvergenceOrder::integrator),
+    json_field("observable", &ConvergenceOrder::observable),
+    json_field("order", &ConvergenceOrder::order),
+    json_field("points", &ConvergenceOrder::points),
+};
+constexpr auto spread_fields = std::tuple{
+    json_field("observable", &Study::Spread::observable),
+    json_field("mean", &Study::Spread::mean),
+    json_field("sd", &Study::Spread::sd),
+};
+// (and blowup_gershgorin_omega_dt, derived on writing)
+constexpr auto stability_fields = std::tuple{
+    json_field("integrator", &StabilityRow::integrator),
+    json_field("theory_omega_dt", &StabilityRow::theory_omega_dt),
+    json_field("accepted_dt", &StabilityRow::accepted_dt),
+    json_field("auto_dt", &StabilityRow::auto_dt),
+    json_field("stable_dt", &StabilityRow::stable_dt),
+    json_field("blowup_dt", &StabilityRow::blowup_dt),
+    json_field("blowup_omega_dt", &StabilityRow::blowup_omega_dt),
+    json_field("blowup_reason", &StabilityRow::blowup_reason),
+    json_field("auto_status", &StabilityRow::auto_status),
+    json_field("auto_energy_error", &StabilityRow::auto_energy_error),
+    json_field("auto_broken_fraction", &StabilityRow::auto_broken_fraction),
+    json_field("auto_fragments", &StabilityRow::auto_fragments),
+    json_field("auto_wall_seconds", &StabilityRow::auto_wall_seconds),
+    json_field("auto_steps", &StabilityRow::auto_steps),
+};
+constexpr auto option_fields = std::tuple{
+    json_field("levels", &WorkPrecisionOptions::levels),
+    json_field("reference_levels", &WorkPrecisionOptions::reference_levels),
+    json_field("reference_integrator", &WorkPrecisionOptions::reference_integrator),
+    json_field("seeds", &WorkPrecisionOptions::seeds),
+    json_field("threads", &WorkPrecisionOptions::threads),
+    json_field("bisections", &WorkPrecisionOptions::bisections),
+    json_field("stability_steps", &WorkPrecisionOptions::stability_steps),
+    json_field("ladder", &WorkPrecisionOptions::ladder),
+    json_field("fracture", &WorkPrecisionOptions::fracture),
+};
 
 WorkPrecisionStudy read_study(const JsonValue& j) {
   WorkPrecisionStudy s;
-  s.scene_name = text_at(j, "scene");
-  s.nodes = integer_at(j, "nodes");
-  s.springs = integer_at(j, "springs");
-  s.omega_power = number_at(j, "omega_max_power_iteration");
-  s.omega_gershgorin = number_at(j, "omega_max_gershgorin_bound");
-  s.breathing_omega = number_at(j, "breathing_omega");
-  s.dt0 = number_at(j, "dt0");
-  s.position_time = number_at(j, "position_time");
-  s.first_break_time = number_at(j, "first_break_time");
-  s.reference_dt = number_at(j, "reference_dt");
-  s.fracture_reference_dt = number_at(j, "fracture_reference_dt");
-  s.reference_position_error = number_at(j, "reference_position_error");
-  for (const JsonValue& p : j["ladder"].array()) {
-    LadderPoint l;
-    l.integrator = text_at(p, "integrator");
-    l.level = static_cast<int>(integer_at(p, "level"));
-    l.dt = number_at(p, "dt");
-    l.omega_dt = number_at(p, "omega_dt");
-    l.observable = text_at(p, "observable");
-    l.status = text_at(p, "status");
-    l.error = number_at(p, "error");
-    l.noise_floor = number_at(p, "noise_floor");
-    l.wall_seconds = number_at(p, "wall_seconds");
-    l.steps = integer_at(p, "steps");
-    s.ladder.push_back(std::move(l));
-  }
+  read_json_fields(j, s, study_fields);
+  for (const JsonValue& p : j["ladder"].array()) read_json_fields(p, s.ladder.emplace_back(), ladder_fields);
   for (const JsonValue& o : j["orders"].array()) {
-    ConvergenceOrder c;
-    c.integrator = text_at(o, "integrator");
-    c.observable = text_at(o, "observable");
-    c.order = number_at(o, "order");
-    c.points = static_cast<int>(integer_at(o, "points"));
-    c.at_floor = o.has("at_floor") && o["at_floor"].boolean();  // older files lack it
+    ConvergenceOrder& c = s.orders.emplace_back();
+    read_json_fields(o, c, order_fields);
+    c.at_floor = o.has("at_floor") && o["at_floor"].boolean();
     if (o.has("curved")) c.curved = o["curved"].boolean();
     if (o.has("local_slopes")) {
       for (const JsonValue& x : o["local_slopes"].array()) c.local_slopes.push_back(x.number_or_nan());
     }
-    s.orders.push_back(std::move(c));
   }
   for (const JsonValue& r : j["reference_spread"].array()) {
-    s.reference_spread.push_back({text_at(r, "observable"), number_at(r, "mean"), number_at(r, "sd")});
+    read_json_fields(r, s.reference_spread.emplace_back(), spread_fields);
   }
-  for (const JsonValue& r : j["stability"].array()) {
-    StabilityRow row;
-    row.integrator = text_at(r, "integrator");
-    row.theory_omega_dt = number_at(r, "theory_omega_dt");
-    row.accepted_dt = number_at(r, "accepted_dt");
-    row.auto_dt = number_at(r, "auto_dt");
-    row.stable_dt = number_at(r, "stable_dt");
-    row.blowup_dt = number_at(r, "blowup_dt");
-    row.blowup_omega_dt = number_at(r, "blowup_omega_dt");
-    row.blowup_reason = text_at(r, "blowup_reason");
-    row.auto_status = text_at(r, "auto_status");
-    row.auto_energy_error = number_at(r, "auto_energy_error");
-    row.auto_broken_fraction = number_at(r, "auto_broken_fraction");
-    row.auto_fragments = integer_at(r, "auto_fragments");
-    row.auto_wall_seconds = number_at(r, "auto_wall_seconds");
-    row.auto_steps = integer_at(r, "auto_steps");
-    s.stability.push_back(std::move(row));
-  }
+  for (const JsonValue& r : j["stability"].array()) read_json_fields(r, s.stability.emplace_back(), stability_fields);
   return s;
 }
 
 }  // namespace
+
+void write_study_json(JsonWriter& j, const WorkPrecisionStudy& s) {
+  j.begin_object();
+  write_json_fields(j, s, study_fields);
+  j.key("ladder").objects(s.ladder, [&](const LadderPoint& p) { write_json_fields(j, p, ladder_fields); });
+  j.key("orders").objects(s.orders, [&](const ConvergenceOrder& o) {
+    write_json_fields(j, o, order_fields);
+    j.key("at_floor").value(o.at_floor);
+    j.key("curved").value(o.curved);
+    j.key("local_slopes").values(o.local_slopes);
+  });
+  j.key("reference_spread").objects(s.reference_spread, [&](const Study::Spread& r) {
+    write_json_fields(j, r, spread_fields);
+  });
+  j.key("stability").objects(s.stability, [&](const StabilityRow& r) {
+    write_json_fields(j, r, stability_fields);
+    j.key("blowup_gershgorin_omega_dt").value(s.omega_gershgorin * r.blowup_dt);
+  });
+  j.end_object();
+}
 
 std::string numerics_json(const NumericsRecord& record) {
   const WorkPrecisionOptions& options = record.options;
@@ -155,15 +134,7 @@ std::string numerics_json(const NumericsRecord& record) {
   j.key("written_by").value(written_by());
   j.key("command").value(record.command);
   j.key("options").begin_object();
-  j.key("levels").value(options.levels);
-  j.key("reference_levels").value(options.reference_levels);
-  j.key("reference_integrator").value(options.reference_integrator);
-  j.key("seeds").value(options.seeds);
-  j.key("threads").value(options.threads);
-  j.key("bisections").value(options.bisections);
-  j.key("stability_steps").value(options.stability_steps);
-  j.key("ladder").value(options.ladder);
-  j.key("fracture").value(options.fracture);
+  write_json_fields(j, options, option_fields);
   j.end_object();
   j.key("scenes").objects(record.scenes, [&](const NumericsScene& scene) {
     j.key("file").value(scene.file);
@@ -234,16 +205,7 @@ NumericsRecord read_numerics_record(const JsonValue& doc, std::string_view sourc
     NumericsRecord r;
     r.command = doc["command"].string();
     if (doc.has("options")) {
-      const JsonValue& o = doc["options"];
-      r.options.levels = static_cast<int>(integer_at(o, "levels"));
-      r.options.reference_levels = static_cast<int>(integer_at(o, "reference_levels"));
-      r.options.reference_integrator = text_at(o, "reference_integrator");
-      r.options.seeds = static_cast<int>(integer_at(o, "seeds"));
-      r.options.threads = static_cast<int>(integer_at(o, "threads"));
-      r.options.bisections = static_cast<int>(integer_at(o, "bisections"));
-      r.options.stability_steps = integer_at(o, "stability_steps");
-      r.options.ladder = o["ladder"].boolean();
-      r.options.fracture = o["fracture"].boolean();
+      read_json_fields(doc["options"], r.options, option_fields);
     }
     for (const JsonValue& scene : doc["scenes"].array()) {
       NumericsScene s;

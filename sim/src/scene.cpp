@@ -13,11 +13,19 @@
 
 namespace shellfrag::sim {
 
-std::string_view loading_name(Loading loading) { return loading == Loading::pressure ? "pressure" : "impact"; }
+std::string_view loading_name(Loading loading) { return name_in(loading_names, loading); }
 std::string_view load_symbol(Loading loading) { return loading == Loading::pressure ? "P0" : "E0"; }
 std::string_view load_unit(Loading loading) { return loading == Loading::pressure ? "Pa" : "J"; }
 
 namespace {
+
+constexpr EnumNames<PointProcess, 2> point_process_names{
+    {{"uniform", PointProcess::uniform}, {"hard_core", PointProcess::hard_core}}};
+constexpr EnumNames<Venting, 2> venting_names{
+    {{"broken_edge", Venting::broken_edge}, {"open_crack", Venting::open_crack}}};
+constexpr EnumNames<ImpactMotion, 2> impact_names{{{"radial", ImpactMotion::radial}, {"plate", ImpactMotion::plate}}};
+constexpr EnumNames<DampingKind, 2> damping_kind_names{{{"spring", DampingKind::spring}, {"node", DampingKind::node}}};
+constexpr EnumNames<StopRule, 2> stop_rule_names{{{"final", StopRule::final_state}, {"quiet", StopRule::quiet}}};
 
 // The sections of a scene file, read in this order (the resolved scene lists them so).
 
@@ -27,9 +35,7 @@ void read_mesh_and_material(Config& config, Scene& s) {
   // A micrometre to a kilometre: beyond, products such as k = E h and the node masses leave
   // the range of doubles ("mesh.radius = 1e300" failed as a degenerate triangle).
   s.radius = config.number("mesh.radius", s.radius, NumberRange::closed(1e-6, 1e3));
-  const std::array<std::string, 2> processes{"uniform", "hard_core"};
-  s.points =
-      config.choice("mesh.points", "uniform", processes) == "uniform" ? PointProcess::uniform : PointProcess::hard_core;
+  s.points = config.choose("mesh.points", point_process_names, PointProcess::uniform);
   if (s.points == PointProcess::hard_core) {
     s.min_distance = config.number("mesh.min_distance", s.min_distance, {0.0, 0.8, true, false});
   }
@@ -51,13 +57,10 @@ void read_mesh_and_material(Config& config, Scene& s) {
 }
 
 void read_load(Config& config, Scene& s) {
-  const std::array<std::string, 2> loadings{"pressure", "impact"};
-  s.loading = config.choice("load.kind", "pressure", loadings) == "pressure" ? Loading::pressure : Loading::impact;
+  s.loading = config.choose("load.kind", loading_names, Loading::pressure);
   if (s.loading == Loading::pressure) {
     s.pressure = config.required_number("load.pressure", NumberRange::non_negative());
-    const std::array<std::string, 2> ventings{"broken_edge", "open_crack"};
-    s.venting = config.choice("load.venting", "broken_edge", ventings) == "broken_edge" ? Venting::broken_edge
-                                                                                        : Venting::open_crack;
+    s.venting = config.choose("load.venting", venting_names, Venting::broken_edge);
   } else {
     if (config.contains("load.energy")) {
       s.energy = config.required_number("load.energy", NumberRange::non_negative());
@@ -67,10 +70,8 @@ void read_load(Config& config, Scene& s) {
     } else {
       s.velocity = config.required_number("load.velocity", NumberRange::any());
     }
-    const std::array<std::string, 2> motions{"radial", "plate"};
     if (config.contains("load.impact")) {  // (radial when absent, and then not in the resolved scene)
-      s.impact =
-          config.choice("load.impact", "radial", motions) == "radial" ? ImpactMotion::radial : ImpactMotion::plate;
+      s.impact = config.choose("load.impact", impact_names, ImpactMotion::radial);
     }
     if (s.impact == ImpactMotion::plate) {
       if (s.velocity < 0.0) {
@@ -108,9 +109,7 @@ void read_damping(Config& config, Scene& s) {
   }
   if (given == nullptr) s.damping = config.number("damping.gamma", s.damping, NumberRange::non_negative());
   if (s.damping > 0.0) {
-    const std::array<std::string, 2> kinds{"spring", "node"};
-    s.damping_kind =
-        config.choice("damping.kind", "spring", kinds) == "spring" ? DampingKind::spring : DampingKind::node;
+    s.damping_kind = config.choose("damping.kind", damping_kind_names, DampingKind::spring);
   }
 }
 
@@ -145,8 +144,7 @@ void read_time_and_output(Config& config, Scene& s) {
                      shortest_decimal(s.dt) + " s is more than 1e10 steps; raise time.dt or lower time.max_time");
   }
   s.quiet_time = config.number("time.quiet_time", s.quiet_time, positive);
-  const std::array<std::string, 2> stops{"final", "quiet"};
-  s.stop_rule = config.choice("time.stop", "final", stops) == "final" ? StopRule::final_state : StopRule::quiet;
+  s.stop_rule = config.choose("time.stop", stop_rule_names, StopRule::final_state);
 
   s.energy_tolerance =
       config.number("monitor.energy_tolerance", s.energy_tolerance, NumberRange::positive_or_infinite());

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "shellfrag/core/enum_names.hpp"
 #include "shellfrag/core/errors.hpp"
 #include "shellfrag/core/number_text.hpp"
 #include "shellfrag/sim/integrator.hpp"
@@ -16,15 +17,10 @@
 namespace shellfrag::sim {
 
 std::string_view status_name(RunStatus status) {
-  switch (status) {
-    case RunStatus::completed:
-      return "completed";
-    case RunStatus::non_finite:
-      return "non_finite";
-    case RunStatus::energy_balance:
-      return "energy_balance";
-  }
-  return "unknown";
+  constexpr EnumNames<RunStatus, 3> names{{{"completed", RunStatus::completed},
+                                           {"non_finite", RunStatus::non_finite},
+                                           {"energy_balance", RunStatus::energy_balance}}};
+  return name_in(names, status);
 }
 
 ShellMesh make_mesh(const Scene& scene) {

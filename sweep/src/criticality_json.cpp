@@ -298,9 +298,7 @@ void read_exponent(const JsonValue& v, double& value, BootstrapSpread& spread) {
 }
 
 TransitionKind transition_named(const std::string& name) {
-  for (const TransitionKind k : {TransitionKind::abrupt, TransitionKind::continuous, TransitionKind::unresolved}) {
-    if (transition_name(k) == name) return k;
-  }
+  if (const auto kind = value_in(transition_names, name)) return *kind;
   throw InputError("transition.kind '" + name + "': not abrupt, continuous or unresolved");
 }
 
@@ -391,8 +389,9 @@ CriticalityRecord read_criticality_record(const JsonValue& doc, const std::strin
   try {
     CriticalityRecord r;
     const std::string load = doc["load"].string();
-    if (load != "pressure" && load != "impact") throw InputError("load '" + load + "': not pressure or impact");
-    r.loading = load == "pressure" ? sim::Loading::pressure : sim::Loading::impact;
+    const auto loading = value_in(sim::loading_names, load);
+    if (!loading) throw InputError("load '" + load + "': not pressure or impact");
+    r.loading = *loading;
     if (doc.has("folder")) r.folder = doc["folder"].string();
     r.nodes = static_cast<std::int64_t>(doc["nodes"].number());
     r.run_files = static_cast<std::size_t>(doc["run_files"].number());

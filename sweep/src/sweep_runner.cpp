@@ -57,15 +57,9 @@ void fill_from_run_file(TaskRecord& record, const h5::File& file) {
 }  // namespace
 
 std::string_view status_name(TaskStatus status) {
-  switch (status) {
-    case TaskStatus::done:
-      return "done";
-    case TaskStatus::failed:
-      return "failed";
-    case TaskStatus::pending:
-      break;
-  }
-  return "pending";
+  constexpr EnumNames<TaskStatus, 3> names{
+      {{"pending", TaskStatus::pending}, {"done", TaskStatus::done}, {"failed", TaskStatus::failed}}};
+  return name_in(names, status);
 }
 
 TaskRecord inspect_task(const fs::path& dir, const SweepTask& task) {

@@ -42,9 +42,7 @@ std::vector<double> spaced(double lo, double hi, std::int64_t n, Spacing spacing
 
 }  // namespace
 
-std::string_view parameter_name(ControlParameter parameter) {
-  return parameter == ControlParameter::pressure ? "pressure" : "energy";
-}
+std::string_view parameter_name(ControlParameter parameter) { return name_in(control_parameter_names, parameter); }
 std::string_view parameter_scene_key(ControlParameter parameter) {
   return parameter == ControlParameter::pressure ? "load.pressure" : "load.energy";
 }
@@ -59,11 +57,9 @@ SweepSpec read_sweep_spec(Config& config, const std::filesystem::path& spec_file
   s.scene_set = split_assignments(config.text("scene.set", ""));
 
   auto& g = s.grid;
-  const std::array<std::string, 2> parameters{"energy", "pressure"};
-  g.parameter = config.choice("control.parameter", "energy", parameters) == "energy" ? ControlParameter::energy
-                                                                                     : ControlParameter::pressure;
-  const std::array<std::string, 2> spacings{"linear", "log"};
-  g.spacing = config.choice("control.spacing", "linear", spacings) == "linear" ? Spacing::linear : Spacing::log;
+  g.parameter = config.choose("control.parameter", control_parameter_names, ControlParameter::energy);
+  constexpr EnumNames<Spacing, 2> spacing_names{{{"linear", Spacing::linear}, {"log", Spacing::log}}};
+  g.spacing = config.choose("control.spacing", spacing_names, Spacing::linear);
   const NumberRange range = g.spacing == Spacing::log ? NumberRange::positive() : NumberRange::non_negative();
   g.min = config.required_number("control.min", range);
   g.max = config.required_number("control.max", {g.min, NumberRange::inf, false, false});

@@ -1,6 +1,5 @@
 #include "shellfrag/sweep/sweep_task.hpp"
 
-#include <array>
 #include <charconv>
 
 #include "shellfrag/core/config.hpp"
@@ -33,12 +32,12 @@ std::vector<SweepTask> plan_tasks(const SweepSpec& spec) {
       }
       // The load kind first: a control key the base scene's kind does not read would otherwise
       // be reported as an unknown key.
-      const std::array<std::string, 2> kinds{"pressure", "impact"};
-      const bool pressure = config.choice("load.kind", "pressure", kinds) == "pressure";
-      if (pressure != (spec.grid.parameter == ControlParameter::pressure)) {
+      const sim::Loading loading = config.choose("load.kind", sim::loading_names, sim::Loading::pressure);
+      if ((loading == sim::Loading::pressure) != (spec.grid.parameter == ControlParameter::pressure)) {
         throw InputError(spec.spec_file.string() + ": control.parameter = '" +
                          std::string(parameter_name(spec.grid.parameter)) + "' but the base scene " +
-                         spec.base_scene.string() + " has load.kind = '" + (pressure ? "pressure" : "impact") + "'");
+                         spec.base_scene.string() + " has load.kind = '" + std::string(sim::loading_name(loading)) +
+                         "'");
       }
       config.set(key + "=" + shortest_decimal(control));
       config.set("seed=" + std::to_string(t.seed));

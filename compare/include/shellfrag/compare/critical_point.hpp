@@ -33,11 +33,15 @@
 #include <vector>
 
 #include "shellfrag/compare/control_averages.hpp"
+#include "shellfrag/core/enum_names.hpp"
 
 namespace shellfrag {
 
 enum class TransitionKind { abrupt, continuous, unresolved };
-std::string_view transition_name(TransitionKind kind);  // "abrupt", "continuous", "unresolved"
+inline constexpr EnumNames<TransitionKind, 3> transition_names{{{"abrupt", TransitionKind::abrupt},
+                                                                {"continuous", TransitionKind::continuous},
+                                                                {"unresolved", TransitionKind::unresolved}}};
+std::string_view transition_name(TransitionKind kind);  // transition_names' name
 
 struct CriticalOptions {
   enum class Branches { automatic, upper, both };

@@ -17,6 +17,8 @@
 #include <string>
 #include <string_view>
 
+#include "shellfrag/core/enum_names.hpp"
+
 namespace shellfrag {
 
 // An interval of allowed real values, e.g. NumberRange::positive() = (0, inf). An infinite
@@ -67,6 +69,12 @@ class Config {
   bool boolean(std::string_view key, bool fallback);
   std::string text(std::string_view key, std::string fallback);
   std::string choice(std::string_view key, std::string fallback, std::span<const std::string> allowed);
+  // choice() over a table of names (enum_names.hpp, or a span of one): the value named, `fallback`
+  // when the key is absent; the choices listed in the table's order.
+  template <typename Names, typename E>
+  E choose(std::string_view key, const Names& names, E fallback) {
+    return *value_in(names, choice(key, std::string(name_in(names, fallback)), names_of(names)));
+  }
   [[nodiscard]] bool contains(std::string_view key) const;
   [[nodiscard]] bool is_text(std::string_view key) const;        // present and a string
   [[nodiscard]] bool is_overridden(std::string_view key) const;  // given by set()

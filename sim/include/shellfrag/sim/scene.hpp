@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "shellfrag/core/enum_names.hpp"
+
 namespace shellfrag {
 class Config;
 }
@@ -15,7 +17,9 @@ namespace shellfrag::sim {
 
 enum class PointProcess { uniform, hard_core };
 enum class Loading { pressure, impact };
-// "pressure" / "impact"; the load's symbol "P0" / "E0" and its unit "Pa" / "J".
+// load.kind: "pressure" / "impact" (what sweeps and matches read before the scene, too).
+inline constexpr EnumNames<Loading, 2> loading_names{{{"pressure", Loading::pressure}, {"impact", Loading::impact}}};
+// loading_names' name; the load's symbol "P0" / "E0" and its unit "Pa" / "J".
 std::string_view loading_name(Loading loading);
 std::string_view load_symbol(Loading loading);
 std::string_view load_unit(Loading loading);

@@ -28,6 +28,8 @@
 #include <string>
 #include <vector>
 
+#include "shellfrag/core/enum_names.hpp"
+
 namespace shellfrag {
 class Config;
 }
@@ -35,6 +37,9 @@ class Config;
 namespace shellfrag::sweep {
 
 enum class ControlParameter { pressure, energy };
+// control.parameter (and the sweep index's and match.json's): the scene key load.<name>.
+inline constexpr EnumNames<ControlParameter, 2> control_parameter_names{
+    {{"energy", ControlParameter::energy}, {"pressure", ControlParameter::pressure}}};
 enum class Spacing { linear, log };
 
 struct ControlGrid {
