@@ -17,6 +17,7 @@ shellfrag_test(core_tests
           core/json_writer_test.cpp core/sha256_test.cpp core/json_value_test.cpp
           core/utf8_test.cpp core/memory_budget_test.cpp core/file_guards_test.cpp core/printf_text_test.cpp
           core/whole_number_test.cpp core/display_text_test.cpp core/backslash_quoted_test.cpp
+          core/enum_names_test.cpp core/json_fields_test.cpp
   LIBS shellfrag_core)
 shellfrag_test(compare_tests
   SOURCES io/h5_test.cpp compare/mass_sample_test.cpp compare/mass_sample_io_test.cpp
