@@ -222,6 +222,7 @@ void write_run_attributes(h5::File& file, const SimulationResult& r, const RunIn
   run.set_attribute("end_time", r.end_time);
   run.set_attribute("dt", r.dt);
   run.set_attribute("stop_reason", r.stop_reason);
+  if (r.gas_escaped_time) run.set_attribute("gas_escaped_time", *r.gas_escaped_time);
   run.set_attribute("threads", static_cast<std::int64_t>(info.threads));
   run.set_attribute("total_mass", r.total_mass);
   run.set_attribute("initial_velocity", r.initial_velocity);

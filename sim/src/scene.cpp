@@ -21,8 +21,8 @@ namespace {
 
 constexpr EnumNames<PointProcess, 2> point_process_names{
     {{"uniform", PointProcess::uniform}, {"hard_core", PointProcess::hard_core}}};
-constexpr EnumNames<Venting, 2> venting_names{
-    {{"broken_edge", Venting::broken_edge}, {"open_crack", Venting::open_crack}}};
+constexpr EnumNames<Venting, 3> venting_names{
+    {{"broken_edge", Venting::broken_edge}, {"open_crack", Venting::open_crack}, {"open_shell", Venting::open_shell}}};
 constexpr EnumNames<ImpactMotion, 2> impact_names{{{"radial", ImpactMotion::radial}, {"plate", ImpactMotion::plate}}};
 constexpr EnumNames<DampingKind, 2> damping_kind_names{{{"spring", DampingKind::spring}, {"node", DampingKind::node}}};
 constexpr EnumNames<StopRule, 2> stop_rule_names{{{"final", StopRule::final_state}, {"quiet", StopRule::quiet}}};

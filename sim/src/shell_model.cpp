@@ -130,7 +130,7 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     build_csr(
         n, triangles.size(), 3, [&](std::size_t t, int c) { return triangles[t][c]; }, triangle_begin_, triangle_of_);
     pad_list(triangle_of_);
-    if (parameters.venting == Venting::open_crack) {
+    if (parameters.venting != Venting::broken_edge) {  // open_crack, and open_shell until the shell opens
       // The force per node is P0 A n / 3, so the area exceeds (1 + 2 eps_c)^2 A0 exactly when
       // |force|^2 exceeds (1 + 2 eps_c)^4 |force at rest|^2.
       const double factor = std::pow(1.0 + 2.0 * parameters.breaking_strain, 4);
@@ -429,7 +429,7 @@ void ShellModel::pressure_pass() {
   const double* __restrict v = velocity.data();
   double* __restrict f = triangle_force_.data();
   const TrianglePressure term{parameters_.pressure};
-  const bool vent_open = parameters_.venting == Venting::open_crack;
+  const bool vent_open = parameters_.venting != Venting::broken_edge;
   const std::int64_t blocks = block_count(nt);
 #pragma omp parallel for num_threads(team_) schedule(static)
   for (std::int64_t b = 0; b < blocks; ++b) {
@@ -690,6 +690,11 @@ SHELLFRAG_LANE_CLONES void ShellModel::gather_block(std::size_t begin, std::size
   }
 }
 
+void ShellModel::vent_everywhere() {
+  gas_escaped_ = true;
+  std::fill(triangle_force_.begin(), triangle_force_.end(), 0.0);  // the gather adds these rows
+}
+
 void ShellModel::evaluate(bool break_springs) {
   const bool dashpot = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::spring;
   if (dashpot) {
@@ -698,7 +703,7 @@ void ShellModel::evaluate(bool break_springs) {
     spring_pass(NoDashpot{}, break_springs);
   }
   pressure_power_ = 0.0;
-  if (!triangle_force_.empty()) {
+  if (!triangle_force_.empty() && !gas_escaped_) {
     pressure_pass();
     for (const double p : block_pressure_power_) pressure_power_ += p;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -114,6 +115,9 @@ class TimeLoop {
     breaks_seen_ = model.breaks().size();
     largest_ = result.total_mass;
     good_position_ = model.position;
+    if (scene.loading == Loading::pressure && scene.venting == Venting::open_shell) {
+      result.gas_escaped_time = std::numeric_limits<double>::quiet_NaN();
+    }
   }
 
   // Steps until a stop rule or a failed check; the result's status and stop reason say which.
@@ -145,6 +149,10 @@ class TimeLoop {
       if (model.breaks().size() != breaks_seen_) {
         breaks_seen_ = model.breaks().size();
         last_break_time_ = time_;
+        if (result_.gas_escaped_time && !model.gas_escaped() && has_come_apart(model)) {
+          model.vent_everywhere();  // from the next step on (Venting::open_shell)
+          result_.gas_escaped_time = time_;
+        }
       }
       const bool quiet = time_ - last_break_time_ >= scene.quiet_time;
       const bool at_max_time = time_ >= scene.max_time;
@@ -278,6 +286,11 @@ class TimeLoop {
     snaps.step.push_back(step);
     snaps.time.push_back(time);
     snaps.position.insert(snaps.position.end(), model_.position.begin(), model_.position.end());
+  }
+
+  // Whether the intact springs no longer hold every node in one piece.
+  static bool has_come_apart(const ShellModel& model) {
+    return find_fragments(model.spring_i, model.spring_j, model.intact, model.mass).mass.size() > 1;
   }
 
   // The first node whose position or velocity is not finite (after a failed step).

@@ -43,6 +43,7 @@ void check_run_file(const std::filesystem::path& path, const std::string& kind) 
   EXPECT_TRUE(run.string_attribute("stop_reason").has_value());
   EXPECT_GT(*run.number_attribute("stepping_time_s"), 0.0);
   EXPECT_LE(*run.number_attribute("stepping_time_s"), *run.number_attribute("wall_time_s"));
+  EXPECT_FALSE(run.number_attribute("gas_escaped_time").has_value());  // open_shell venting only
   EXPECT_GT(*run.number_attribute("damping_gamma"), 0.0);
   EXPECT_NEAR(*run.number_attribute("damping_rate"),
               2.0 * *run.number_attribute("damping_ratio") * *run.number_attribute("breathing_omega"),
@@ -132,6 +133,23 @@ TEST(SimulateCli, SmallPressureSceneEndToEndWithSetAndSeed) {
   check_run_file(out, "pressure");
   const h5::File file = h5::File::open_read(out);
   EXPECT_TRUE(contains(*file.open_group("parameters").string_attribute("scene"), "max_time = 0.006"));
+}
+
+// load.venting = "open_shell": the run file says when the gas left the opened shell.
+TEST(SimulateCli, AnOpenShellRunStoresWhenTheGasLeft) {
+  testing::TempDir dir;
+  const auto out = dir / "p.h5";
+  const Result r = shellfrag("simulate " + q(scene("pressure-small.toml")) + " -o " + q(out) +
+                             " --set load.venting=open_shell --set time.max_time=0.006");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const h5::File file = h5::File::open_read(out);
+  EXPECT_TRUE(contains(*file.open_group("parameters").string_attribute("scene"), "venting = 'open_shell'"));
+  const auto escaped = file.open_group("run").number_attribute("gas_escaped_time");
+  ASSERT_TRUE(escaped.has_value());
+  EXPECT_GT(*escaped, 0.0);
+  const auto break_times = file.read_doubles("breaks/time");
+  ASSERT_FALSE(break_times.empty());
+  EXPECT_GE(*escaped, break_times.front());  // the shell comes apart at a break
 }
 
 TEST(SimulateCli, PositionSnapshotsOnlyWhenAsked) {

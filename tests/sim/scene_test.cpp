@@ -124,6 +124,8 @@ TEST(Scene, DampingIsGivenByOneMeasureAndASetReplacesTheFilesOther) {
   // Venting: a pressure key; an impact scene that gives it is refused, not silently ignored.
   Config vent = Config::from_string("[load]\npressure = 1.0\nventing = \"open_crack\"\n", "s.toml");
   EXPECT_EQ(read_scene(vent).venting, Venting::open_crack);
+  Config shell = Config::from_string("[load]\npressure = 1.0\nventing = \"open_shell\"\n", "s.toml");
+  EXPECT_EQ(read_scene(shell).venting, Venting::open_shell);
   EXPECT_NE(error_of("[load]\nkind = \"impact\"\nenergy = 1.0\nventing = \"open_crack\"\n").find("load.venting"),
             std::string::npos);
 }

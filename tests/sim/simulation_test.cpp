@@ -266,6 +266,43 @@ TEST(Simulation, PressureWithoutBreakingMatchesThePapersEnergetics) {
   EXPECT_NEAR(2.0 * c_eff * e / (3.0 * scene.pressure * v0 * (1 + e) * (1 + e)), 1.0, 0.05);
 }
 
+// open_shell venting: the same run as open_crack, bit for bit, until the shell comes apart; from
+// then on the gas pushes nowhere, so the pressure does no more work (after the step in which it
+// stopped, whose trapezoid still holds the last push), while under open_crack it goes on pushing.
+TEST(Simulation, TheGasLeavesAnOpenedShellEverywhereAndOnlyThen) {
+  Scene scene = small_scene("gear");
+  scene.loading = Loading::pressure;
+  scene.pressure = 6000.0;
+  scene.breaking_strain = 0.03;
+  scene.damping = 0.3;
+  scene.damping_measure = DampingMeasure::ratio;
+  scene.damping_kind = DampingKind::node;
+  scene.max_time = 0.01;
+  scene.observe_every = 1;
+  scene.venting = Venting::open_crack;
+  const SimulationResult crack = simulate(scene);
+  scene.venting = Venting::open_shell;
+  const SimulationResult shell = simulate(scene);
+  EXPECT_FALSE(crack.gas_escaped_time.has_value());
+  ASSERT_TRUE(shell.gas_escaped_time.has_value());
+  const double escaped = *shell.gas_escaped_time;
+  ASSERT_TRUE(std::isfinite(escaped));
+  ASSERT_GT(shell.fragments.mass.size(), 1u);
+  const auto& c = crack.observables;
+  const auto& o = shell.observables;
+  std::size_t at = 0;  // the observation at the escape
+  while (at < o.time.size() && o.time[at] < escaped) {
+    ASSERT_EQ(o.kinetic[at], c.kinetic[at]) << o.time[at];
+    ASSERT_EQ(o.pressure_work[at], c.pressure_work[at]) << o.time[at];
+    ++at;
+  }
+  ASSERT_LT(at + 3, o.time.size());
+  EXPECT_EQ(o.time[at], escaped);
+  for (std::size_t k = at + 1; k < o.time.size(); ++k) EXPECT_EQ(o.pressure_work[k], o.pressure_work[at + 1]);
+  EXPECT_GT(c.pressure_work.back(), c.pressure_work[at + 1] * 1.01);  // open_crack: still pushing
+  EXPECT_GT(o.pressure_work[at + 1], o.pressure_work[at]);            // the last push's half step
+}
+
 // Breathing mode: E_el = C e^2 and E_kin = M_tot R^2 (de/dt)^2 / 2 give
 // omega^2 = 2 C / (M_tot R^2). Measured from the zero crossings of dv(t).
 TEST(Simulation, BreathingFrequencyMatchesTheAnalyticValue) {

@@ -26,8 +26,11 @@ std::string_view load_unit(Loading loading);
 // Where the gas of a pressure load stops pushing (force_terms.hpp, TrianglePressure):
 //   broken_edge: on every triangle with a broken edge (the gas escapes at the first crack);
 //   open_crack:  on a triangle whose area exceeds (1 + 2 eps_c)^2 times its rest area (the
-//                crack under it has opened wider than an intact triangle can stretch).
-enum class Venting { broken_edge, open_crack };
+//                crack under it has opened wider than an intact triangle can stretch);
+//   open_shell:  as open_crack until the shell has come apart (its intact springs no longer
+//                hold every node in one piece: a crack has cut through), then everywhere
+//                (the gas has left a shell that no longer encloses it).
+enum class Venting { broken_edge, open_crack, open_shell };
 // How an impact puts E0 = M_tot v0^2 / 2 into the shell (simulation.cpp, apply_impact):
 //   radial: every node moves outwards at v0 (the breathing mode: a uniform load, like the
 //           pressure);

@@ -131,6 +131,11 @@ class ShellModel {
   [[nodiscard]] double broken_energy() const { return broken_energy_; }
   [[nodiscard]] std::size_t intact_count() const { return spring_count() - breaks_.size(); }
 
+  // The gas leaves the whole shell (Venting::open_shell, once it has come apart): from the next
+  // evaluate() on, no triangle is pushed and the pressure does no more work.
+  void vent_everywhere();
+  [[nodiscard]] bool gas_escaped() const { return gas_escaped_; }
+
   // Observables (deterministic reductions).
   [[nodiscard]] double kinetic_energy() const;  // sum m |v|^2 / 2 [J]
   [[nodiscard]] double elastic_energy() const;  // sum over intact springs k (L-L0)^2 / 2 [J]
@@ -229,6 +234,7 @@ class ShellModel {
   double dissipation_power_ = 0.0;
   double pressure_power_ = 0.0;
   double broken_energy_ = 0.0;
+  bool gas_escaped_ = false;
 };
 
 }  // namespace shellfrag::sim

@@ -4,6 +4,7 @@
 //   fragments.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,9 @@ struct SimulationResult {
   // "final" (time.stop = "final": quiet and no strain rising towards eps_c), "quiet" (no break
   // for quiet_time), "max_time", or status_name() of a failure.
   std::string stop_reason;
+  // load.venting = "open_shell": when the shell came apart and the gas left it [s] (NaN: it
+  // never did); empty in every other scene.
+  std::optional<double> gas_escaped_time;
   double wall_seconds = 0.0;
   double stepping_seconds = 0.0;  // wall time of the time loop alone (no mesh, no stability estimate)
   RunStatus status = RunStatus::completed;
