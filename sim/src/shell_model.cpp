@@ -82,6 +82,9 @@ ShellModel::ShellModel(const ShellMesh& mesh, const ModelParameters& parameters)
     : parameters_(parameters),
       nodes_(mesh.positions.size()),
       team_(static_cast<std::int64_t>(nodes_) >= parameters.parallel_min_nodes ? std::max(1, parameters.threads) : 1) {
+  if (parameters.damping > 0.0) {
+    damping_term_ = parameters.damping_kind == DampingKind::spring ? DampingTerm::spring_dashpot : DampingTerm::node;
+  }
   const std::size_t n = nodes_;
   const std::size_t e = mesh.springs.size();
   position.resize(3 * n);
@@ -645,7 +648,7 @@ SHELLFRAG_LANE_CLONES void ShellModel::gather_block(std::size_t begin, std::size
   const double* __restrict v = velocity.data();
   double* __restrict a = acceleration.data();
   const bool pressure = !triangle_force_.empty();
-  const bool node_damping = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node;
+  const bool node_damping = damping_term_ == DampingTerm::node;
   const NodeDamping damping{parameters_.damping};
   const bool bending = !hinges.empty();
   const double* __restrict fh = hinge_force_.data();
@@ -696,8 +699,7 @@ void ShellModel::vent_everywhere() {
 }
 
 void ShellModel::evaluate(bool break_springs) {
-  const bool dashpot = parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::spring;
-  if (dashpot) {
+  if (damping_term_ == DampingTerm::spring_dashpot) {
     spring_pass(SpringDashpot{parameters_.damping}, break_springs);
   } else {
     spring_pass(NoDashpot{}, break_springs);
@@ -735,7 +737,7 @@ void ShellModel::evaluate(bool break_springs) {
       block_broken_energy_[b] = 0.0;
     }
   }
-  if (parameters_.damping > 0.0 && parameters_.damping_kind == DampingKind::node) {
+  if (damping_term_ == DampingTerm::node) {
     const double gamma = parameters_.damping;
     const std::size_t n = nodes_;
     power += blocked_sum(n, team_, [&](std::size_t i) {

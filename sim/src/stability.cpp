@@ -171,10 +171,10 @@ StabilityEstimate estimate_stability(const ShellModel& model, double tolerance, 
   // for the spring dashpot, from where the stiffness iteration ended; gamma I for node
   // damping: max gamma / m_i).
   const ModelParameters& parameters = model.parameters();
-  if (parameters.damping > 0.0 && parameters.damping_kind == DampingKind::node) {
+  if (model.damping_term() == DampingTerm::node) {
     for (std::size_t i = 0; i < model.node_count(); ++i)
       result.damping_rate = std::max(result.damping_rate, parameters.damping / model.mass[i]);
-  } else if (parameters.damping > 0.0) {
+  } else if (model.damping_term() == DampingTerm::spring_dashpot) {
     const auto damping_operator = [&](const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& y) {
       y.setZero();
       springs(

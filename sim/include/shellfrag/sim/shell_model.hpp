@@ -46,6 +46,10 @@ struct ModelParameters {
   bool compact_broken_terms = true;
 };
 
+// The damping term a model has, decided once from ModelParameters (damping > 0 and its kind):
+// none, a dashpot on every intact spring (SpringDashpot) or a drag on every node (NodeDamping).
+enum class DampingTerm { none, spring_dashpot, node };
+
 // One broken spring: when, which, and its strain at that moment.
 struct SpringBreak {
   std::int64_t step = 0;
@@ -68,6 +72,7 @@ class ShellModel {
     return {position[i], position[i + 1], position[i + 2]};
   }
   [[nodiscard]] const ModelParameters& parameters() const { return parameters_; }
+  [[nodiscard]] DampingTerm damping_term() const { return damping_term_; }
   [[nodiscard]] int threads() const { return team_; }  // threads the loops use
 
   // State: 3N values each, node i at [3i, 3i+2] (x, y, z) [m, m/s, m/s^2].
@@ -186,6 +191,7 @@ class ShellModel {
   [[nodiscard]] std::array<double, 3> edge_vector(std::int32_t a, std::int32_t b) const;  // x_b - x_a [m]
 
   ModelParameters parameters_;
+  DampingTerm damping_term_ = DampingTerm::none;
   std::size_t nodes_ = 0;
   int team_ = 1;
   double total_mass_ = 0.0;
