@@ -45,7 +45,7 @@ shellfrag_test(sim_tests
           sim/damping_law_test.cpp
           sim/work_precision_test.cpp sim/extreme_scene_test.cpp
           sim/numerics_scenes_test.cpp
-          sim/simulate_request_test.cpp
+          sim/simulate_request_test.cpp sim/oscillator_growth_test.cpp
   LIBS shellfrag_sim)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(sim_tests PRIVATE Eigen3::Eigen)  # dense reference solve in stability_test

@@ -12,6 +12,7 @@
 
 #include "shellfrag/sim/integrator.hpp"
 #include "shellfrag/sim/shell_model.hpp"
+#include "step_growth.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -100,9 +101,8 @@ class GearIntegrator final : public Integrator {
 // per step of the state norm after a transient.
 double gear_oscillator_growth(double omega_dt, double zeta) {
   const double dt = omega_dt, dt2 = dt * dt / 2.0, dt3 = dt * dt * dt / 6.0, dt4 = dt * dt * dt * dt / 24.0;
-  double x = 1.0, v = 0.37, a = -0.5, b = 0.2, c = 0.1, log_growth = 0.0;
-  constexpr int kSteps = 4000, kCounted = 3000;
-  for (int k = 0; k < kSteps; ++k) {
+  return step_growth(std::array<double, 5>{1.0, 0.37, -0.5, 0.2, 0.1}, 5, [&](std::array<double, 5>& s) {
+    auto& [x, v, a, b, c] = s;
     x += dt * v + dt2 * a + dt3 * b + dt4 * c;
     v += dt * a + dt2 * b + dt3 * c;
     a += dt * b + dt2 * c;
@@ -113,16 +113,7 @@ double gear_oscillator_growth(double omega_dt, double zeta) {
     a += delta;
     b += kAlpha3 * 3.0 / dt * delta;
     c += kAlpha4 * 12.0 / (dt * dt) * delta;
-    const double norm = std::sqrt(x * x + v * v + a * a + b * b + c * c);
-    if (!(norm > 0.0) || !std::isfinite(norm)) return std::numeric_limits<double>::infinity();
-    if (k >= kSteps - kCounted) log_growth += std::log(norm);
-    x /= norm;
-    v /= norm;
-    a /= norm;
-    b /= norm;
-    c /= norm;
-  }
-  return std::exp(log_growth / kCounted);
+  });
 }
 
 std::unique_ptr<Integrator> make_gear_integrator() { return std::make_unique<GearIntegrator>(); }

@@ -13,6 +13,7 @@
 
 #include "shellfrag/sim/integrator.hpp"
 #include "shellfrag/sim/shell_model.hpp"
+#include "step_growth.hpp"
 
 namespace shellfrag::sim {
 namespace {
@@ -58,23 +59,17 @@ class VelocityVerlet final : public Integrator {
 // the state norm after a transient (power iteration; the 2x2 step matrix's spectral radius).
 double verlet_oscillator_growth(double omega_dt, double zeta) {
   const double dt = omega_dt, half = 0.5 * dt;
-  double x = 1.0, v = 0.37, a = -x - 2.0 * zeta * v, log_growth = 0.0;
-  constexpr int kSteps = 4000, kCounted = 3000;
-  for (int k = 0; k < kSteps; ++k) {
+  const double x0 = 1.0, v0 = 0.37;
+  // (x, v) is the state; a = -x - 2 zeta v follows from it (normalised with it, not in the norm).
+  return step_growth(std::array<double, 3>{x0, v0, -x0 - 2.0 * zeta * v0}, 2, [&](std::array<double, 3>& s) {
+    auto& [x, v, a] = s;
     const double previous = a;
     v += half * a;
     x += dt * v;
     v += half * a;
     a = -x - 2.0 * zeta * v;
     v += half * (a - previous);
-    const double norm = std::sqrt(x * x + v * v);
-    if (!(norm > 0.0) || !std::isfinite(norm)) return std::numeric_limits<double>::infinity();
-    if (k >= kSteps - kCounted) log_growth += std::log(norm);
-    x /= norm;
-    v /= norm;
-    a /= norm;
-  }
-  return std::exp(log_growth / kCounted);
+  });
 }
 
 std::unique_ptr<Integrator> make_velocity_verlet() { return std::make_unique<VelocityVerlet>(); }

@@ -53,17 +53,18 @@ inline constexpr std::array integrator_table{
     IntegratorEntry{"verlet", 2.0, make_velocity_verlet, "velocity Verlet (2nd order; symplectic when undamped)", 2.0,
                     verlet_oscillator_growth},
     // Amplification matrix of the 5-value scheme with one corrector on x'' = -omega^2 x:
-    // spectral radius > 1 + 1e-3 beyond omega dt = 1.056 (computed with Eigen; below it the
-    // radius exceeds 1 by only ~ (omega dt)^6 / 30, a slow growth that damping removes).
+    // radius below 1 at omega dt 1.056-1.10 and > 1 + 1e-3 beyond 1.11; below 1.05 it exceeds
+    // 1 by at most 0.0032 (at 0.9), a slow growth that damping removes.
     IntegratorEntry{"gear", 1.0, make_gear_integrator, "Gear predictor-corrector, 5 values (4th order), as the paper",
                     1.056, gear_oscillator_growth},
 };
 
 // The largest omega dt (at most stable_omega_dt) below which the scheme's spectral radius on
 // the damped oscillator with ratio zeta stays <= 1 + 1e-3 (scan in steps of 0.02 from 0, then
-// 12 bisections). A dashpot evaluated explicitly lowers the limit: e.g. Verlet 2 at zeta = 0,
-// ~2 (sqrt(1 + zeta^2) - zeta) with damping; the accepted step uses this with the mesh's zeta
-// (StabilityEstimate::damping_ratio).
+// 12 bisections). A dashpot evaluated explicitly lowers the limit: Verlet 2 at zeta = 0, 1.64,
+// 0.83 and 0.47 at zeta = 0.1, 0.5 and 1; Gear 0.77, 0.28 and 0.15 (the radius of the schemes'
+// step matrices; tests/sim/oscillator_growth_test.cpp). The accepted step uses this with the
+// mesh's zeta (StabilityEstimate::damping_ratio).
 double damped_omega_dt_limit(const IntegratorEntry& entry, double zeta);
 
 // The entry named `name`; nullptr when there is none.
