@@ -238,10 +238,7 @@ std::optional<ReportSection> diagnostics_section(const std::vector<ModelInput>& 
     }
     numbers.push_back(n);
   }
-  ReportSection section;
-  section.id = "diagnostics";
-  section.title = "Simulation diagnostics";
-  section.html = h.str();
+  ReportSection section{"diagnostics", "Simulation diagnostics", h.str(), nullptr};
   section.write_numbers = [numbers](JsonWriter& w) {
     w.objects(numbers, [&](const Numbers& n) {
       w.key("label").value(n.label);

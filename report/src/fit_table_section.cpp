@@ -278,10 +278,7 @@ std::optional<ReportSection> fit_table_section(const FitResults& fits) {
   write_estimator_table(h, fits, pct);
   write_moment_table(h, fits);
   if (!fits.comparisons.empty()) write_comparison_tables(h, fits, pct);
-  ReportSection section;
-  section.id = "fits";
-  section.title = "Fits of tau and comparisons";
-  section.html = h.str();
+  ReportSection section{"fits", "Fits of tau and comparisons", h.str(), nullptr};
   const FitResults copy = fits;
   section.write_numbers = [copy](JsonWriter& w) {
     w.begin_object();

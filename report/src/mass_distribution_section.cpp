@@ -81,10 +81,7 @@ std::optional<ReportSection> mass_distribution_section(const FitResults& fits) {
           "power law above x<sub>min</sub> (dashed vertical line, the start of the fit range); dotted: least-squares "
           "line through the sample's own log bins over the bins it used. Shaded (sample's colour): below the "
           "resolution limit, the dust cut-off of a scan or one node's mass of a run.");
-  ReportSection section;
-  section.id = "mass-distribution";
-  section.title = "Fragment mass distributions F(m)";
-  section.html = html.str();
+  ReportSection section{"mass-distribution", "Fragment mass distributions F(m)", html.str(), nullptr};
   const FitResults copy = fits;
   section.write_numbers = [copy](JsonWriter& w) {
     w.begin_object();

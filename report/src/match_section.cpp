@@ -104,10 +104,7 @@ ReportSection match_section(const match::MatchRecord& r, double bins_per_decade)
          << "</td><td>" << num(e.value.model) << "</td><td>" << num(e.value.experiment) << "</td></tr>\n";
   }
   html << "</table>\n";
-  ReportSection section;
-  section.id = "match";
-  section.title = "Matched simulations";
-  section.html = html.str();
+  ReportSection section{"match", "Matched simulations", html.str(), nullptr};
   const match::MatchRecord copy = r;
   const double ks = d.ks, ks_p = d.ks_p;
   section.write_numbers = [copy, ks, ks_p](JsonWriter& w) {

@@ -47,10 +47,7 @@ ReportSection provenance_section(const std::string& command, const FitOptions& o
       << "</td><td class=\"text\">" << html_escape(s.note) << "</td></tr>\n";
   }
   h << "</table>\n";
-  ReportSection section;
-  section.id = "provenance";
-  section.title = "Provenance";
-  section.html = h.str();
+  ReportSection section{"provenance", "Provenance", h.str(), nullptr};
   section.write_numbers = [command, options, inputs, seeds, stages](JsonWriter& w) {
     w.begin_object();
     w.key("written_by").value(written_by());

@@ -45,10 +45,7 @@ std::optional<ReportSection> scan_overlays_section(const std::vector<ExperimentI
   if (shown.empty()) return std::nullopt;
   h << "<p class=\"note\">QC overlays written by <code>shellfrag scan --overlay</code>, shrunk by area averaging: "
        "fragments tinted yellow to cyan and numbered, dust red and ringed, excluded border objects blue.</p>\n";
-  ReportSection section;
-  section.id = "scans";
-  section.title = "Scans: QC overlays";
-  section.html = h.str();
+  ReportSection section{"scans", "Scans: QC overlays", h.str(), nullptr};
   section.write_numbers = [shown](JsonWriter& w) {
     w.objects(shown, [&](const Shown& s) {
       w.key("experiment").value(s.experiment);

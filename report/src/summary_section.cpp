@@ -58,10 +58,7 @@ std::optional<ReportSection> summary_section(const FitResults& fits, std::vector
       << "</span>: " << html_escape(line) << "</p>\n";
   }
   if (lines) *lines = text;
-  ReportSection section;
-  section.id = "summary";
-  section.title = "Summary";
-  section.html = h.str();
+  ReportSection section{"summary", "Summary", h.str(), nullptr};
   const std::vector<std::string> copy = text;
   section.write_numbers = [copy, agree, has = first != nullptr](JsonWriter& w) {
     w.begin_object();
