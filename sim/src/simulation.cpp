@@ -115,9 +115,7 @@ class TimeLoop {
     breaks_seen_ = model.breaks().size();
     largest_ = result.total_mass;
     good_position_ = model.position;
-    if (scene.loading == Loading::pressure && scene.venting == Venting::open_shell) {
-      result.gas_escaped_time = std::numeric_limits<double>::quiet_NaN();
-    }
+    if (vents_when_open_) result.gas_escaped_time = std::numeric_limits<double>::quiet_NaN();
   }
 
   // Steps until a stop rule or a failed check; the result's status and stop reason say which.
@@ -149,7 +147,7 @@ class TimeLoop {
       if (model.breaks().size() != breaks_seen_) {
         breaks_seen_ = model.breaks().size();
         last_break_time_ = time_;
-        if (result_.gas_escaped_time && !model.gas_escaped() && has_come_apart(model)) {
+        if (vents_when_open_ && !model.gas_escaped() && has_come_apart(model)) {
           model.vent_everywhere();  // from the next step on (Venting::open_shell)
           result_.gas_escaped_time = time_;
         }
@@ -199,6 +197,9 @@ class TimeLoop {
       return;
     }
     result.stop_reason = std::string(status_name(result.status));
+    if (result.gas_escaped_time && *result.gas_escaped_time > good_time_) {
+      result.gas_escaped_time = std::numeric_limits<double>::quiet_NaN();  // after the last good state
+    }
     result.steps = good_step_;
     result.end_time = good_time_;
     result.final_position = std::move(good_position_);
@@ -313,7 +314,9 @@ class TimeLoop {
   SimulationResult& result_;
   Integrator* integrator_;
   const double dt_;
-  const double volume0_, kinetic0_;                // of the loaded shell
+  const double volume0_, kinetic0_;  // of the loaded shell
+  // The gas leaves the whole shell once it has come apart (Venting::open_shell).
+  const bool vents_when_open_ = scene_.loading == Loading::pressure && scene_.venting == Venting::open_shell;
   double dissipated_ = 0.0, pressure_work_ = 0.0;  // [J], integrated over the steps
   double dissipation_before_ = 0.0, pressure_power_before_ = 0.0;
   double last_break_time_ = 0.0;
