@@ -326,7 +326,9 @@ class Run:
     masses: fragment masses [kg], decreasing; node_fragment: per node (0 = heaviest);
     observables: the run file's /observables (numpy arrays by name, with step and time);
     initial_positions, final_positions: (N, 3) [m]; breaks: step, time, spring, strain of
-    every break; scene: the resolved scene (TOML: every key with the value used).
+    every break; scene: the resolved scene (TOML: every key with the value used);
+    gas_escaped_time: when the gas left the opened shell [s] (NaN: never), only for
+    load.venting = "open_shell" (None otherwise).
     """
 
     masses: np.ndarray
@@ -359,6 +361,7 @@ class Run:
     damping_rate: float
     scene: str
     seed: int
+    gas_escaped_time: Optional[float] = None
 
 
 def simulate(

@@ -78,6 +78,7 @@ py::dict run_dict(sim::SimulationResult&& r, const sim::RunInfo& info) {
   d["status"] = std::string(sim::status_name(r.status));
   d["failure"] = r.failure;
   d["stop_reason"] = r.stop_reason;
+  if (r.gas_escaped_time) d["gas_escaped_time"] = *r.gas_escaped_time;
   d["steps"] = r.steps;
   d["end_time"] = r.end_time;
   d["dt"] = r.dt;

@@ -48,6 +48,14 @@ def test_settings_are_scene_keys_as_keywords_or_dotted_names():
     assert np.array_equal(shellfrag.simulate(toml).final_positions, a.final_positions)
 
 
+def test_an_open_shell_run_says_when_the_gas_left():
+    pressure = {"kind": "pressure", "pressure": 6000.0, "venting": "open_shell"}
+    run = shellfrag.simulate(small_scene(load=pressure, mesh={"nodes": 500}), damping={"kind": "node", "ratio": 0.3})
+    assert len(run.masses) > 1 and 0.0 < run.gas_escaped_time <= run.end_time
+    assert run.gas_escaped_time >= run.breaks["time"][0]
+    assert shellfrag.simulate(small_scene()).gas_escaped_time is None  # only where the scene vents so
+
+
 def test_runs_in_threads_give_the_serial_results():
     serial = [shellfrag.simulate(small_scene(), seed=s).final_positions for s in (1, 2)]
     results = {}
