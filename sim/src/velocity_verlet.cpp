@@ -56,11 +56,13 @@ class VelocityVerlet final : public Integrator {
 }  // namespace
 
 // The same update on x'' = -x - 2 zeta x' with dt = omega_dt (omega = 1): growth per step of
-// the state norm after a transient (power iteration; the 2x2 step matrix's spectral radius).
+// the state norm after a transient (power iteration; the 3 x 3 step matrix's spectral radius).
 double verlet_oscillator_growth(double omega_dt, double zeta) {
   const double dt = omega_dt, half = 0.5 * dt;
   const double x0 = 1.0, v0 = 0.37;
-  // (x, v) is the state; a = -x - 2 zeta v follows from it (normalised with it, not in the norm).
+  // The state is (x, v, a): a carries over from the step before, evaluated with the velocity
+  // before that step's last half kick, so it is not -x - 2 zeta v of the state. The norm is
+  // over (x, v); a is normalised with them.
   return step_growth(std::array<double, 3>{x0, v0, -x0 - 2.0 * zeta * v0}, 2, [&](std::array<double, 3>& s) {
     auto& [x, v, a] = s;
     const double previous = a;
